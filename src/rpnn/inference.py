@@ -1,7 +1,9 @@
 """Region prediction with a trained model: from a problem to a region mask.
 
-The network runs at its training resolution (e.g. 128 px for 256-cell maps); its
-probability map is upsampled bilinearly to the map and thresholded at 0.5 (DESIGN.md).
+The network runs at its training resolution (e.g. 128 px for 256-cell maps; other map
+shapes keep their aspect ratio, each side rounded to a multiple of :data:`NET_MULTIPLE`
+so every model accepts it); its probability map is upsampled bilinearly to the map and
+thresholded at 0.5 (DESIGN.md).
 Model loading, inference and planning are timed separately by the callers.
 """
 
@@ -17,6 +19,23 @@ import torch.nn.functional as F
 
 from rpnn.data.torch_dataset import encode_input, target_shape
 from rpnn.maps.grid import PlanningProblem
+
+#: Network input sides are rounded to a multiple of this (every model's down-sampling).
+NET_MULTIPLE = 16
+
+
+def net_input_shape(map_shape: tuple[int, int], resolution=None) -> tuple[int, int]:
+    """Network input shape for a map: :func:`~rpnn.data.torch_dataset.target_shape`,
+    each side rounded to the nearest multiple of :data:`NET_MULTIPLE` (at least one).
+
+    Examples
+    --------
+    >>> net_input_shape((256, 256), 128), net_input_shape((40, 72), 128)
+    ((128, 128), (64, 128))
+    """
+    h, w = target_shape(map_shape, resolution)
+    m = NET_MULTIPLE
+    return max(m, m * round(h / m)), max(m, m * round(w / m))
 
 
 @dataclass(eq=False)
@@ -72,7 +91,7 @@ class RegionPredictor:
         if len(shapes) != 1:
             raise ValueError(f"problems in one batch must share a map shape, got {shapes}")
         (map_shape,) = shapes
-        net_shape = target_shape(map_shape, self.resolution)
+        net_shape = net_input_shape(map_shape, self.resolution)
         x = np.stack(
             [
                 encode_input(p.map.occupancy, p.start, p.goal, net_shape, self.encoding)
@@ -92,22 +111,63 @@ class RegionPredictor:
 
 
 def predict_region(
-    problem: PlanningProblem, model: RegionPredictor | str | Path, threshold: float = 0.5
+    problem: PlanningProblem,
+    model: RegionPredictor | str | Path | None = None,
+    threshold: float = 0.5,
 ) -> np.ndarray:
     """Predict the promising region of ``problem``.
 
     Parameters
     ----------
     problem : PlanningProblem
-    model : RegionPredictor or path
-        A loaded predictor, or a checkpoint (``.safetensors`` or run directory).
+    model : RegionPredictor, str, path or None
+        A loaded predictor; a checkpoint (``.safetensors`` or run directory); the name of
+        a bundled model (``"rpnn"``, see :data:`rpnn.weights.BUNDLED`); or ``None`` for
+        the bundled RPNN.
     threshold : float
         Probability at or above which a cell is in the region.
 
     Returns
     -------
     mask : ndarray of shape (H, W), bool
+
+    Raises
+    ------
+    CheckpointError
+        If the checkpoint is missing or corrupt, or the named model is not bundled.
     """
     if not isinstance(model, RegionPredictor):
-        model = RegionPredictor.load(model)
+        model = RegionPredictor.load(resolve_checkpoint(model))
     return model.predict(problem, threshold)
+
+
+def resolve_checkpoint(checkpoint: str | Path | None, model: str = "rpnn") -> Path:
+    """Where to load weights from: ``checkpoint``, or a bundled model's file.
+
+    Parameters
+    ----------
+    checkpoint : str, path or None
+        A ``.safetensors`` file or run directory; a model name (``"rpnn"``, ``"unet"``,
+        ``"need"``, ``"mpt"``) that is not an existing path means that model's bundled
+        checkpoint; ``None`` means the bundled checkpoint of ``model``.
+    model : str
+        Model whose bundled checkpoint ``None`` stands for.
+
+    Returns
+    -------
+    pathlib.Path
+
+    Raises
+    ------
+    CheckpointError
+        If a bundled checkpoint is asked for that does not ship (the message lists those
+        that do).
+    """
+    from rpnn.models.registry import MODELS
+    from rpnn.weights import bundled_checkpoint
+
+    if checkpoint is None:
+        return bundled_checkpoint(model)
+    if isinstance(checkpoint, str) and checkpoint in MODELS and not Path(checkpoint).exists():
+        return bundled_checkpoint(checkpoint)
+    return Path(checkpoint)

@@ -1,0 +1,98 @@
+"""Trained region-prediction weights shipped with the package.
+
+:data:`BUNDLED` maps a model name (as in :data:`rpnn.models.MODELS`) to a pickle-free,
+self-describing ``.safetensors`` checkpoint in this directory; ``provenance.json`` says
+how each one was made (commands, commit, dataset hash, training time, test metrics) and
+holds its SHA-256. Adding a model is one line here, its file, and its provenance entry.
+
+Examples
+--------
+>>> sorted(BUNDLED)
+['rpnn']
+>>> bundled_checkpoint("rpnn").name
+'rpnn-cpu.safetensors'
+>>> provenance("rpnn")["dataset_sha256"][:12]
+'8c1fca3fc4f9'
+>>> bundled_checkpoint("need")
+Traceback (most recent call last):
+...
+rpnn.errors.CheckpointError: no bundled checkpoint for model 'need'; bundled: rpnn. ...
+"""
+
+from __future__ import annotations
+
+import json
+from functools import cache
+from pathlib import Path
+
+from rpnn.errors import CheckpointError
+
+__all__ = ["BUNDLED", "bundled_checkpoint", "provenance"]
+
+_DIR = Path(__file__).resolve().parent
+
+#: Model name -> checkpoint file in this directory (only files that ship).
+BUNDLED: dict[str, str] = {
+    "rpnn": "rpnn-cpu.safetensors",
+}
+
+
+def _check_model(model: str) -> None:
+    if model not in BUNDLED:
+        raise CheckpointError(
+            f"no bundled checkpoint for model {model!r}; bundled: {', '.join(BUNDLED)}. "
+            f"Train one (rpnn train --model {model} ...) and pass it with --checkpoint "
+            "(Python: checkpoint=...)"
+        )
+
+
+def bundled_checkpoint(model: str = "rpnn") -> Path:
+    """Path of the bundled checkpoint of ``model``.
+
+    Parameters
+    ----------
+    model : str
+        A key of :data:`BUNDLED` (``"rpnn"``, ...).
+
+    Returns
+    -------
+    pathlib.Path
+        A ``.safetensors`` file readable by :meth:`rpnn.inference.RegionPredictor.load`.
+
+    Raises
+    ------
+    CheckpointError
+        If no checkpoint of ``model`` ships (the message lists the ones that do), or its
+        file is missing from the installation.
+    """
+    _check_model(model)
+    path = _DIR / BUNDLED[model]
+    if not path.is_file():
+        raise CheckpointError(
+            f"bundled checkpoint {path} is missing from the installation; reinstall rpnn "
+            "(pip install -e .) or pass --checkpoint"
+        )
+    return path
+
+
+@cache
+def _provenance_table() -> dict:
+    return json.loads((_DIR / "provenance.json").read_text())
+
+
+def provenance(model: str = "rpnn") -> dict:
+    """How the bundled checkpoint of ``model`` was made.
+
+    Returns
+    -------
+    dict
+        ``file``, ``sha256`` (of the file), ``training_command``, ``dataset_command``,
+        ``dataset_sha256``, ``commit``, ``training_time_s``, ``test_metrics`` and more.
+
+    Raises
+    ------
+    CheckpointError
+        If no checkpoint of ``model`` ships.
+    """
+    _check_model(model)
+    return dict(_provenance_table()[model])
