@@ -41,7 +41,11 @@ class PlanResult:
     tree : ndarray of shape (E, 2, 2), float64 or None
         Tree edges ``[[x0, y0], [x1, y1]]`` for plots, when requested.
     extras : dict
-        Planner-specific figures (e.g. OMPL's callback time).
+        Planner-specific figures (e.g. OMPL's callback time; a neural planner's
+        ``inference_time_s``, ``total_time_s``, ``load_time_s``, ``region_cells``,
+        ``model``). They join :meth:`to_dict`'s keys.
+    region : ndarray of shape (H, W), bool or None
+        The region mask a neural planner sampled from (for plots; not in :meth:`to_dict`).
     """
 
     planner: str
@@ -59,6 +63,7 @@ class PlanResult:
     trace_cost: np.ndarray = field(default_factory=lambda: np.zeros(0))
     tree: np.ndarray | None = None
     extras: dict = field(default_factory=dict)
+    region: np.ndarray | None = None
 
     @property
     def solved(self) -> bool:

@@ -1,0 +1,188 @@
+"""Neural planners: a region predictor, a region sampler and RRT* (RPNN-RRT*, paper §3.3).
+
+A :class:`NeuralPlanner` predicts the promising region of a problem with a trained
+model (:class:`rpnn.inference.RegionPredictor`) and hands it to the compiled
+:class:`~rpnn.planning.rrt_star.RRTStar` through a region sampler. The planners of
+:data:`rpnn.planning.PLANNERS` built this way:
+
+==========================  ========  ===========================  =====================
+planner                     model     sampler                      empty-region fallback
+==========================  ========  ===========================  =====================
+``rpnn-rrt-star``           ``rpnn``  ``RegionSampler``            ``UniformSampler``
+``rpnn-informed-rrt-star``  ``rpnn``  ``RegionInformedSampler``    ``InformedSampler``
+``unet-rrt-star``           ``unet``  ``RegionSampler``            ``UniformSampler``
+``need-rrt-star``           ``need``  ``RegionSampler``            ``UniformSampler``
+``mpt-rrt-star``            ``mpt``   ``RegionSampler``            ``UniformSampler``
+==========================  ========  ===========================  =====================
+
+Where the weights come from (:class:`~rpnn.planning.registry.PlannerSpec`): a loaded
+``predictor`` (shared by many planners and runs) if given, else ``checkpoint``, else the
+model's bundled checkpoint (:mod:`rpnn.weights`). The model loads lazily, once per
+planner object, so torch is imported only when a neural planner first predicts. A
+``spec.region`` given to a neural planner replaces the prediction (no model is loaded,
+``inference_time_s`` is 0): the same planner then runs on, e.g., the ground-truth region.
+
+Timing (DESIGN.md): ``PlanResult.time_s`` is planning alone; ``extras`` adds
+``inference_time_s`` (region prediction, from encoding the input to the thresholded mask
+at map resolution), ``total_time_s`` (their sum), ``load_time_s`` (the one-off model
+load, the same on every result of one predictor), ``region_cells`` (free cells in the
+region) and ``model``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import logging
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from rpnn.maps.grid import PlanningProblem
+from rpnn.planning.result import PlanResult
+from rpnn.planning.rrt_star import RRTStar
+from rpnn.planning.samplers import RegionSampler, Sampler, UniformSampler
+from rpnn.planning.termination import Termination
+
+if TYPE_CHECKING:
+    from rpnn.inference import RegionPredictor
+    from rpnn.planning.registry import PlannerSpec
+
+logger = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True, eq=False)
+class NeuralPlanner:
+    """RRT* that samples mostly inside a region predicted by a trained network.
+
+    Parameters
+    ----------
+    name : str
+        Registry name reported in results (e.g. ``"rpnn-rrt-star"``).
+    model : str
+        Model name (``"rpnn"``, ``"unet"``, ``"need"``, ``"mpt"``): whose bundled
+        checkpoint is used when the spec names none.
+    spec : PlannerSpec
+        ``predictor`` / ``checkpoint`` / ``region``, ``bias`` (``b_h``) and ``rrt``.
+    sampler : callable
+        ``sampler(mask, bias) -> Sampler``: a region sampler class.
+    fallback : callable
+        ``fallback() -> Sampler``, used when the region holds no free cell (the
+        sampler's non-region share on its own, so the planner stays complete).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rpnn.maps import GridMap, PlanningProblem
+    >>> from rpnn.oracle import shortest_path
+    >>> from rpnn.planning import make_planner
+    >>> occ = np.zeros((64, 64), dtype=bool); occ[:56, 32] = True
+    >>> problem = PlanningProblem(GridMap(occ), (10.5, 5.5), (50.5, 5.5))
+    >>> planner = make_planner("rpnn-rrt-star")  # bundled weights, loaded on first use
+    >>> c_star = shortest_path(problem).cost
+    >>> res = planner.solve(problem, np.random.default_rng(0), c_star=c_star)
+    >>> res.success, res.region.shape, res.extras["model"]
+    (True, (64, 64), 'rpnn')
+    >>> res.extras["total_time_s"] == res.extras["inference_time_s"] + res.time_s
+    True
+    """
+
+    name: str
+    model: str
+    spec: PlannerSpec
+    sampler: Callable[[np.ndarray, float], Sampler] = RegionSampler
+    fallback: Callable[[], Sampler] = UniformSampler
+    _cache: dict = field(default_factory=dict, init=False, repr=False)
+
+    def load(self) -> RegionPredictor:
+        """The region predictor, loaded on first call (``spec.predictor`` if given).
+
+        Raises
+        ------
+        CheckpointError
+            If the checkpoint is missing or corrupt, or the model has no bundled one.
+        """
+        if self.spec.predictor is not None:
+            return self.spec.predictor
+        if "predictor" not in self._cache:
+            from rpnn.inference import RegionPredictor, resolve_checkpoint
+
+            path = resolve_checkpoint(self.spec.checkpoint, self.model)
+            self._cache["predictor"] = RegionPredictor.load(path)
+            logger.info("%s: loaded %s", self.name, path)
+        return self._cache["predictor"]
+
+    def predict(self, problem: PlanningProblem) -> tuple[np.ndarray, float]:
+        """Predict the region of ``problem`` with the model (ignores ``spec.region``).
+
+        Returns
+        -------
+        mask : ndarray of shape (H, W), bool
+            At map resolution.
+        seconds : float
+            Inference wall-clock time (model load excluded).
+        """
+        predictor = self.load()
+        t0 = time.perf_counter()
+        mask = predictor.predict(problem)
+        return mask, time.perf_counter() - t0
+
+    def solve(
+        self,
+        problem: PlanningProblem,
+        rng: np.random.Generator,
+        *,
+        c_star: float | None = None,
+        termination: Termination | None = None,
+        record_tree: bool = False,
+        seed: int | None = None,
+    ) -> PlanResult:
+        """Predict the region (unless ``spec.region`` is given), then plan with RRT*.
+
+        Parameters are those of :meth:`rpnn.planning.RRTStar.solve`.
+
+        Returns
+        -------
+        PlanResult
+            ``time_s`` is planning only; ``extras`` has ``inference_time_s``,
+            ``total_time_s``, ``load_time_s``, ``region_cells`` and ``model``;
+            ``region`` is the mask sampled from.
+        """
+        if self.spec.region is not None:
+            region, inference, load = np.asarray(self.spec.region, dtype=bool), 0.0, 0.0
+        else:
+            region, inference = self.predict(problem)
+            load = float(self.load().load_time_s)
+        sampler, cells = self._sampler(problem, region)
+        rrt = RRTStar(sampler, self.spec.rrt, name=self.name)
+        res = rrt.solve(
+            problem, rng, c_star=c_star, termination=termination, record_tree=record_tree,
+            seed=seed,
+        )  # fmt: skip
+        extras = {
+            **res.extras,
+            "inference_time_s": inference,
+            "total_time_s": inference + res.time_s,
+            "load_time_s": load,
+            "region_cells": cells,
+            "model": self.model,
+        }
+        return dataclasses.replace(res, extras=extras, region=region)
+
+    def _sampler(self, problem: PlanningProblem, region: np.ndarray) -> tuple[Sampler, int]:
+        """The region sampler and the region's free-cell count (fallback when 0)."""
+        sampler = self.sampler(region, self.spec.bias)  # checks b_h
+        if region.shape != problem.map.shape:
+            return sampler, 0  # its bind raises, saying how to fix the mask
+        cells = int(np.count_nonzero(region & ~problem.map.occupancy))
+        if cells:
+            return sampler, cells
+        fallback = self.fallback()
+        logger.warning(
+            "%s: the region holds no free cell; sampling with %s instead",
+            self.name,
+            type(fallback).__name__,
+        )
+        return fallback, 0

@@ -1,0 +1,275 @@
+"""Neural planners (region predicted by a bundled model, then RRT*) and the bundled weights.
+
+The contract of tests/test_planners.py runs here with *predicted* regions (there the
+neural planners get the ground-truth region through ``PlannerSpec.region``).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import logging
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import torch
+
+try:  # pytest puts tests/ on sys.path (no tests/__init__.py)
+    from test_planners import DEFAULT_TERM, PROBLEMS, case, check_contract
+except ImportError:  # pragma: no cover - run from the repository root as a package
+    from tests.test_planners import DEFAULT_TERM, PROBLEMS, case, check_contract
+
+from rpnn.errors import CheckpointError, InvalidProblemError
+from rpnn.inference import RegionPredictor, predict_region, resolve_checkpoint
+from rpnn.maps import GridMap, PlanningProblem
+from rpnn.planning import NEURAL_PLANNERS, PLANNERS, NeuralPlanner, PlannerSpec, make_planner
+from rpnn.weights import BUNDLED, bundled_checkpoint, provenance
+
+NAMES = [
+    "rpnn-rrt-star",
+    "rpnn-informed-rrt-star",
+    "unet-rrt-star",
+    "need-rrt-star",
+    "mpt-rrt-star",
+]
+#: Neural planners whose model ships with weights.
+AVAILABLE = [n for n in NAMES if NEURAL_PLANNERS[n] in BUNDLED]
+TIMING_KEYS = {"inference_time_s", "total_time_s", "load_time_s", "region_cells", "model"}
+
+
+@pytest.fixture(autouse=True, scope="module")
+def _one_thread():
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield
+    torch.set_num_threads(threads)
+
+
+@pytest.fixture(scope="module")
+def predictor() -> RegionPredictor:
+    return RegionPredictor.load(bundled_checkpoint("rpnn"))
+
+
+def _solve(planner, name="wall-gap", seed=0, term=DEFAULT_TERM):
+    c = case(name)
+    return planner.solve(
+        c.problem, np.random.default_rng(seed), c_star=c.c_star, termination=term, seed=seed
+    )
+
+
+# ==================================================================== bundled weights
+
+
+def test_bundled_rpnn_ships():
+    assert "rpnn" in BUNDLED and set(BUNDLED) <= {"rpnn", "unet", "need", "mpt"}
+
+
+@pytest.mark.parametrize("model", list(BUNDLED))
+def test_bundled_file_matches_its_provenance(model):
+    path = bundled_checkpoint(model)
+    record = provenance(model)
+    assert path.name == BUNDLED[model] == record["file"]
+    assert hashlib.sha256(path.read_bytes()).hexdigest() == record["sha256"]
+    for key in ("training_command", "dataset_command", "dataset_sha256", "commit"):
+        assert record[key]
+    assert record["training_time_s"] > 0 and 0 < record["test_metrics"]["dice_mean"] <= 1
+
+
+@pytest.mark.parametrize("model", list(BUNDLED))
+def test_bundled_checkpoint_loads_and_predicts_map_shape(model):
+    pred = RegionPredictor.load(bundled_checkpoint(model))
+    assert pred.info["model"]["name"] == model
+    assert pred.info["dataset_sha256"] == provenance(model)["dataset_sha256"]
+    for shape in ((256, 256), (64, 64), (40, 72)):
+        problem = PlanningProblem(GridMap(np.zeros(shape, dtype=bool)), (2.5, 2.5), (30.5, 30.5))
+        mask = pred.predict(problem)
+        assert mask.shape == shape and mask.dtype == bool
+
+
+def test_missing_bundled_model_lists_the_bundled_ones():
+    with pytest.raises(CheckpointError, match="bundled: rpnn"):
+        bundled_checkpoint("mpt")
+    with pytest.raises(CheckpointError, match="no bundled checkpoint"):
+        provenance("nope")
+
+
+def test_resolve_checkpoint_and_predict_region_default_to_bundled(predictor):
+    assert resolve_checkpoint(None) == bundled_checkpoint("rpnn")
+    assert resolve_checkpoint("rpnn") == bundled_checkpoint("rpnn")
+    assert str(resolve_checkpoint("some/run")) == "some/run"
+    problem = case("forest").problem
+    expected = predictor.predict(problem)
+    np.testing.assert_array_equal(predict_region(problem), expected)
+    np.testing.assert_array_equal(predict_region(problem, "rpnn"), expected)
+    with pytest.raises(CheckpointError, match="bundled"):
+        predict_region(problem, "need")
+
+
+# ==================================================================== registry, laziness
+
+
+def test_registry_has_the_neural_planners():
+    assert set(NAMES) == set(NEURAL_PLANNERS) and set(NAMES) <= set(PLANNERS)
+    for name in NAMES:
+        planner = make_planner(name)
+        assert isinstance(planner, NeuralPlanner) and planner.name == name
+        assert planner.model == NEURAL_PLANNERS[name]
+
+
+def test_importing_planners_and_planning_without_a_model_leave_torch_unloaded(tmp_path):
+    code = (
+        "import sys, numpy as np\n"
+        "from rpnn.cli import main\n"
+        "np.save(sys.argv[1], np.zeros((16, 16), dtype=bool))\n"
+        "assert main(['plan', '--map', sys.argv[1], '--start', '1.5,1.5', '--goal',"
+        " '14.5,14.5', '--max-samples', '50']) == 0\n"
+        "from rpnn.planning import make_planner\n"
+        "make_planner('rpnn-rrt-star')\n"
+        "assert 'torch' not in sys.modules, 'torch was imported'\n"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code, str(tmp_path / "m.npy")], capture_output=True, text=True
+    )
+    assert out.returncode == 0, out.stderr
+
+
+# ==================================================================== contract, predicted
+
+
+@pytest.mark.parametrize("problem", PROBLEMS)
+@pytest.mark.parametrize("name", AVAILABLE)
+def test_contract_with_predicted_region(name, problem, predictor):
+    c = case(problem)
+    res = _solve(make_planner(name, PlannerSpec(predictor=predictor)), problem)
+    check_contract(res, name, c, DEFAULT_TERM, c.c_star)
+    assert TIMING_KEYS <= set(res.extras)
+    assert res.region.shape == c.problem.map.shape and res.region.dtype == bool
+    assert res.extras["region_cells"] == int((res.region & ~c.problem.map.occupancy).sum()) > 0
+    assert res.solved or problem == "maze"  # as for the planners without a region
+
+
+@pytest.mark.parametrize("name", AVAILABLE)
+def test_timings_add_up(name):
+    res = _solve(make_planner(name))
+    x = res.extras
+    assert x["model"] == NEURAL_PLANNERS[name]
+    assert x["inference_time_s"] > 0 and x["load_time_s"] > 0 and res.time_s > 0
+    assert x["total_time_s"] == pytest.approx(x["inference_time_s"] + res.time_s, abs=1e-12)
+    d = res.to_dict()
+    assert TIMING_KEYS <= set(d) and "region" not in d
+    assert d["total_time_s"] == x["total_time_s"]
+
+
+@pytest.mark.parametrize("name", AVAILABLE)
+def test_same_seed_same_path_and_region(name):
+    a = _solve(make_planner(name), "forest", seed=4)
+    b = _solve(make_planner(name), "forest", seed=4)
+    np.testing.assert_array_equal(a.region, b.region)
+    np.testing.assert_array_equal(a.path_xy, b.path_xy)
+    assert (a.samples, a.vertices, a.cost) == (b.samples, b.vertices, b.cost)
+
+
+def test_predict_is_public_and_matches_the_result(predictor):
+    planner = make_planner("rpnn-rrt-star", PlannerSpec(predictor=predictor))
+    problem = case("rooms").problem
+    mask, seconds = planner.predict(problem)
+    assert mask.shape == problem.map.shape and seconds > 0
+    np.testing.assert_array_equal(mask, predictor.predict(problem))
+    np.testing.assert_array_equal(_solve(planner, "rooms").region, mask)
+
+
+# ==================================================================== where the region comes from
+
+
+def test_given_region_is_used_without_loading_a_model(tmp_path):
+    c = case("bugtrap")
+    missing = tmp_path / "nope.safetensors"  # never opened: the region is given
+    planner = make_planner("rpnn-rrt-star", PlannerSpec(region=c.region, checkpoint=missing))
+    res = _solve(planner, "bugtrap")
+    np.testing.assert_array_equal(res.region, c.region)
+    assert res.extras["inference_time_s"] == 0 and res.extras["load_time_s"] == 0
+    assert res.extras["total_time_s"] == res.time_s
+    assert res.extras["region_cells"] == int((c.region & ~c.problem.map.occupancy).sum())
+    # the same samples as region-rrt-star with that region
+    ref = _solve(make_planner("region-rrt-star", PlannerSpec(region=c.region)), "bugtrap")
+    np.testing.assert_array_equal(res.path_xy, ref.path_xy)
+    with pytest.raises(CheckpointError, match="does not exist"):
+        make_planner("rpnn-rrt-star", PlannerSpec(checkpoint=missing)).predict(c.problem)
+
+
+def test_given_region_of_wrong_shape_says_so():
+    planner = make_planner("rpnn-rrt-star", PlannerSpec(region=np.ones((8, 8), dtype=bool)))
+    with pytest.raises(InvalidProblemError, match="shape"):
+        _solve(planner)
+
+
+class _EmptyPredictor:
+    """Duck-typed predictor whose region is empty."""
+
+    load_time_s = 0.25
+
+    def predict(self, problem, threshold=0.5):
+        return np.zeros(problem.map.shape, dtype=bool)
+
+
+@pytest.mark.parametrize(
+    ("name", "spec"),
+    [
+        ("rpnn-rrt-star", PlannerSpec(predictor=_EmptyPredictor())),
+        ("rpnn-informed-rrt-star", PlannerSpec(predictor=_EmptyPredictor())),
+        ("rpnn-rrt-star", PlannerSpec(region=np.zeros((64, 64), dtype=bool))),
+    ],
+)
+def test_empty_region_falls_back_to_sampling_without_it(name, spec, caplog):
+    c = case("wall-gap")
+    with caplog.at_level(logging.WARNING, logger="rpnn.planning.neural"):
+        res = _solve(make_planner(name, spec))
+    assert "no free cell" in caplog.text
+    assert res.extras["region_cells"] == 0 and not res.region.any()
+    check_contract(res, name, c, DEFAULT_TERM, c.c_star)
+    assert res.solved
+    if spec.predictor is not None:
+        assert res.extras["load_time_s"] == 0.25
+
+
+def test_region_of_obstacles_only_falls_back_too(caplog):
+    c = case("wall-gap")
+    spec = PlannerSpec(region=c.problem.map.occupancy.copy())
+    with caplog.at_level(logging.WARNING, logger="rpnn.planning.neural"):
+        res = _solve(make_planner("rpnn-rrt-star", spec))
+    assert res.extras["region_cells"] == 0 and res.solved and "no free cell" in caplog.text
+
+
+def test_model_loads_once_per_planner_and_not_at_all_when_shared(monkeypatch, predictor):
+    calls = []
+    real = RegionPredictor.load.__func__
+
+    def counting(cls, checkpoint, **kw):
+        calls.append(checkpoint)
+        return real(cls, checkpoint, **kw)
+
+    monkeypatch.setattr(RegionPredictor, "load", classmethod(counting))
+    planner = make_planner("rpnn-rrt-star")
+    runs = [_solve(planner, p) for p in ("wall-gap", "forest", "rooms")]
+    assert calls == [bundled_checkpoint("rpnn")]
+    assert len({r.extras["load_time_s"] for r in runs}) == 1
+    calls.clear()
+    for name in AVAILABLE:
+        res = _solve(make_planner(name, PlannerSpec(predictor=predictor)), "forest")
+        assert res.extras["load_time_s"] == predictor.load_time_s
+    assert calls == []
+
+
+def test_explicit_checkpoint_equals_bundled(predictor):
+    spec = PlannerSpec(checkpoint=str(bundled_checkpoint("rpnn")))
+    a = _solve(make_planner("rpnn-rrt-star", spec), "zigzag")
+    b = _solve(make_planner("rpnn-rrt-star", PlannerSpec(predictor=predictor)), "zigzag")
+    np.testing.assert_array_equal(a.region, b.region)
+    np.testing.assert_array_equal(a.path_xy, b.path_xy)
+
+
+@pytest.mark.parametrize("name", [n for n in NAMES if n not in AVAILABLE])
+def test_neural_planner_without_weights_says_how_to_get_them(name):
+    with pytest.raises(CheckpointError, match="--checkpoint"):
+        _solve(make_planner(name))
