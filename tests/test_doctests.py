@@ -12,6 +12,10 @@ MODULES = [
     "rpnn.maps.families",
     "rpnn.planning.rrt_star",
     "rpnn.planning.ompl",
+    "rpnn.planning.neural",
+    "rpnn.inference",
+    "rpnn.weights",
+    "rpnn.api",
 ]
 
 

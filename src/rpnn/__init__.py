@@ -2,8 +2,9 @@
 
 The package implements the method of "Neural-Network-Driven Method for Optimal Path
 Planning via High-Accuracy Region Prediction": exact optimal paths (the oracle), region
-labels, the CEMP map families and dataset, and (in later modules) the region-prediction
-networks and RRT* planners.
+labels, the CEMP map families and dataset, the region-prediction networks (with bundled
+weights, :mod:`rpnn.weights`) and the RRT* planners. One call plans a path:
+``rpnn.plan(problem, "rpnn-rrt-star")`` (:func:`rpnn.api.plan`).
 """
 
 from rpnn.errors import RpnnError
@@ -11,7 +12,7 @@ from rpnn.maps.grid import GridMap, PlanningProblem
 
 __version__ = "0.1.0"
 
-__all__ = ["GridMap", "PlanningProblem", "RpnnError", "__version__", "predict_region"]
+__all__ = ["GridMap", "PlanningProblem", "RpnnError", "__version__", "plan", "predict_region"]
 
 
 def __getattr__(name: str):
@@ -20,4 +21,8 @@ def __getattr__(name: str):
         from rpnn.inference import predict_region
 
         return predict_region
+    if name == "plan":
+        from rpnn.api import plan
+
+        return plan
     raise AttributeError(f"module 'rpnn' has no attribute {name!r}")
