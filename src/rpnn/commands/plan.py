@@ -44,7 +44,16 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         metavar="NAME",
         help=f"one of: {', '.join(PLANNERS)} (rrt-star)",
     )
-    p.add_argument("--region", help="region mask PNG (white = region), for region planners")
+    p.add_argument(
+        "--region",
+        help="region mask PNG (white = region), for region planners; a neural planner "
+        "given one uses it instead of predicting",
+    )
+    p.add_argument(
+        "--checkpoint",
+        help="weights of a neural planner (.safetensors or run directory; default: the "
+        "bundled checkpoint of its model)",
+    )
     p.add_argument(
         "--bias",
         type=float,
@@ -91,8 +100,15 @@ def _resolve_c_star(args: argparse.Namespace, problem) -> float | None:
 def run(args: argparse.Namespace) -> int:
     import numpy as np
 
+    from rpnn.errors import ConfigError
     from rpnn.maps.io import load_mask_png, load_problem
-    from rpnn.planning import PlannerSpec, RRTStarConfig, Termination, make_planner
+    from rpnn.planning import (
+        NEURAL_PLANNERS,
+        PlannerSpec,
+        RRTStarConfig,
+        Termination,
+        make_planner,
+    )
 
     problem = load_problem(
         args.map, start_xy=args.start, goal_xy=args.goal, scen_path=args.scen,
@@ -104,8 +120,14 @@ def run(args: argparse.Namespace) -> int:
         region=region,
         bias=args.bias,
         rrt=RRTStarConfig(step=args.step, goal_radius=args.goal_radius),
+        checkpoint=args.checkpoint,
     )
     planner = make_planner(args.planner, spec)
+    if args.checkpoint and args.planner not in NEURAL_PLANNERS:
+        raise ConfigError(
+            f"--checkpoint is for the neural planners ({', '.join(NEURAL_PLANNERS)}), "
+            f"not {args.planner}"
+        )
     c_star = _resolve_c_star(args, problem)
     termination = Termination(args.epsilon, args.max_samples, args.time_limit)
     result = planner.solve(
@@ -122,7 +144,8 @@ def run(args: argparse.Namespace) -> int:
         title = f"{args.planner}: cost {result.cost:.1f}, {result.vertices} vertices"
         save_problem_figure(
             args.plot, problem, path_xy=result.path_xy if result.solved else None,
-            region=region, tree=result.tree, title=title, width_in=5.0,
+            region=result.region if result.region is not None else region, tree=result.tree,
+            title=title, width_in=5.0,
         )  # fmt: skip
     if args.json:
         record = result.to_dict()
@@ -144,4 +167,11 @@ def _print_summary(result, c_star: float | None) -> None:
         print(
             f"first solution after {result.first_solution_samples} samples "
             f"({1e3 * (result.first_solution_time_s or 0):.1f} ms)"
+        )
+    if "inference_time_s" in result.extras:
+        x = result.extras
+        print(
+            f"{x['model']} region: {x['region_cells']} cells; inference "
+            f"{1e3 * x['inference_time_s']:.1f} ms + planning {1e3 * result.time_s:.1f} ms "
+            f"= total {1e3 * x['total_time_s']:.1f} ms (model load {1e3 * x['load_time_s']:.0f} ms)"
         )

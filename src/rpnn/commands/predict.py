@@ -15,7 +15,18 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--goal", type=point, help="goal X,Y in cell units")
     p.add_argument("--scen", help="Moving AI .scen file (with --index)")
     p.add_argument("--index", type=int, help="scenario index in --scen")
-    p.add_argument("--checkpoint", required=True, help=".safetensors file or run directory")
+    from rpnn.weights import BUNDLED
+
+    weights = p.add_mutually_exclusive_group()
+    weights.add_argument(
+        "--checkpoint", help=".safetensors file or run directory (default: bundled --model)"
+    )
+    weights.add_argument(
+        "--model",
+        default="rpnn",
+        choices=list(BUNDLED),
+        help=f"bundled model to use without --checkpoint: {', '.join(BUNDLED)} (rpnn)",
+    )
     p.add_argument("--out", required=True, help="region mask PNG (white = region)")
     p.add_argument("--overlay", help="also write a picture of the map with the region")
     p.add_argument("--threshold", type=float, default=0.5)
@@ -26,14 +37,14 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     import time
 
-    from rpnn.inference import RegionPredictor
+    from rpnn.inference import RegionPredictor, resolve_checkpoint
     from rpnn.maps.io import load_problem, save_mask_png
 
     problem = load_problem(
         args.map, start_xy=args.start, goal_xy=args.goal, scen_path=args.scen,
         scen_index=args.index,
     )  # fmt: skip
-    predictor = RegionPredictor.load(args.checkpoint)
+    predictor = RegionPredictor.load(resolve_checkpoint(args.checkpoint, args.model))
     t0 = time.perf_counter()
     mask = predictor.predict(problem, args.threshold)
     inference = time.perf_counter() - t0
