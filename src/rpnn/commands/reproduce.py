@@ -1,0 +1,64 @@
+"""``rpnn reproduce``: the paper's tables and figures, resumable, with a report each."""
+
+from __future__ import annotations
+
+import argparse
+import logging
+
+from rpnn.evaluation.config import EXPERIMENTS, SCALES
+
+log = logging.getLogger(__name__)
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "reproduce",
+        help="reproduce a table or figure of the paper (records, summary, report, figures)",
+        description=(
+            "Run one experiment of the paper (or `all`, in order) from "
+            "configs/reproduce/SCALE/EXPERIMENT.yaml, appending one record per run to "
+            "OUT/records.jsonl, then write OUT/summary.json, OUT/report.md (with the paper's "
+            "numbers beside ours) and the figures. Interrupted runs resume: rerun the same "
+            "command. The dataset and trained models are reused when present."
+        ),
+    )
+    p.add_argument("experiment", choices=[*EXPERIMENTS, "all"])
+    p.add_argument("--scale", default="cpu", choices=SCALES, help="config set (default cpu)")
+    p.add_argument(
+        "--config", help="YAML config instead of configs/reproduce/SCALE/EXPERIMENT.yaml"
+    )
+    p.add_argument("--out", help="output folder (default reports/EXPERIMENT-SCALE)")
+    p.add_argument(
+        "--report-only", action="store_true",
+        help="rebuild summary, report and figures from the existing records",
+    )  # fmt: skip
+    p.add_argument("--no-progress", action="store_true")
+    p.set_defaults(func=run)
+
+
+def _command(args: argparse.Namespace, experiment: str) -> str:
+    cmd = f"rpnn reproduce {experiment} --scale {args.scale}"
+    if args.config:
+        cmd += f" --config {args.config}"
+    if args.out:
+        cmd += f" --out {args.out}"
+    return cmd + (" --report-only" if args.report_only else "")
+
+
+def run(args: argparse.Namespace) -> int:
+    from rpnn.errors import ConfigError
+    from rpnn.evaluation.config import load_config
+    from rpnn.evaluation.experiments import default_out, reproduce
+
+    if args.experiment == "all" and (args.config or args.out):
+        raise ConfigError("`rpnn reproduce all` uses the scale's configs: drop --config/--out")
+    names = EXPERIMENTS if args.experiment == "all" else (args.experiment,)
+    for name in names:
+        cfg = load_config(name, scale=args.scale, path=args.config)
+        out = args.out or default_out(name, cfg.scale)
+        report = reproduce(
+            cfg, out, command=_command(args, name), report_only=args.report_only,
+            progress=not args.no_progress,
+        )  # fmt: skip
+        print(f"{name}: {report}")
+    return 0

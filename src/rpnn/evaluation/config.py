@@ -1,0 +1,397 @@
+"""Experiment configs: ``configs/reproduce/<scale>/<experiment>.yaml`` -> frozen dataclasses.
+
+Each experiment reads one YAML mapping. Its keys are fields of :class:`ExperimentConfig`;
+which ones an experiment accepts is listed in :data:`EXPERIMENT_KEYS`, and any other key
+raises :class:`~rpnn.errors.ConfigError` naming it. ``dataset`` is a mapping with the
+fields of :class:`DatasetConfig`, ``models`` maps a model name (``rpnn``, ``unet``,
+``need``, ``mpt``) to a checkpoint source (:class:`ModelSource`), ``rows`` (Tables 1 and 2)
+is a list of :class:`TrainRow` mappings.
+
+Examples
+--------
+>>> cfg = ExperimentConfig.from_dict("table4", {"runs": 3, "planners": ["rrt-star"]})
+>>> cfg.runs, cfg.planners, cfg.dataset.dir, cfg.models["rpnn"].checkpoint
+(3, ('rrt-star',), 'data/cemp', 'bundled')
+>>> ExperimentConfig.from_dict("table4", {"runz": 3})
+Traceback (most recent call last):
+...
+rpnn.errors.ConfigError: table4 config: unknown key 'runz'; valid: ...
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from types import MappingProxyType
+
+import yaml
+
+from rpnn.errors import ConfigError
+
+__all__ = [
+    "CONFIG_DIR",
+    "EXPERIMENTS",
+    "EXPERIMENT_KEYS",
+    "SCALES",
+    "DatasetConfig",
+    "ExperimentConfig",
+    "ModelSource",
+    "TrainRow",
+    "config_path",
+    "load_config",
+]
+
+#: ``configs/reproduce`` at the repository root.
+CONFIG_DIR = Path(__file__).resolve().parents[3] / "configs" / "reproduce"
+
+#: Experiments in the order ``rpnn reproduce all`` runs them.
+EXPERIMENTS: tuple[str, ...] = (
+    "table1",
+    "table2",
+    "table3",
+    "table4",
+    "fig1",
+    "fig6",
+    "fig7",
+    "fig8",
+)
+SCALES: tuple[str, ...] = ("cpu", "paper")
+
+_COMMON = {"dataset", "models", "seed", "train_preset", "train_overrides", "runs_dir"}
+_PLAN = {"planners", "epsilon", "max_samples", "bias", "warmup"}
+#: The keys each experiment accepts (besides ``experiment`` and ``scale``).
+EXPERIMENT_KEYS: dict[str, frozenset[str]] = {
+    "table1": frozenset(_COMMON | {"rows", "split", "batch", "limit", "threshold"}),
+    "table2": frozenset(_COMMON | {"rows", "split", "batch", "limit", "threshold"}),
+    "table3": frozenset(_COMMON | {"split", "batch", "limit", "threshold"}),
+    "table4": frozenset(
+        _COMMON
+        | _PLAN
+        | {"runs", "split_problems_per_family", "sweep_planner", "sweep_biases", "sweep_runs"}
+    ),
+    "fig1": frozenset(_COMMON | _PLAN | {"scenario", "run"}),
+    "fig6": frozenset(_COMMON | {"threshold"}),
+    "fig7": frozenset(_COMMON | _PLAN | {"run"}),
+    "fig8": frozenset({"table4_config", "table4_out", "planners"}),
+}
+
+
+def _check_keys(d: Mapping, valid, where: str) -> None:
+    if not isinstance(d, Mapping):
+        raise ConfigError(f"{where}: expected a mapping, got {type(d).__name__}")
+    for key in d:
+        if key not in valid:
+            raise ConfigError(f"{where}: unknown key {key!r}; valid: {', '.join(sorted(valid))}")
+
+
+def _build(cls, d: Mapping, where: str):
+    names = {f.name for f in dataclasses.fields(cls)}
+    _check_keys(d, names, where)
+    try:
+        return cls(**d)
+    except TypeError as exc:
+        raise ConfigError(f"{where}: {exc}") from None
+
+
+@dataclass(frozen=True)
+class DatasetConfig:
+    """Where the CEMP dataset lives and how it is generated when it is missing.
+
+    Parameters
+    ----------
+    dir : str
+        Dataset directory. Generated there only when it has no ``manifest.json``.
+    count : int
+        Number of maps (paper: 16 000).
+    size : int
+        Map side in cells (paper: 256).
+    seed : int
+        Generation seed.
+    workers : int
+        Generation processes (does not change the data).
+    shard_size : int
+        Maps per shard file.
+    split : tuple of float
+        Train/val/test shares (stratified by family).
+    """
+
+    dir: str = "data/cemp"
+    count: int = 16000
+    size: int = 256
+    seed: int = 0
+    workers: int = 2
+    shard_size: int = 500
+    split: tuple[float, float, float] = (0.8, 0.1, 0.1)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "split", tuple(float(x) for x in self.split))
+
+    def generation(self):
+        """The :class:`rpnn.data.GenerationConfig` these values describe."""
+        from rpnn.data.generate import GenerationConfig
+
+        return GenerationConfig(
+            count=self.count, size=(self.size, self.size), seed=self.seed,
+            shard_size=self.shard_size, split=self.split,
+        )  # fmt: skip
+
+    def command(self) -> str:
+        """The ``rpnn generate`` command that makes this dataset."""
+        cmd = f"rpnn generate --out {self.dir} --count {self.count} --workers {self.workers}"
+        cmd += f" --seed {self.seed}"
+        if self.size != 256:
+            cmd += f" --size {self.size}"
+        if self.shard_size != 500:
+            cmd += f" --shard-size {self.shard_size}"
+        return cmd
+
+
+@dataclass(frozen=True)
+class ModelSource:
+    """Where a model's checkpoint comes from.
+
+    Parameters
+    ----------
+    checkpoint : str
+        ``"bundled"`` (the weights shipped in :mod:`rpnn.weights`), ``"train"`` (train it
+        with the experiment's ``train_preset`` into ``runs_dir/<model>``, reusing a
+        finished run), or the path of a ``.safetensors`` file or run directory.
+    """
+
+    checkpoint: str = "bundled"
+
+
+@dataclass(frozen=True)
+class TrainRow:
+    """One row of Table 1 or Table 2: a model trained with a variant and a loss.
+
+    Parameters
+    ----------
+    name : str
+        Row name (also the run directory ``runs_dir/<experiment>-<name>``).
+    variant : str
+        RPNN variant (:data:`rpnn.models.rpnn.RECIPES`).
+    loss : str
+        Loss preset (:data:`rpnn.training.losses.LOSS_PRESETS`).
+    checkpoint : str
+        ``"train"``, ``"bundled"`` (reuse the bundled RPNN, only where it was trained with
+        this variant and loss) or a checkpoint path.
+    """
+
+    name: str
+    variant: str = "default"
+    loss: str = "hybrid"
+    checkpoint: str = "train"
+
+
+def _models(value) -> Mapping[str, ModelSource]:
+    if value is None:
+        value = {}
+    _check_keys(value, {"rpnn", "unet", "need", "mpt"}, "models")
+    out = {}
+    for name, src in value.items():
+        if isinstance(src, str):
+            src = {"checkpoint": src}
+        out[name] = (
+            src if isinstance(src, ModelSource) else _build(ModelSource, src, f"models.{name}")
+        )
+    return MappingProxyType(out)
+
+
+_DEFAULT_MODELS = {"rpnn": "bundled", "unet": "bundled", "need": "bundled", "mpt": "bundled"}
+
+
+@dataclass(frozen=True)
+class ExperimentConfig:
+    """Everything one experiment needs (unused fields keep their defaults).
+
+    Parameters
+    ----------
+    experiment : str
+        One of :data:`EXPERIMENTS`.
+    scale : str
+        ``"cpu"``, ``"paper"`` or any label of a custom config (used in output paths).
+    dataset : DatasetConfig
+    models : mapping of str to ModelSource
+        Checkpoint of each model (default: all bundled).
+    seed : int
+        Master seed; run seeds are ``SeedSequence(seed)`` children.
+    train_preset : str
+        Training preset (``configs/train/<name>.yaml`` or a path) for ``checkpoint: train``.
+    train_overrides : mapping
+        :class:`~rpnn.training.TrainConfig` fields replaced on top of the preset.
+    runs_dir : str or None
+        Where models are trained; ``None`` = ``runs/reproduce-<scale>``.
+    planners : tuple of str
+        Planner names (:mod:`rpnn.evaluation.methods`).
+    epsilon, max_samples : float, int
+        Stop rule (paper: 0.03 and 5 000).
+    bias : float or None
+        Region sampling probability ``b_h``; ``None`` = the planners' default.
+    warmup : bool
+        One unrecorded run per planner first (numba compilation, torch start-up).
+    runs : int
+        Independent runs per scenario and planner (paper: 50).
+    split_problems_per_family : int
+        Table 4's second part: this many test problems per family, one run each.
+    sweep_planner, sweep_biases, sweep_runs : str, tuple of float, int
+        Table 4's ``b_h`` sweep.
+    scenario : int
+        Scenario shown by Fig. 1.
+    run : int
+        Run index whose seed the figures use.
+    rows : tuple of TrainRow
+        Table 1/2 rows.
+    split, batch, limit, threshold : str, int, int or None, float
+        Region evaluation: split, batch size, sample limit, probability threshold.
+    table4_config, table4_out : str or None
+        Fig. 8: the Table 4 config and output it reads (default: same scale's).
+    """
+
+    experiment: str
+    scale: str = "cpu"
+    dataset: DatasetConfig = field(default_factory=DatasetConfig)
+    models: Mapping[str, ModelSource] = field(default_factory=lambda: _models(_DEFAULT_MODELS))
+    seed: int = 0
+    train_preset: str = "cpu"
+    train_overrides: Mapping = field(default_factory=lambda: MappingProxyType({}))
+    runs_dir: str | None = None
+    planners: tuple[str, ...] = ()
+    epsilon: float = 0.03
+    max_samples: int = 5000
+    bias: float | None = None
+    warmup: bool = True
+    runs: int = 50
+    split_problems_per_family: int = 0
+    sweep_planner: str = "rpnn-rrt-star"
+    sweep_biases: tuple[float, ...] = ()
+    sweep_runs: int = 20
+    scenario: int = 1
+    run: int = 0
+    rows: tuple[TrainRow, ...] = ()
+    split: str = "test"
+    batch: int = 16
+    limit: int | None = None
+    threshold: float = 0.5
+    table4_config: str | None = None
+    table4_out: str | None = None
+
+    def __post_init__(self) -> None:
+        if self.experiment not in EXPERIMENTS:
+            raise ConfigError(
+                f"unknown experiment {self.experiment!r}; valid: {', '.join(EXPERIMENTS)}"
+            )
+        set_ = object.__setattr__
+        set_(self, "planners", tuple(self.planners))
+        set_(self, "sweep_biases", tuple(float(b) for b in self.sweep_biases))
+        set_(self, "train_overrides", MappingProxyType(dict(self.train_overrides)))
+        for name in ("runs", "max_samples", "batch", "sweep_runs", "scenario"):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, int) or v < 1:
+                raise ConfigError(f"{self.experiment} config: {name} must be >= 1, got {v!r}")
+        for name in ("split_problems_per_family", "run", "seed"):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, int) or v < 0:
+                raise ConfigError(f"{self.experiment} config: {name} must be >= 0, got {v!r}")
+        if self.limit is not None and (not isinstance(self.limit, int) or self.limit < 1):
+            raise ConfigError(f"{self.experiment} config: limit must be >= 1 or null")
+        for b in self.sweep_biases + ((self.bias,) if self.bias is not None else ()):
+            if not 0.0 <= b <= 1.0:
+                raise ConfigError(f"{self.experiment} config: a bias must lie in [0, 1], got {b}")
+        if not self.epsilon >= 0:
+            raise ConfigError(f"{self.experiment} config: epsilon must be >= 0")
+
+    @classmethod
+    def from_dict(cls, experiment: str, d: Mapping | None, *, scale: str = "cpu"):
+        """Build from a YAML mapping, checking every key.
+
+        Raises
+        ------
+        ConfigError
+            On an unknown experiment, a key the experiment does not accept (named in the
+            message), or a bad value.
+        """
+        if experiment not in EXPERIMENTS:
+            raise ConfigError(f"unknown experiment {experiment!r}; valid: {', '.join(EXPERIMENTS)}")
+        d = dict(d or {})
+        where = f"{experiment} config"
+        _check_keys(d, EXPERIMENT_KEYS[experiment] | {"experiment", "scale"}, where)
+        if d.pop("experiment", experiment) != experiment:
+            raise ConfigError(f"{where}: it says experiment {d['experiment']!r}")
+        d.setdefault("scale", scale)
+        if "dataset" in d:
+            d["dataset"] = _build(DatasetConfig, d["dataset"] or {}, "dataset")
+        if "models" in d:
+            d["models"] = _models(d["models"])
+        if "rows" in d:
+            rows = d["rows"] or []
+            d["rows"] = tuple(_build(TrainRow, r, f"rows[{i}]") for i, r in enumerate(rows))
+        for key in ("train_overrides",):
+            if key in d and not isinstance(d[key] or {}, Mapping):
+                raise ConfigError(f"{where}: {key} must be a mapping")
+            if key in d:
+                d[key] = d[key] or {}
+        try:
+            return cls(experiment=experiment, **d)
+        except TypeError as exc:
+            raise ConfigError(f"{where}: {exc}") from None
+
+    def to_dict(self) -> dict:
+        """JSON/YAML-ready fields (for the report)."""
+        d = {}
+        for f in dataclasses.fields(self):
+            v = getattr(self, f.name)
+            if f.name == "dataset":
+                v = {**dataclasses.asdict(v), "split": list(v.split)}
+            elif f.name == "models":
+                v = {k: s.checkpoint for k, s in v.items()}
+            elif f.name == "rows":
+                v = [dataclasses.asdict(r) for r in v]
+            elif isinstance(v, Mapping):
+                v = dict(v)
+            elif isinstance(v, tuple):
+                v = list(v)
+            d[f.name] = v
+        return d
+
+    @property
+    def runs_root(self) -> Path:
+        """Directory of the models this experiment trains."""
+        return Path(self.runs_dir or f"runs/reproduce-{self.scale}")
+
+
+def config_path(experiment: str, scale: str) -> Path:
+    """``configs/reproduce/<scale>/<experiment>.yaml``."""
+    return CONFIG_DIR / scale / f"{experiment}.yaml"
+
+
+def load_config(experiment: str, *, scale: str = "cpu", path: str | Path | None = None):
+    """Read an experiment's config.
+
+    Parameters
+    ----------
+    experiment : str
+    scale : str
+        Picks ``configs/reproduce/<scale>/<experiment>.yaml`` when ``path`` is not given,
+        and labels the outputs.
+    path : path, optional
+        A YAML file instead (its ``scale`` key, if any, wins).
+
+    Returns
+    -------
+    ExperimentConfig
+    """
+    p = Path(path) if path is not None else config_path(experiment, scale)
+    if not p.is_file():
+        hint = "" if path is not None else f" (valid scales: {', '.join(SCALES)})"
+        raise ConfigError(f"no config for {experiment} at {p}{hint}")
+    try:
+        data = yaml.safe_load(p.read_text())
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"{p} is not valid YAML: {exc}") from None
+    try:
+        return ExperimentConfig.from_dict(experiment, data, scale=scale)
+    except ConfigError as exc:
+        raise ConfigError(f"{p}: {exc}") from None

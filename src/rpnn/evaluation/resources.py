@@ -1,0 +1,186 @@
+"""The dataset and checkpoints an experiment needs: reused when present, else made.
+
+* :func:`ensure_dataset` generates the configured dataset only when its directory has
+  no ``manifest.json``; an existing manifest made with other parameters is an error.
+* :func:`resolve_checkpoint` turns a :class:`~rpnn.evaluation.config.ModelSource` into a
+  file: the bundled weights, a given path, or a run trained by :func:`ensure_trained`
+  (reused when its ``config.json`` says it finished, resumed when it stopped early).
+* :func:`checkpoint_provenance` says where a checkpoint came from (path, SHA-256, model,
+  training config) for the reports.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import logging
+from pathlib import Path
+
+from rpnn.errors import CheckpointError, ConfigError
+from rpnn.evaluation.config import DatasetConfig, ExperimentConfig
+
+log = logging.getLogger(__name__)
+
+__all__ = [
+    "ModelUnavailable",
+    "checkpoint_provenance",
+    "ensure_dataset",
+    "ensure_trained",
+    "resolve_checkpoint",
+    "sha256_file",
+    "train_config",
+]
+
+
+class ModelUnavailable(CheckpointError):
+    """A configured model has no checkpoint yet (e.g. no bundled weights for it)."""
+
+
+def sha256_file(path: str | Path) -> str:
+    """SHA-256 hex digest of a file."""
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for chunk in iter(lambda: f.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+def _param_diffs(have: dict, want: dict) -> list[str]:
+    keys = sorted(set(have) | set(want))
+    return [f"{k}: {have.get(k)!r} != {want.get(k)!r}" for k in keys if have.get(k) != want.get(k)]
+
+
+def ensure_dataset(cfg: DatasetConfig, *, progress: bool = True):
+    """Open the configured dataset, generating it first if it has no manifest.
+
+    Parameters
+    ----------
+    cfg : DatasetConfig
+    progress : bool
+
+    Returns
+    -------
+    rpnn.data.CempDataset
+
+    Raises
+    ------
+    ConfigError
+        If ``cfg.dir`` holds a finished dataset whose generation parameters differ from
+        the config (the message lists the differences).
+    """
+    from rpnn.data import CempDataset, generate_dataset
+    from rpnn.data.generate import MANIFEST_FILE
+
+    root = Path(cfg.dir)
+    gen = cfg.generation()
+    manifest = root / MANIFEST_FILE
+    if manifest.exists():
+        have = json.loads(manifest.read_text()).get("params", {})
+        diffs = _param_diffs(have, gen.params())
+        if diffs:
+            raise ConfigError(
+                f"{root} holds a dataset made with other generation parameters than the "
+                f"config's dataset section ({'; '.join(diffs)}): point dataset.dir elsewhere "
+                "or make the config match the dataset"
+            )
+    else:
+        log.info("generating the dataset: %s", cfg.command())
+        generate_dataset(root, gen, workers=cfg.workers, progress=progress)
+    return CempDataset(root)
+
+
+def train_config(cfg: ExperimentConfig, model: str, *, variant=None, loss=None):
+    """The :class:`~rpnn.training.TrainConfig` an experiment trains ``model`` with."""
+    from rpnn.training import load_preset
+
+    base = load_preset(cfg.train_preset).override(model=model, variant=variant, loss=loss)
+    return base.override(**dict(cfg.train_overrides)) if cfg.train_overrides else base
+
+
+def ensure_trained(data_dir, config, out_dir, *, progress: bool = True) -> Path:
+    """Train ``config`` into ``out_dir`` unless a finished run with it is there.
+
+    A finished run (``config.json`` with ``epoch == epochs`` and the same training
+    config) is reused; a run that stopped after an epoch is resumed (``rpnn train
+    --resume``); otherwise training starts fresh.
+
+    Returns
+    -------
+    Path
+        The run directory (its ``best.safetensors`` is the checkpoint).
+    """
+    from rpnn.training import train
+    from rpnn.training.checkpoints import CONFIG, LAST_STATE
+    from rpnn.training.config import TrainConfig
+
+    out = Path(out_dir)
+    rec_path = out / CONFIG
+    if rec_path.is_file():
+        rec = json.loads(rec_path.read_text())
+        same = not TrainConfig.from_dict(rec["train"]).differences(config)
+        if same and rec.get("epoch") == rec.get("epochs") == config.epochs:
+            log.info("reusing the finished run %s", out)
+            return out
+        resume = same and (out / LAST_STATE).is_file()
+    else:
+        resume = False
+    log.info("%s %s", "resuming" if resume else "training", out)
+    train(data_dir, config, out, resume=resume, progress=progress)
+    return out
+
+
+def resolve_checkpoint(
+    cfg: ExperimentConfig, model: str, source: str, *, run_name=None, variant=None, loss=None,
+    dataset=None, progress: bool = True,
+) -> Path:  # fmt: skip
+    """The checkpoint file of ``model`` described by ``source``.
+
+    Parameters
+    ----------
+    cfg : ExperimentConfig
+    model : str
+        Model name (``rpnn``, ``unet``, ``need``, ``mpt``).
+    source : str
+        ``"bundled"``, ``"train"`` or a path (file or run directory).
+    run_name : str, optional
+        Run directory name under ``cfg.runs_root`` (default: ``model``).
+    variant, loss : str, optional
+        Training overrides for ``"train"``.
+    dataset : CempDataset, optional
+        Training data for ``"train"``.
+
+    Raises
+    ------
+    ModelUnavailable
+        ``"bundled"`` for a model without bundled weights, or a missing path.
+    """
+    if source == "bundled":
+        from rpnn import weights
+
+        if model not in getattr(weights, "BUNDLED", {}):
+            raise ModelUnavailable(f"no bundled {model} checkpoint yet")
+        return Path(weights.bundled_checkpoint(model))
+    if source == "train":
+        if dataset is None:
+            raise ConfigError("checkpoint: train needs the dataset")
+        tc = train_config(cfg, model, variant=variant, loss=loss)
+        run = ensure_trained(
+            dataset.root, tc, cfg.runs_root / (run_name or model), progress=progress
+        )
+        return run / "best.safetensors"
+    path = Path(source)
+    if path.is_dir():
+        path = path / "best.safetensors"
+    if not path.is_file():
+        raise ModelUnavailable(f"{model} checkpoint {source} does not exist")
+    return path
+
+
+def checkpoint_provenance(path: Path, info: dict | None = None) -> dict:
+    """``path``, ``sha256``, model and training description of a checkpoint."""
+    d = {"path": str(path), "sha256": sha256_file(path)}
+    if info:
+        for k in ("model", "loss", "resolution", "epoch", "dataset_sha256", "train"):
+            if k in info:
+                d[k] = info[k]
+    return d

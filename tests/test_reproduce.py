@@ -1,0 +1,238 @@
+"""``rpnn reproduce``: configs, records, statistics, the scenario rule, table4 end to end."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+import yaml
+
+from rpnn.cli import main
+from rpnn.errors import ConfigError
+from rpnn.evaluation.config import ExperimentConfig, load_config
+from rpnn.evaluation.records import RecordsError, RecordStore, read_records
+from rpnn.evaluation.scenarios import detour_ratio, median_index
+from rpnn.evaluation.stats import quartiles, reduction, summarise_runs
+
+# ------------------------------------------------------------------------- configs
+
+
+@pytest.mark.parametrize("scale", ["cpu", "paper"])
+@pytest.mark.parametrize("experiment", ["table4", "fig8"])
+def test_shipped_configs_load(experiment, scale):
+    cfg = load_config(experiment, scale=scale)
+    assert cfg.experiment == experiment and cfg.scale == scale
+
+
+def test_cpu_table4_config_is_the_papers_protocol():
+    cfg = load_config("table4", scale="cpu")
+    assert (cfg.runs, cfg.epsilon, cfg.max_samples) == (50, 0.03, 5000)
+    assert cfg.planners[:4] == ("rrt-star", "need-rrt-star", "mpt-rrt-star", "rpnn-rrt-star")
+    assert cfg.split_problems_per_family == 30
+    assert cfg.sweep_biases == (0.5, 0.7, 0.8, 0.9, 0.95, 1.0) and cfg.sweep_runs == 20
+    assert (cfg.dataset.dir, cfg.dataset.count, cfg.dataset.size, cfg.dataset.seed) == (
+        "data/cemp", 16000, 256, 0,
+    )  # fmt: skip
+    assert cfg.models["rpnn"].checkpoint == "bundled"
+
+
+@pytest.mark.parametrize(
+    "data, word",
+    [
+        ({"runz": 3}, "'runz'"),
+        ({"dataset": {"dri": "x"}}, "'dri'"),
+        ({"models": {"rpnn": {"chekpoint": "x"}}}, "'chekpoint'"),
+        ({"models": {"resnet": "bundled"}}, "'resnet'"),
+        ({"scenario": 1}, "'scenario'"),  # a fig1 key is not a table4 key
+        ({"runs": 0}, "runs"),
+        ({"sweep_biases": [1.5]}, "bias"),
+    ],
+)
+def test_config_errors_name_the_problem(data, word):
+    with pytest.raises(ConfigError, match=word):
+        ExperimentConfig.from_dict("table4", data)
+
+
+def test_config_file_errors(tmp_path):
+    with pytest.raises(ConfigError, match="valid scales"):
+        load_config("table4", scale="nope")
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("runs: [\n")
+    with pytest.raises(ConfigError, match="not valid YAML"):
+        load_config("table4", path=bad)
+    bad.write_text("plannerz: []\n")
+    with pytest.raises(ConfigError, match=r"bad\.yaml.*'plannerz'"):
+        load_config("table4", path=bad)
+
+
+def test_cli_turns_config_errors_into_one_line(tmp_path, capsys):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("plannerz: []\n")
+    assert main(["reproduce", "table4", "--config", str(bad), "--out", str(tmp_path)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "'plannerz'" in err[0]
+
+
+# ------------------------------------------------------------------------- records
+
+
+def test_torn_last_line_is_ignored_and_truncated(tmp_path):
+    p = tmp_path / "records.jsonl"
+    s = RecordStore(p, ["k"])
+    s.append({"k": 1, "v": 1.5})
+    s.append({"k": 2, "v": float("inf")})
+    good = p.read_bytes()
+    with p.open("ab") as f:
+        f.write(b'{"k": 3, "v"')
+    assert [r["k"] for r in read_records(p)] == [1, 2]
+    s2 = RecordStore(p, ["k"])
+    assert p.read_bytes() == good
+    assert s2.done({"k": 2}) and not s2.done({"k": 3})
+    assert s2.records[1]["v"] is None  # non-finite -> null
+    s2.append({"k": 3})
+    assert [r["k"] for r in read_records(p)] == [1, 2, 3]
+
+
+def test_torn_last_line_with_newline_and_damage_before_it(tmp_path):
+    p = tmp_path / "records.jsonl"
+    p.write_text('{"k": 1}\n{"k": 2, "v\n')
+    assert [r["k"] for r in RecordStore(p, ["k"]).records] == [1]
+    assert p.read_text() == '{"k": 1}\n'
+    p.write_text('{"k": 1}\n{"k": oops}\n{"k": 3}\n')
+    with pytest.raises(RecordsError, match="line 2"):
+        RecordStore(p, ["k"])
+
+
+# ------------------------------------------------------------------------- statistics
+
+
+def test_quartiles_known_answers():
+    assert quartiles([4, 1, 3, 2]) == {"median": 2.5, "q1": 1.75, "q3": 3.25, "n": 4}
+    assert quartiles([5.0]) == {"median": 5.0, "q1": 5.0, "q3": 5.0, "n": 1}
+    assert quartiles([None, float("inf")])["median"] is None
+    assert quartiles(range(1, 10)) == {"median": 5.0, "q1": 3.0, "q3": 7.0, "n": 9}
+
+
+def test_summarise_runs_known_answers():
+    recs = [
+        {"success": True, "cost": 10.0, "cost_ratio": 1.0, "vertices": 10, "total_time_s": 1.0},
+        {"success": False, "cost": None, "cost_ratio": None, "vertices": 30, "total_time_s": 3.0},
+        {"success": True, "cost": 11.0, "cost_ratio": 1.1, "vertices": 20, "total_time_s": 2.0},
+        {"success": False, "cost": 12.0, "cost_ratio": 1.2, "vertices": 40, "total_time_s": 4.0},
+    ]
+    s = summarise_runs(recs)
+    assert s["n"] == 4 and s["success_rate"] == 0.5 and s["solved_rate"] == 0.75
+    assert s["vertices"] == {"median": 25.0, "q1": 17.5, "q3": 32.5, "n": 4}
+    assert s["total_time_s"]["median"] == 2.5
+    assert s["cost_ratio"]["n"] == 3 and s["cost_ratio"]["median"] == pytest.approx(1.1)
+    assert reduction(0.1, 1.0) == pytest.approx(0.9) and reduction(1.0, None) is None
+
+
+# ------------------------------------------------------------------------- scenarios
+
+
+def test_scenario_rule_lower_median_lowest_index():
+    assert median_index([5, 3, 9, 7], [2.0, 1.0, 3.0, 2.0]) == 5
+    assert median_index([4, 2, 8], [3.0, 1.0, 2.0]) == 8  # odd count: the median
+    assert median_index([1, 2, 3, 4], [1.0, 2.0, 3.0, 4.0]) == 2  # even: lower median
+    assert median_index([9, 3, 6], [1.5, 1.5, 1.5]) == 3  # all tied: lowest index
+    assert detour_ratio(5.0, (0, 0), (3, 4)) == 1.0
+    with pytest.raises(ValueError):
+        median_index([], [])
+
+
+# ------------------------------------------------------------------------- end to end
+
+
+def _recompute(records):
+    from rpnn.evaluation.experiments import table4
+
+    return table4.summarise(records)
+
+
+@pytest.mark.slow
+def test_reproduce_table4_tiny_end_to_end_and_resume(tmp_path):
+    data = tmp_path / "cemp"
+    out = tmp_path / "out"
+    cfg = {
+        "dataset": {"dir": str(data), "count": 14, "size": 64, "seed": 3, "workers": 1,
+                    "shard_size": 7, "split": [0.0, 0.0, 1.0]},
+        "models": {"rpnn": "bundled"},
+        "runs": 2,
+        "max_samples": 800,
+        "planners": ["rrt-star", "rpnn-rrt-star"],
+        "split_problems_per_family": 1,
+        "sweep_biases": [0.5, 1.0],
+        "sweep_runs": 1,
+    }  # fmt: skip
+    path = tmp_path / "t4.yaml"
+    path.write_text(yaml.safe_dump(cfg))
+    argv = ["reproduce", "table4", "--config", str(path), "--out", str(out), "--no-progress"]
+    assert main(argv) == 0
+    for name in ("records.jsonl", "summary.json", "report.md", "fig8.png", "resources.json"):
+        assert (out / name).is_file(), name
+    records = read_records(out / "records.jsonl")
+    # 7 scenarios x 2 runs x 2 planners + 7 split problems x 2 + 7 x 1 run x 2 biases
+    assert len(records) == 28 + 14 + 14
+    sc = [r for r in records if r["part"] == "scenarios"]
+    assert {r["scenario"] for r in sc} == set(range(1, 8))
+    assert all(r["inference_time_s"] > 0 for r in sc if r["planner"] == "rpnn-rrt-star")
+    assert all(r["inference_time_s"] == 0 for r in sc if r["planner"] == "rrt-star")
+    seeds = {(r["scenario"], r["run"]): set() for r in sc}
+    for r in sc:
+        seeds[(r["scenario"], r["run"])].add(r["seed"])
+    assert all(len(s) == 1 for s in seeds.values())  # one seed per run, every planner
+    summary = json.loads((out / "summary.json").read_text())
+    again = json.loads(json.dumps(_recompute(records)))
+    assert {k: v for k, v in summary.items() if k != "experiment"} == again
+    g = next(g for g in summary["scenarios"] if g["scenario"] == 1 and g["planner"] == "rrt-star")
+    mine = [r for r in sc if r["scenario"] == 1 and r["planner"] == "rrt-star"]
+    assert g["n"] == 2
+    assert g["vertices"]["median"] == float(np.median([r["vertices"] for r in mine]))
+    report = (out / "report.md").read_text()
+    assert "Scenario 7" in report and "(1017)" in report and "rpnn reproduce table4" in report
+
+    # Resume: tear the last record and drop a few, rerun -> same keys, no duplicates.
+    text = (out / "records.jsonl").read_text().splitlines(keepends=True)
+    torn = "".join(text[:-3]) + text[-3][: len(text[-3]) // 2]
+    (out / "records.jsonl").write_text(torn)
+    assert main(argv) == 0
+    records2 = read_records(out / "records.jsonl")
+    keys = [
+        (r["part"], r["scenario"], r["sample_index"], r["planner"], r["bias"], r["run"])
+        for r in records2
+    ]
+    assert len(keys) == len(set(keys)) == len(records)
+    assert records2[: len(text) - 3] == records[: len(text) - 3]
+
+    # --report-only rebuilds summary and report from the records alone.
+    (out / "summary.json").unlink()
+    (out / "fig8.png").unlink()
+    assert main([*argv, "--report-only"]) == 0
+    summary3 = json.loads((out / "summary.json").read_text())
+    assert {k: v for k, v in summary3.items() if k != "experiment"} == json.loads(
+        json.dumps(_recompute(records2))
+    )
+    assert (out / "fig8.png").is_file()
+
+    # A dataset made with other parameters than the config's is refused.
+    cfg["dataset"]["seed"] = 4
+    path.write_text(yaml.safe_dump(cfg))
+    with pytest.raises(ConfigError, match="seed"):
+        from rpnn.evaluation.resources import ensure_dataset
+
+        ensure_dataset(load_config("table4", path=path).dataset)
+
+
+@pytest.mark.parametrize(
+    "name",
+    ["config", "records", "stats", "scenarios", "runs"],
+)
+def test_docstring_examples(name):
+    import doctest
+    import importlib
+
+    mod = importlib.import_module(f"rpnn.evaluation.{name}")
+    result = doctest.testmod(mod, optionflags=doctest.ELLIPSIS)
+    assert result.attempted > 0 and result.failed == 0
