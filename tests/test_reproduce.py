@@ -19,7 +19,9 @@ from rpnn.evaluation.stats import quartiles, reduction, summarise_runs
 
 
 @pytest.mark.parametrize("scale", ["cpu", "paper"])
-@pytest.mark.parametrize("experiment", ["table4", "fig8"])
+@pytest.mark.parametrize(
+    "experiment", ["table1", "table2", "table3", "table4", "fig1", "fig6", "fig7", "fig8"]
+)
 def test_shipped_configs_load(experiment, scale):
     cfg = load_config(experiment, scale=scale)
     assert cfg.experiment == experiment and cfg.scale == scale

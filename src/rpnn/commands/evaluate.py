@@ -34,22 +34,17 @@ def evaluate_split(data, predictor, split="test", *, batch=16, limit=None, thres
     from tqdm.auto import tqdm
 
     from rpnn.data.reader import CempDataset
-    from rpnn.training.metrics import evaluate_sample, summarise
+    from rpnn.evaluation.regions import iter_region_metrics
+    from rpnn.training.metrics import summarise
 
     ds = data if isinstance(data, CempDataset) else CempDataset(data)
     indices = ds.split_indices(split)[:limit]
     rows = []
     with tqdm(total=len(indices), unit="map", disable=not progress, desc="evaluate") as bar:
-        for lo in range(0, len(indices), batch):
-            samples = [ds[int(i)] for i in indices[lo : lo + batch]]
-            probs = predictor.probabilities([s.problem() for s in samples])
-            for s, prob in zip(samples, probs):
-                rows.append(
-                    evaluate_sample(
-                        prob >= threshold, s.region, s.occupancy, s.path_xy, s.start_xy, s.goal_xy
-                    )
-                )
-            bar.update(len(samples))
+        for _, metrics in iter_region_metrics(ds, predictor, indices, batch=batch,
+                                              threshold=threshold):  # fmt: skip
+            rows.append(metrics)
+            bar.update(1)
     return summarise(rows)
 
 

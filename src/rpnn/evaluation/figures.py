@@ -143,7 +143,7 @@ def problem_grid(panels: list[list[dict | None]], path: str | Path, *, row_label
             render_problem(ax, np.asarray(p["occupancy"], bool), path_width=1.2,
                            marker_size=4.5, **kw)  # fmt: skip
             if p.get("title"):
-                ax.set_title(p["title"], fontsize=8)
+                ax.set_title(p["title"], fontsize=7)
             if j == 0 and row_labels:
                 ax.set_ylabel(row_labels[i], fontsize=9)
     return save_figure(fig, path)

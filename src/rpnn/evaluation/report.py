@@ -109,7 +109,7 @@ def provenance_section(prov: dict, checkpoints: dict | None = None) -> str:
         "## How this was made",
         "",
         f"- command: `{prov['command']}`",
-        f"- date (first run): {prov['date']}; rpnn {prov['rpnn_version']}, "
+        f"- date: {prov['date']}; rpnn {prov['rpnn_version']}, "
         f"git commit {prov.get('git_commit') or 'unknown'}",
         f"- machine: {m.get('platform')}, {m.get('processor')}, {m.get('cpu_count')} CPUs, "
         f"Python {m.get('python')}, torch {m.get('torch')} ({m.get('torch_threads')} threads)"

@@ -1,0 +1,21 @@
+# Fig. 1: RRT*, NEED-RRT* and RPNN-RRT* on scenario 1 (one run, its tree and path).
+#   rpnn reproduce fig1 --scale cpu         # -> reports/fig1-cpu/
+dataset:
+  dir: data/cemp
+  count: 16000
+  size: 256
+  seed: 0
+  workers: 2
+models:
+  rpnn: bundled
+  need: bundled
+  mpt: bundled
+
+seed: 0
+scenario: 1          # the median-detour narrow_gaps test problem (rpnn.evaluation.scenarios)
+run: 0               # seed = run_seed(seed, "figure", scenario, run)
+epsilon: 0.03
+max_samples: 5000
+bias: null
+warmup: true
+planners: [rrt-star, need-rrt-star, rpnn-rrt-star]

@@ -1,0 +1,24 @@
+# Table 2 (paper §4.2): loss ablation. The full RPNN (variant default, with deep
+# supervision) trained with each loss of Table 2, then evaluated on the test split.
+#
+#   rpnn reproduce table2 --scale cpu       # -> reports/table2-cpu/
+#
+# Training: ~1 h per row on 2 CPU cores (cpu preset: 6 epochs over 12 800 maps),
+# into runs/reproduce-cpu/table2-<row>/ (reused when finished, resumed when interrupted).
+dataset:
+  dir: data/cemp
+  count: 16000
+  size: 256
+  seed: 0
+  workers: 2
+train_preset: cpu
+train_overrides: {}
+rows:
+  - {name: bce+dice, variant: default, loss: bce+dice}
+  - {name: bce+dice+purity, variant: default, loss: bce+dice+purity}
+  - {name: wbce+dice, variant: default, loss: wbce+dice}
+  - {name: wbce+dice+purity, variant: default, loss: wbce+dice+purity}
+split: test
+batch: 16
+limit: null
+threshold: 0.5

@@ -1,0 +1,81 @@
+"""Tables 1 and 2: RPNN trained once per row (a variant, a loss), Dice on the test split.
+
+Each row of the config's ``rows`` is trained with ``train_preset`` (plus
+``train_overrides``) into ``runs_dir/<experiment>-<row>/`` by :mod:`rpnn.training`,
+reused when finished and resumed when interrupted, then evaluated like Table 3.
+"""
+
+from __future__ import annotations
+
+from rpnn.evaluation.experiments import _regions
+from rpnn.evaluation.experiments._common import Context
+from rpnn.evaluation.report import atomic_write_text, markdown_table, provenance_section, write_json
+from rpnn.evaluation.resources import (
+    ModelUnavailable,
+    checkpoint_provenance,
+    ensure_dataset,
+    resolve_checkpoint,
+)
+
+KEY_FIELDS = _regions.KEY_FIELDS
+summarise = _regions.summarise
+
+
+def collect(ctx: Context) -> None:
+    from rpnn.inference import RegionPredictor
+
+    cfg = ctx.config
+    ds = ensure_dataset(cfg.dataset, progress=ctx.progress)
+    prov, skipped = {}, {}
+    for row in cfg.rows:
+        try:
+            path = resolve_checkpoint(
+                cfg, "rpnn", row.checkpoint, run_name=f"{cfg.experiment}-{row.name}",
+                variant=row.variant, loss=row.loss, dataset=ds, progress=ctx.progress,
+            )  # fmt: skip
+        except ModelUnavailable as exc:
+            skipped[row.name] = str(exc)
+            continue
+        pred = RegionPredictor.load(path)
+        prov[row.name] = checkpoint_provenance(path, pred.info)
+        ctx.save_resources({"checkpoints": prov, "skipped": skipped})
+        _regions.collect_method(ctx, ds, row.name, pred, "rpnn")
+    ctx.save_resources({"checkpoints": prov, "skipped": skipped, "dataset": str(ds.root)})
+
+
+def write(ctx: Context, records, summary, prov, *, title: str, paper_rows: dict,
+          key: str, label: str) -> None:  # fmt: skip
+    """Report of an ablation table; ``key`` is the row field the paper's numbers are by."""
+    cfg = ctx.config
+    write_json(ctx.out / "summary.json", {"experiment": cfg.experiment, **summary})
+    res = ctx.resources()
+    rows_cfg = {r.name: r for r in cfg.rows}
+    by = {g["method"]: g for g in summary["methods"]}
+    rows = []
+    for name, r in rows_cfg.items():
+        g = by.get(name)
+        p = paper_rows.get(getattr(r, key))
+        rows.append([
+            name, r.variant, r.loss,
+            _regions.dice_cell(g["dice_mean"], g["dice_std"]) if g else "not run",
+            f"{p[0]:.2f} ± {p[1]:.2f}" if p else "–",
+            g["count"] if g else 0,
+        ])  # fmt: skip
+    table = markdown_table([label, "variant", "loss", "Dice % (ours)", "Dice % (paper)", "maps"],
+                           rows, "lll" + "rrr")  # fmt: skip
+    text = [
+        f"# {title} ({cfg.scale} scale)\n",
+        f"Every row is trained with the `{cfg.train_preset}` training preset"
+        + (f" (overrides {dict(cfg.train_overrides)})" if cfg.train_overrides else "")
+        + f" on `{cfg.dataset.dir}` and evaluated on its {cfg.split} split. "
+        + _regions.NOTE.format(threshold=cfg.threshold)
+        + "\n",
+        table,
+    ]
+    if res.get("skipped"):
+        text.append("**Not run**: " + ", ".join(f"{k} ({v})" for k, v in res["skipped"].items()))
+    if summary["methods"]:
+        text += ["\n## All metrics\n", _regions.methods_table(summary, {}, label)]
+        text += ["\n## Dice per family (%)\n", _regions.family_table(summary)]
+    text.append("\n" + provenance_section(prov, res.get("checkpoints")))
+    atomic_write_text(ctx.out / "report.md", "\n".join(text))

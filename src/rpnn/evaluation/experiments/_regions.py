@@ -1,0 +1,96 @@
+"""Region-prediction experiments (Tables 1-3): per-sample records, summaries, tables.
+
+Record: ``experiment, scale, method, model, split, sample_index, family, dice, iou,
+precision, recall, path_coverage, connectivity``; key ``(method, sample_index)``.
+"""
+
+from __future__ import annotations
+
+from tqdm.auto import tqdm
+
+from rpnn.evaluation.experiments._common import Context
+from rpnn.evaluation.regions import iter_region_metrics
+from rpnn.evaluation.report import fmt_pct, markdown_table
+from rpnn.evaluation.stats import group_records
+
+KEY_FIELDS = ("method", "sample_index")
+METRIC_KEYS = ("dice", "iou", "precision", "recall", "path_coverage", "connectivity")
+
+
+def collect_method(ctx: Context, ds, method: str, predictor, model: str) -> None:
+    """Append the missing per-sample records of one method (one loaded model)."""
+    cfg = ctx.config
+    store = ctx.store(KEY_FIELDS)
+    indices = [int(i) for i in ds.split_indices(cfg.split)[: cfg.limit]]
+    todo = [i for i in indices if not store.done((method, i))]
+    if not todo:
+        return
+    head = {"experiment": cfg.experiment, "scale": cfg.scale, "method": method, "model": model,
+            "split": cfg.split}  # fmt: skip
+    with tqdm(total=len(todo), desc=f"{cfg.experiment} {method}", unit="map",
+              disable=not ctx.progress) as bar:  # fmt: skip
+        for s, m in iter_region_metrics(ds, predictor, todo, batch=cfg.batch,
+                                        threshold=cfg.threshold):  # fmt: skip
+            store.append({**head, "sample_index": s.index, "family": s.family, **m})
+            bar.update(1)
+
+
+def summarise(records: list[dict]) -> dict:
+    """Per method (and per method and family): ``rpnn.training.metrics.summarise`` keys."""
+    from rpnn.training.metrics import summarise as summarise_metrics
+
+    def rows(rs):
+        return [{k: r[k] for k in METRIC_KEYS if k in r} for r in rs]
+
+    return {
+        "methods": [
+            {"method": k[0], **summarise_metrics(rows(rs))}
+            for k, rs in group_records(records, ("method",)).items()
+        ],
+        "by_family": [
+            {"method": k[0], "family": k[1], **summarise_metrics(rows(rs))}
+            for k, rs in group_records(records, ("method", "family")).items()
+        ],
+    }
+
+
+def dice_cell(mean, std) -> str:
+    return "–" if mean is None else f"{100 * mean:.2f} ± {100 * std:.2f}"
+
+
+def methods_table(summary: dict, paper: dict, label: str, names: dict | None = None) -> str:
+    """Dice (ours, paper) and the other metrics per method."""
+    rows = []
+    for g in summary["methods"]:
+        m = g["method"]
+        p = paper.get(m)
+        rows.append([
+            (names or {}).get(m, m), dice_cell(g["dice_mean"], g["dice_std"]),
+            f"{p[0]:.2f} ± {p[1]:.2f}" if p else "–", fmt_pct(g["iou"], 1),
+            fmt_pct(g["precision"], 1), fmt_pct(g["recall"], 1),
+            fmt_pct(g["path_coverage"], 1), fmt_pct(g["connectivity"], 1), g["count"],
+        ])  # fmt: skip
+    header = [label, "Dice % (ours)", "Dice % (paper)", "IoU", "precision", "recall",
+              "path coverage", "connectivity", "maps"]  # fmt: skip
+    return markdown_table(header, rows)
+
+
+def family_table(summary: dict) -> str:
+    """Dice mean ± std per family (rows) and method (columns)."""
+    methods = [g["method"] for g in summary["methods"]]
+    fams = sorted({g["family"] for g in summary["by_family"]})
+    by = {(g["method"], g["family"]): g for g in summary["by_family"]}
+    rows = [
+        [f, *[dice_cell(by[(m, f)]["dice_mean"], by[(m, f)]["dice_std"]) if (m, f) in by
+              else "–" for m in methods]]
+        for f in fams
+    ]  # fmt: skip
+    return markdown_table(["family", *methods], rows)
+
+
+NOTE = (
+    "Dice: mean ± std over the test maps (the network's output upsampled to the map and "
+    "thresholded at {threshold}); the paper's ± is much smaller and presumably over "
+    "repeated trainings. Path coverage: share of the exact optimal path's length inside "
+    "the predicted region; connectivity: share of maps whose region joins start and goal."
+)
