@@ -138,6 +138,7 @@ class _CsvLog:
         if self._fh is None:
             self._fh = open(self.path, "a", newline="")  # noqa: SIM115 - kept open for the run
         csv.writer(self._fh).writerow([_fmt(row.get(c)) for c in self.columns])
+        self._fh.flush()  # so `tail -f log.csv` follows a run as it goes
 
     def flush(self) -> None:
         if self._fh is not None:
