@@ -367,6 +367,16 @@ def config_path(experiment: str, scale: str) -> Path:
     return CONFIG_DIR / scale / f"{experiment}.yaml"
 
 
+def _read_yaml(p: Path) -> dict:
+    try:
+        data = yaml.safe_load(p.read_text())
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"{p} is not valid YAML: {exc}") from None
+    if data is not None and not isinstance(data, Mapping):
+        raise ConfigError(f"{p}: expected a mapping of config keys")
+    return dict(data or {})
+
+
 def load_config(experiment: str, *, scale: str = "cpu", path: str | Path | None = None):
     """Read an experiment's config.
 
@@ -374,24 +384,32 @@ def load_config(experiment: str, *, scale: str = "cpu", path: str | Path | None 
     ----------
     experiment : str
     scale : str
-        Picks ``configs/reproduce/<scale>/<experiment>.yaml`` when ``path`` is not given,
-        and labels the outputs.
+        Picks ``configs/reproduce/<scale>/<experiment>.yaml`` and labels the outputs.
     path : path, optional
-        A YAML file instead (its ``scale`` key, if any, wins).
+        A YAML file whose keys *override* the scale's config (``dataset`` key by key);
+        the scale's file is then optional.
 
     Returns
     -------
     ExperimentConfig
     """
-    p = Path(path) if path is not None else config_path(experiment, scale)
-    if not p.is_file():
-        hint = "" if path is not None else f" (valid scales: {', '.join(SCALES)})"
-        raise ConfigError(f"no config for {experiment} at {p}{hint}")
-    try:
-        data = yaml.safe_load(p.read_text())
-    except yaml.YAMLError as exc:
-        raise ConfigError(f"{p} is not valid YAML: {exc}") from None
+    base_path = config_path(experiment, scale)
+    if path is None and not base_path.is_file():
+        raise ConfigError(
+            f"no config for {experiment} at {base_path} (valid scales: {', '.join(SCALES)})"
+        )
+    data = _read_yaml(base_path) if base_path.is_file() else {}
+    where = base_path
+    if path is not None:
+        p = Path(path)
+        if not p.is_file():
+            raise ConfigError(f"config file {p} does not exist")
+        extra = _read_yaml(p)
+        if isinstance(data.get("dataset"), Mapping) and isinstance(extra.get("dataset"), Mapping):
+            extra["dataset"] = {**data["dataset"], **extra["dataset"]}
+        data.update(extra)
+        where = p
     try:
         return ExperimentConfig.from_dict(experiment, data, scale=scale)
     except ConfigError as exc:
-        raise ConfigError(f"{p}: {exc}") from None
+        raise ConfigError(f"{where}: {exc}") from None

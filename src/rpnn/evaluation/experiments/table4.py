@@ -20,6 +20,7 @@ import logging
 
 from tqdm.auto import tqdm
 
+from rpnn.errors import ConfigError
 from rpnn.evaluation import paper
 from rpnn.evaluation.experiments._common import Context, load_predictors, termination
 from rpnn.evaluation.figures import fig8_boxplots
@@ -98,6 +99,8 @@ def collect(ctx: Context) -> None:
     from rpnn.oracle import shortest_path
 
     cfg = ctx.config
+    if not cfg.planners:
+        raise ConfigError("table4 config: `planners` is empty; list at least one planner")
     ds = ensure_dataset(cfg.dataset, progress=ctx.progress)
     scenarios = pick_scenarios(ds)
     fam_of = {sc.index: sc.family for sc in scenarios}
