@@ -148,3 +148,7 @@ def test_cli_errors_are_one_line_exit_2(dataset_dir, tmp_path, capsys):
     assert "not a finished rpnn dataset" in capsys.readouterr().err
     assert main(["generate", "--out", str(tmp_path / "g"), "--count", "2", "--families", "x"]) == 2
     assert "unknown map families" in capsys.readouterr().err
+    afile = tmp_path / "taken.png"
+    afile.write_bytes(b"x")
+    assert main(["dataset", "export", str(dataset_dir), "--index", "0", "--out", str(afile)]) == 2
+    assert "is a file" in capsys.readouterr().err

@@ -8,6 +8,8 @@ from pathlib import Path
 
 import numpy as np
 
+from rpnn.errors import ConfigError
+
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("dataset", help="inspect, render, export or merge a dataset")
@@ -128,6 +130,8 @@ def run_export(args: argparse.Namespace) -> int:
 
     s = _sample(_open(args.dir), args.index)
     out = Path(args.out)
+    if out.exists() and not out.is_dir():
+        raise ConfigError(f"--out {out} is a file; export writes a directory: give a new path")
     out.mkdir(parents=True, exist_ok=True)
     save_map_png(s.problem().map, out / "map.png")
     save_mask_png(s.region, out / "region.png")
