@@ -98,5 +98,4 @@ def test_predict_bad_checkpoint_and_model(maps, capsys):
         _predict(tmp, "--model", "nope")
     assert exc.value.code == 2
     assert "invalid choice" in capsys.readouterr().err
-    assert _predict(tmp, "--checkpoint", "need") == 2  # a model name, not bundled
-    assert "bundled: rpnn" in capsys.readouterr().err
+    assert _predict(tmp, "--checkpoint", "unet") == 0  # a bundled model's name

@@ -89,7 +89,7 @@ def test_bundled_checkpoint_loads_and_predicts_map_shape(model):
 
 def test_missing_bundled_model_lists_the_bundled_ones():
     with pytest.raises(CheckpointError, match="bundled: rpnn"):
-        bundled_checkpoint("mpt")
+        bundled_checkpoint("nope")
     with pytest.raises(CheckpointError, match="no bundled checkpoint"):
         provenance("nope")
 

@@ -8,15 +8,15 @@ holds its SHA-256. Adding a model is one line here, its file, and its provenance
 Examples
 --------
 >>> sorted(BUNDLED)
-['rpnn']
+['rpnn', 'unet']
 >>> bundled_checkpoint("rpnn").name
 'rpnn-cpu.safetensors'
 >>> provenance("rpnn")["dataset_sha256"][:12]
 '8c1fca3fc4f9'
->>> bundled_checkpoint("need")
+>>> bundled_checkpoint("nope")
 Traceback (most recent call last):
 ...
-rpnn.errors.CheckpointError: no bundled checkpoint for model 'need'; bundled: rpnn. ...
+rpnn.errors.CheckpointError: no bundled checkpoint for model 'nope'; bundled: rpnn, ...
 """
 
 from __future__ import annotations
@@ -34,6 +34,7 @@ _DIR = Path(__file__).resolve().parent
 #: Model name -> checkpoint file in this directory (only files that ship).
 BUNDLED: dict[str, str] = {
     "rpnn": "rpnn-cpu.safetensors",
+    "unet": "unet-cpu.safetensors",
 }
 
 
