@@ -176,9 +176,20 @@ def resolve_checkpoint(
     return path
 
 
+def _display_path(path: Path) -> str:
+    """``path`` relative to the working directory or the installed package, when inside."""
+    import rpnn
+
+    path = Path(path).resolve()
+    for base, prefix in ((Path.cwd(), ""), (Path(rpnn.__file__).parent, "rpnn/")):
+        if path.is_relative_to(base):
+            return prefix + str(path.relative_to(base))
+    return str(path)
+
+
 def checkpoint_provenance(path: Path, info: dict | None = None) -> dict:
     """``path``, ``sha256``, model and training description of a checkpoint."""
-    d = {"path": str(path), "sha256": sha256_file(path)}
+    d = {"path": _display_path(path), "sha256": sha256_file(path)}
     if info:
         for k in ("model", "loss", "resolution", "epoch", "dataset_sha256", "train"):
             if k in info:
