@@ -8,7 +8,7 @@ holds its SHA-256. Adding a model is one line here, its file, and its provenance
 Examples
 --------
 >>> sorted(BUNDLED)
-['rpnn', 'unet']
+['mpt', 'rpnn', 'unet']
 >>> bundled_checkpoint("rpnn").name
 'rpnn-cpu.safetensors'
 >>> provenance("rpnn")["dataset_sha256"][:12]
@@ -35,6 +35,7 @@ _DIR = Path(__file__).resolve().parent
 BUNDLED: dict[str, str] = {
     "rpnn": "rpnn-cpu.safetensors",
     "unet": "unet-cpu.safetensors",
+    "mpt": "mpt-cpu.safetensors",
 }
 
 
