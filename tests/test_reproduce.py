@@ -238,3 +238,26 @@ def test_docstring_examples(name):
     mod = importlib.import_module(f"rpnn.evaluation.{name}")
     result = doctest.testmod(mod, optionflags=doctest.ELLIPSIS)
     assert result.attempted > 0 and result.failed == 0
+
+
+def test_beyond_the_paper_compares_pooled_medians_with_ompl():
+    from rpnn.evaluation.experiments.table4 import _beyond
+
+    def group(planner, t, scenario=None):
+        g = {"planner": planner, "total_time_s": {"median": t, "q1": t, "q3": t, "n": 1}}
+        if scenario is not None:
+            g.update(scenario=scenario)
+        return g
+
+    s = {
+        "scenarios": [
+            group("rpnn-rrt-star", 0.02, 1), group("ompl-bit-star", 0.5, 1),
+            group("rpnn-rrt-star", 0.30, 2), group("ompl-bit-star", 0.1, 2),
+        ],
+        "overall": [group("rpnn-rrt-star", 0.05), group("ompl-bit-star", 0.2)],
+    }  # fmt: skip
+    out = _beyond(s)
+    assert list(out) == ["rpnn-rrt-star vs ompl-bit-star"]
+    v = out["rpnn-rrt-star vs ompl-bit-star"]
+    assert (v["scenarios_faster"], v["scenarios"], v["holds"]) == (1, 2, True)
+    assert (v["ours_s"], v["rival_s"]) == (0.05, 0.2)

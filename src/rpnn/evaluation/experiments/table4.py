@@ -193,6 +193,7 @@ def summarise(records: list[dict]) -> dict:
     out["reductions"] = _reductions(out)
     out["plan_time_reductions"] = _reductions(out, "plan_time_s")
     out["targets"] = _targets(out)
+    out["beyond"] = _beyond(out)
     return out
 
 
@@ -247,6 +248,52 @@ def _targets(s: dict) -> dict:
             "holds": all(r >= t["success_rate"] for r in rates),
         }  # fmt: skip
     return out
+
+
+#: Beyond the paper: our neural planners against OMPL's strongest anytime planners.
+BEYOND_OURS = ("rpnn-rrt-star", "rpnn-informed-rrt-star")
+BEYOND_RIVALS = ("ompl-informed-rrt-star", "ompl-bit-star")
+
+
+def _beyond(s: dict) -> dict:
+    """Median total time of each of ours vs each OMPL rival, per scenario and pooled.
+
+    ``holds`` asks for a lower pooled median total time than the rival.
+    """
+    by = {(g["scenario"], g["planner"]): g for g in s["scenarios"]}
+    overall = {g["planner"]: g for g in s["overall"]}
+    numbers = sorted({g["scenario"] for g in s["scenarios"]})
+    out = {}
+    for ours in BEYOND_OURS:
+        for rival in BEYOND_RIVALS:
+            if ours not in overall or rival not in overall:
+                continue
+            pairs = [(_median(by.get((k, ours))), _median(by.get((k, rival)))) for k in numbers]
+            pairs = [(a, b) for a, b in pairs if a is not None and b is not None]
+            a, b = _median(overall[ours]), _median(overall[rival])
+            out[f"{ours} vs {rival}"] = {
+                "scenarios_faster": sum(x < y for x, y in pairs),
+                "scenarios": len(pairs),
+                "ours_s": a,
+                "rival_s": b,
+                "holds": a is not None and b is not None and a < b,
+            }
+    return out
+
+
+def _beyond_md(summary: dict) -> str:
+    beyond = summary.get("beyond") or {}
+    if not beyond:
+        return "(OMPL's Informed RRT* / BIT* or our RPNN planners were not run)\n"
+    lines = []
+    for key, v in beyond.items():
+        verdict = "**holds**" if v["holds"] else "**does not hold**"
+        lines.append(
+            f"- {key}, median total time pooled over the scenario runs: {verdict} "
+            f"({v['ours_s']:.4f} s vs {v['rival_s']:.4f} s; faster in "
+            f"{v['scenarios_faster']} of {v['scenarios']} scenarios)"
+        )
+    return "\n".join(lines) + "\n"
 
 
 # ----------------------------------------------------------------------------- report
@@ -382,6 +429,8 @@ def write_report(ctx: Context, records: list[dict], summary: dict, prov: dict) -
         _reductions_md(summary, "plan_time_reductions"),
         "\n## The paper's claims\n",
         _targets_md(summary),
+        "\n## Beyond the paper: against OMPL\n",
+        _beyond_md(summary),
         "\n## All scenario runs pooled\n",
         _overall_md(summary["overall"], planners, "planner"),
         "\n## Many test problems (one run each)\n",
