@@ -8,7 +8,7 @@ holds its SHA-256. Adding a model is one line here, its file, and its provenance
 Examples
 --------
 >>> sorted(BUNDLED)
-['mpt', 'rpnn', 'unet']
+['mpt', 'need', 'rpnn', 'unet']
 >>> bundled_checkpoint("rpnn").name
 'rpnn-cpu.safetensors'
 >>> provenance("rpnn")["dataset_sha256"][:12]
@@ -36,6 +36,7 @@ BUNDLED: dict[str, str] = {
     "rpnn": "rpnn-cpu.safetensors",
     "unet": "unet-cpu.safetensors",
     "mpt": "mpt-cpu.safetensors",
+    "need": "need-cpu.safetensors",
 }
 
 
