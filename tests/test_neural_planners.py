@@ -102,8 +102,8 @@ def test_resolve_checkpoint_and_predict_region_default_to_bundled(predictor):
     expected = predictor.predict(problem)
     np.testing.assert_array_equal(predict_region(problem), expected)
     np.testing.assert_array_equal(predict_region(problem, "rpnn"), expected)
-    with pytest.raises(CheckpointError, match="bundled"):
-        predict_region(problem, "need")
+    for name in ("unet", "need", "mpt"):  # every baseline is bundled too
+        assert predict_region(problem, name).shape == problem.map.shape
 
 
 # ==================================================================== registry, laziness
