@@ -269,7 +269,9 @@ def test_explicit_checkpoint_equals_bundled(predictor):
     np.testing.assert_array_equal(a.path_xy, b.path_xy)
 
 
-@pytest.mark.parametrize("name", [n for n in NAMES if n not in AVAILABLE])
-def test_neural_planner_without_weights_says_how_to_get_them(name):
+def test_neural_planner_without_weights_says_how_to_get_them(monkeypatch):
+    import rpnn.weights
+
+    monkeypatch.delitem(rpnn.weights.BUNDLED, "need")
     with pytest.raises(CheckpointError, match="--checkpoint"):
-        _solve(make_planner(name))
+        _solve(make_planner("need-rrt-star"))
