@@ -10,7 +10,6 @@ It does what ``rpnn plan`` does, from Python: build the planner from the registr
 from __future__ import annotations
 
 from dataclasses import replace
-from functools import lru_cache
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -146,11 +145,10 @@ def _build(name: str, spec: PlannerSpec):
         or spec.region is not None
     ):
         return planner
-    from rpnn.inference import resolve_checkpoint
+    from rpnn.inference import load_predictor
 
-    path = resolve_checkpoint(spec.checkpoint, planner.model).resolve()
-    stamp = path.stat().st_mtime_ns if path.exists() else -1
-    return make_planner(name, replace(spec, predictor=_cached_predictor(str(path), stamp)))
+    predictor = load_predictor(spec.checkpoint, planner.model)
+    return make_planner(name, replace(spec, predictor=predictor))
 
 
 def _c_star(c_star, problem: PlanningProblem) -> float | None:
@@ -165,11 +163,3 @@ def _c_star(c_star, problem: PlanningProblem) -> float | None:
     if not float(c_star) > 0:
         raise ConfigError(f"c_star must be 'auto', None or a cost > 0, got {c_star!r}")
     return float(c_star)
-
-
-@lru_cache(maxsize=8)
-def _cached_predictor(path: str, mtime_ns: int) -> RegionPredictor:
-    """A loaded predictor per checkpoint file and modification time (errors not cached)."""
-    from rpnn.inference import RegionPredictor
-
-    return RegionPredictor.load(path)

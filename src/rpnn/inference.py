@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field
+from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -137,8 +138,27 @@ def predict_region(
         If the checkpoint is missing or corrupt, or the named model is not bundled.
     """
     if not isinstance(model, RegionPredictor):
-        model = RegionPredictor.load(resolve_checkpoint(model))
+        model = load_predictor(model)
     return model.predict(problem, threshold)
+
+
+def load_predictor(checkpoint: str | Path | None = None, model: str = "rpnn") -> RegionPredictor:
+    """A loaded predictor for ``checkpoint`` (as in :func:`resolve_checkpoint`), cached per
+    file and modification time in this process, so repeated calls do not reload.
+
+    Raises
+    ------
+    CheckpointError
+        If the checkpoint is missing or corrupt (errors are not cached).
+    """
+    path = resolve_checkpoint(checkpoint, model).resolve()
+    stamp = path.stat().st_mtime_ns if path.exists() else -1
+    return _cached_predictor(str(path), stamp)
+
+
+@lru_cache(maxsize=8)
+def _cached_predictor(path: str, mtime_ns: int) -> RegionPredictor:
+    return RegionPredictor.load(path)
 
 
 def resolve_checkpoint(checkpoint: str | Path | None, model: str = "rpnn") -> Path:
