@@ -24,7 +24,8 @@ import numpy as np
 from tqdm import tqdm
 
 from _problems import cemp_problems
-from rpnn.planning import PlannerSpec, Termination, make_planner
+from rpnn.planners import make_planner
+from rpnn.planning import PlannerSpec, Termination
 
 PAIRS = (("rrt-star", "ompl-rrt-star"), ("informed-rrt-star", "ompl-informed-rrt-star"))
 

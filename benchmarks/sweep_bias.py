@@ -20,7 +20,8 @@ import numpy as np
 from tqdm import tqdm
 
 from _problems import cemp_problems
-from rpnn.planning import PlannerSpec, Termination, make_planner
+from rpnn.planners import make_planner
+from rpnn.planning import PlannerSpec, Termination
 
 PLANNERS = ("region-rrt-star", "region-informed-rrt-star")
 

@@ -10,6 +10,7 @@ import hashlib
 import logging
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -21,9 +22,11 @@ except ImportError:  # pragma: no cover - run from the repository root as a pack
     from tests.test_planners import DEFAULT_TERM, PROBLEMS, case, check_contract
 
 from rpnn.errors import CheckpointError, InvalidProblemError
-from rpnn.inference import RegionPredictor, predict_region, resolve_checkpoint
+from rpnn.guided import NEURAL_PLANNERS, Guidance, NeuralPlanner, model_of
+from rpnn.inference import RegionPredictor, load_predictor, predict_region, resolve_checkpoint
 from rpnn.maps import GridMap, PlanningProblem
-from rpnn.planning import NEURAL_PLANNERS, PLANNERS, NeuralPlanner, PlannerSpec, make_planner
+from rpnn.planners import PLANNERS, make_planner
+from rpnn.planning import PlannerSpec
 from rpnn.weights import BUNDLED, bundled_checkpoint, provenance
 
 NAMES = [
@@ -34,7 +37,7 @@ NAMES = [
     "mpt-rrt-star",
 ]
 #: Neural planners whose model ships with weights.
-AVAILABLE = [n for n in NAMES if NEURAL_PLANNERS[n] in BUNDLED]
+AVAILABLE = [n for n in NAMES if model_of(n) in BUNDLED]
 TIMING_KEYS = {"inference_time_s", "total_time_s", "load_time_s", "region_cells", "model"}
 
 
@@ -114,7 +117,7 @@ def test_registry_has_the_neural_planners():
     for name in NAMES:
         planner = make_planner(name)
         assert isinstance(planner, NeuralPlanner) and planner.name == name
-        assert planner.model == NEURAL_PLANNERS[name]
+        assert planner.model == NEURAL_PLANNERS[name].model
 
 
 def test_importing_planners_and_planning_without_a_model_leave_torch_unloaded(tmp_path):
@@ -124,7 +127,7 @@ def test_importing_planners_and_planning_without_a_model_leave_torch_unloaded(tm
         "np.save(sys.argv[1], np.zeros((16, 16), dtype=bool))\n"
         "assert main(['plan', '--map', sys.argv[1], '--start', '1.5,1.5', '--goal',"
         " '14.5,14.5', '--max-samples', '50']) == 0\n"
-        "from rpnn.planning import make_planner\n"
+        "from rpnn.planners import make_planner\n"
         "make_planner('rpnn-rrt-star')\n"
         "assert 'torch' not in sys.modules, 'torch was imported'\n"
     )
@@ -141,7 +144,7 @@ def test_importing_planners_and_planning_without_a_model_leave_torch_unloaded(tm
 @pytest.mark.parametrize("name", AVAILABLE)
 def test_contract_with_predicted_region(name, problem, predictor):
     c = case(problem)
-    res = _solve(make_planner(name, PlannerSpec(predictor=predictor)), problem)
+    res = _solve(make_planner(name, guidance=Guidance(predictor=predictor)), problem)
     check_contract(res, name, c, DEFAULT_TERM, c.c_star)
     assert TIMING_KEYS <= set(res.extras)
     assert res.region.shape == c.problem.map.shape and res.region.dtype == bool
@@ -153,7 +156,7 @@ def test_contract_with_predicted_region(name, problem, predictor):
 def test_timings_add_up(name):
     res = _solve(make_planner(name))
     x = res.extras
-    assert x["model"] == NEURAL_PLANNERS[name]
+    assert x["model"] == model_of(name)
     assert x["inference_time_s"] > 0 and x["load_time_s"] > 0 and res.time_s > 0
     assert x["total_time_s"] == pytest.approx(x["inference_time_s"] + res.time_s, abs=1e-12)
     d = res.to_dict()
@@ -171,7 +174,7 @@ def test_same_seed_same_path_and_region(name):
 
 
 def test_predict_is_public_and_matches_the_result(predictor):
-    planner = make_planner("rpnn-rrt-star", PlannerSpec(predictor=predictor))
+    planner = make_planner("rpnn-rrt-star", guidance=Guidance(predictor=predictor))
     problem = case("rooms").problem
     mask, seconds = planner.predict(problem)
     assert mask.shape == problem.map.shape and seconds > 0
@@ -185,7 +188,9 @@ def test_predict_is_public_and_matches_the_result(predictor):
 def test_given_region_is_used_without_loading_a_model(tmp_path):
     c = case("bugtrap")
     missing = tmp_path / "nope.safetensors"  # never opened: the region is given
-    planner = make_planner("rpnn-rrt-star", PlannerSpec(region=c.region, checkpoint=missing))
+    planner = make_planner(
+        "rpnn-rrt-star", PlannerSpec(region=c.region), Guidance(checkpoint=missing)
+    )
     res = _solve(planner, "bugtrap")
     np.testing.assert_array_equal(res.region, c.region)
     assert res.extras["inference_time_s"] == 0 and res.extras["load_time_s"] == 0
@@ -195,7 +200,7 @@ def test_given_region_is_used_without_loading_a_model(tmp_path):
     ref = _solve(make_planner("region-rrt-star", PlannerSpec(region=c.region)), "bugtrap")
     np.testing.assert_array_equal(res.path_xy, ref.path_xy)
     with pytest.raises(CheckpointError, match="does not exist"):
-        make_planner("rpnn-rrt-star", PlannerSpec(checkpoint=missing)).predict(c.problem)
+        make_planner("rpnn-rrt-star", guidance=Guidance(checkpoint=missing)).predict(c.problem)
 
 
 def test_given_region_of_wrong_shape_says_so():
@@ -214,34 +219,35 @@ class _EmptyPredictor:
 
 
 @pytest.mark.parametrize(
-    ("name", "spec"),
+    ("name", "spec", "guidance"),
     [
-        ("rpnn-rrt-star", PlannerSpec(predictor=_EmptyPredictor())),
-        ("rpnn-informed-rrt-star", PlannerSpec(predictor=_EmptyPredictor())),
-        ("rpnn-rrt-star", PlannerSpec(region=np.zeros((64, 64), dtype=bool))),
+        ("rpnn-rrt-star", PlannerSpec(), Guidance(predictor=_EmptyPredictor())),
+        ("rpnn-informed-rrt-star", PlannerSpec(), Guidance(predictor=_EmptyPredictor())),
+        ("rpnn-rrt-star", PlannerSpec(region=np.zeros((64, 64), dtype=bool)), Guidance()),
     ],
 )
-def test_empty_region_falls_back_to_sampling_without_it(name, spec, caplog):
+def test_empty_region_falls_back_to_sampling_without_it(name, spec, guidance, caplog):
     c = case("wall-gap")
-    with caplog.at_level(logging.WARNING, logger="rpnn.planning.neural"):
-        res = _solve(make_planner(name, spec))
+    with caplog.at_level(logging.WARNING, logger="rpnn.guided.planner"):
+        res = _solve(make_planner(name, spec, guidance))
     assert "no free cell" in caplog.text
     assert res.extras["region_cells"] == 0 and not res.region.any()
     check_contract(res, name, c, DEFAULT_TERM, c.c_star)
     assert res.solved
-    if spec.predictor is not None:
+    if guidance.predictor is not None:
         assert res.extras["load_time_s"] == 0.25
 
 
 def test_region_of_obstacles_only_falls_back_too(caplog):
     c = case("wall-gap")
     spec = PlannerSpec(region=c.problem.map.occupancy.copy())
-    with caplog.at_level(logging.WARNING, logger="rpnn.planning.neural"):
+    with caplog.at_level(logging.WARNING, logger="rpnn.guided.planner"):
         res = _solve(make_planner("rpnn-rrt-star", spec))
     assert res.extras["region_cells"] == 0 and res.solved and "no free cell" in caplog.text
 
 
-def test_model_loads_once_per_planner_and_not_at_all_when_shared(monkeypatch, predictor):
+def test_model_loads_once_per_process_and_not_at_all_when_shared(monkeypatch, predictor):
+    load_predictor.cache_clear()
     calls = []
     real = RegionPredictor.load.__func__
 
@@ -250,21 +256,20 @@ def test_model_loads_once_per_planner_and_not_at_all_when_shared(monkeypatch, pr
         return real(cls, checkpoint, **kw)
 
     monkeypatch.setattr(RegionPredictor, "load", classmethod(counting))
-    planner = make_planner("rpnn-rrt-star")
-    runs = [_solve(planner, p) for p in ("wall-gap", "forest", "rooms")]
-    assert calls == [bundled_checkpoint("rpnn")]
+    runs = [_solve(make_planner("rpnn-rrt-star"), p) for p in ("wall-gap", "forest", "rooms")]
+    assert [Path(c) for c in calls] == [bundled_checkpoint("rpnn").resolve()]
     assert len({r.extras["load_time_s"] for r in runs}) == 1
     calls.clear()
     for name in AVAILABLE:
-        res = _solve(make_planner(name, PlannerSpec(predictor=predictor)), "forest")
+        res = _solve(make_planner(name, guidance=Guidance(predictor=predictor)), "forest")
         assert res.extras["load_time_s"] == predictor.load_time_s
     assert calls == []
 
 
 def test_explicit_checkpoint_equals_bundled(predictor):
-    spec = PlannerSpec(checkpoint=str(bundled_checkpoint("rpnn")))
-    a = _solve(make_planner("rpnn-rrt-star", spec), "zigzag")
-    b = _solve(make_planner("rpnn-rrt-star", PlannerSpec(predictor=predictor)), "zigzag")
+    guidance = Guidance(checkpoint=str(bundled_checkpoint("rpnn")))
+    a = _solve(make_planner("rpnn-rrt-star", guidance=guidance), "zigzag")
+    b = _solve(make_planner("rpnn-rrt-star", guidance=Guidance(predictor=predictor)), "zigzag")
     np.testing.assert_array_equal(a.region, b.region)
     np.testing.assert_array_equal(a.path_xy, b.path_xy)
 

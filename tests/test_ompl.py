@@ -21,13 +21,13 @@ from rpnn.errors import ConfigError, InvalidProblemError  # noqa: E402
 from rpnn.geometry import path_is_free, segment_is_free  # noqa: E402
 from rpnn.maps import GridMap, PlanningProblem  # noqa: E402
 from rpnn.maps.families import generate_map, sample_problem  # noqa: E402
+from rpnn.planners import make_planner  # noqa: E402
 from rpnn.planning import (  # noqa: E402
     PlannerSpec,
     PlanResult,
     RRTStarConfig,
     Termination,
     gamma_star,
-    make_planner,
 )
 from rpnn.planning import ompl as adapter  # noqa: E402
 from rpnn.planning.ompl import OMPL_PLANNERS, OmplPlanner, ompl_rewire_factor  # noqa: E402

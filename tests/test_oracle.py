@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 
 from rpnn.errors import ConfigError, UnreachableGoalError
-from rpnn.geometry import path_is_free, segment_is_free
+from rpnn.geometry import path_is_free, path_length, segment_is_free
 from rpnn.maps import GridMap, PlanningProblem
-from rpnn.oracle import default_region_radius, path_length, region_mask, shortest_path
+from rpnn.oracle import default_region_radius, region_mask, shortest_path
 from rpnn.oracle.corners import convex_corners
 
 

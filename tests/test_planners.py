@@ -6,7 +6,7 @@ keeps, and a small statistical sanity check.
   rule) get the same samples (each sampler's ``draw``, and adversarial sequences: samples
   at vertices, on walls, on the map border, at pinch points and corners, inside
   obstacles) and must build the same tree, goal set, best cost and sample counts.
-* Contract: every planner of :data:`rpnn.planning.PLANNERS` on the same fixed 64 x 64
+* Contract: every planner of :data:`rpnn.planners.PLANNERS` on the same fixed 64 x 64
   problems (a wall with a gap and one map per CEMP family), checked against the oracle's
   ``c*`` and both collision rules.
 * Statistics (fixed seeds): the ground-truth region makes region-rrt-star reliable and
@@ -33,8 +33,8 @@ from rpnn.errors import ConfigError
 from rpnn.geometry import path_is_free, segment_is_free
 from rpnn.maps import GridMap, PlanningProblem
 from rpnn.maps.families import FAMILIES, generate_map, sample_problem
+from rpnn.planners import PLANNERS, make_planner
 from rpnn.planning import (
-    PLANNERS,
     InformedSampler,
     PlannerSpec,
     PlanResult,
@@ -46,7 +46,6 @@ from rpnn.planning import (
     UniformSampler,
     _tree,
     gamma_star,
-    make_planner,
 )
 
 # ============================================================ kernel vs plain reference

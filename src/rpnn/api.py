@@ -1,28 +1,25 @@
 """The one-call Python interface: :func:`plan` (``rpnn.plan``).
 
-It does what ``rpnn plan`` does, from Python: build the planner from the registry, find
-``c*`` with the exact oracle, run with the paper's termination, return a
-:class:`~rpnn.planning.PlanResult`. For many runs build the planner once with
-:func:`rpnn.planning.make_planner` (and share a loaded
-:class:`~rpnn.inference.RegionPredictor` through ``PlannerSpec.predictor``).
+It does what ``rpnn plan`` does, from Python (the command calls it): build the planner
+from the registry (:func:`rpnn.planners.make_planner`), find ``c*`` with the exact oracle,
+run with the paper's termination, return a :class:`~rpnn.planning.PlanResult`. For many
+runs build the planner once with :func:`rpnn.planners.make_planner` (neural planners share
+loaded models through :func:`rpnn.inference.load_predictor`'s cache either way).
 """
 
 from __future__ import annotations
 
-from dataclasses import replace
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
 
-from rpnn.errors import ConfigError
+from rpnn.guided import Guidance
 from rpnn.maps.grid import PlanningProblem
-from rpnn.planning.neural import NeuralPlanner
-from rpnn.planning.registry import PlannerSpec, make_planner
-from rpnn.planning.result import PlanResult
-from rpnn.planning.rrt_star import RRTStarConfig
+from rpnn.oracle import resolve_c_star
+from rpnn.planners import make_planner
+from rpnn.planning import PlannerSpec, PlanResult, RRTStarConfig, Termination
 from rpnn.planning.samplers import DEFAULT_BIAS
-from rpnn.planning.termination import Termination
 
 if TYPE_CHECKING:
     from rpnn.inference import RegionPredictor
@@ -45,7 +42,7 @@ def plan(
     rrt: RRTStarConfig | None = None,
     record_tree: bool = False,
 ) -> PlanResult:
-    """Plan a path for ``problem`` with a planner of :data:`rpnn.planning.PLANNERS`.
+    """Plan a path for ``problem`` with a planner of :data:`rpnn.planners.PLANNERS`.
 
     Parameters
     ----------
@@ -92,11 +89,11 @@ def plan(
     ------
     ConfigError
         Unknown planner, bad ``c_star``, ``epsilon`` or budget, region planner without a
-        region.
+        region, a checkpoint for a planner that uses no model.
     CheckpointError
         Missing or corrupt checkpoint, or no bundled one for the planner's model.
     UnreachableGoalError
-        ``c_star="auto"`` on a problem whose goal cannot be reached.
+        If the goal cannot be reached from the start.
 
     Examples
     --------
@@ -114,52 +111,22 @@ def plan(
     >>> rpnn.plan(problem, "rrt-star", c_star=None, max_samples=300).samples
     300
     """
+    problem.check_reachable()
     spec = PlannerSpec(
         region=None if region is None else np.asarray(region, dtype=bool),
         bias=bias,
         rrt=rrt or RRTStarConfig(),
-        checkpoint=None if _is_predictor(checkpoint) else checkpoint,
-        predictor=checkpoint if _is_predictor(checkpoint) else None,
     )
+    if checkpoint is None or isinstance(checkpoint, (str, Path)):
+        guidance = Guidance(checkpoint=checkpoint)
+    else:
+        guidance = Guidance(predictor=checkpoint)
     termination = Termination(epsilon, max_samples, time_limit)
-    return _build(planner, spec).solve(
+    return make_planner(planner, spec, guidance).solve(
         problem,
         np.random.default_rng(seed),
-        c_star=_c_star(c_star, problem),
+        c_star=resolve_c_star(c_star, problem),
         termination=termination,
         record_tree=record_tree,
         seed=seed,
     )
-
-
-def _is_predictor(checkpoint) -> bool:
-    return checkpoint is not None and not isinstance(checkpoint, (str, Path))
-
-
-def _build(name: str, spec: PlannerSpec):
-    """The planner; a neural one gets its predictor from the per-file cache."""
-    planner = make_planner(name, spec)
-    if (
-        not isinstance(planner, NeuralPlanner)
-        or spec.predictor is not None
-        or spec.region is not None
-    ):
-        return planner
-    from rpnn.inference import load_predictor
-
-    predictor = load_predictor(spec.checkpoint, planner.model)
-    return make_planner(name, replace(spec, predictor=predictor))
-
-
-def _c_star(c_star, problem: PlanningProblem) -> float | None:
-    if c_star is None:
-        return None
-    if isinstance(c_star, str):
-        if c_star != "auto":
-            raise ConfigError(f"c_star must be 'auto', None or a cost > 0, got {c_star!r}")
-        from rpnn.oracle import shortest_path
-
-        return shortest_path(problem).cost
-    if not float(c_star) > 0:
-        raise ConfigError(f"c_star must be 'auto', None or a cost > 0, got {c_star!r}")
-    return float(c_star)

@@ -80,14 +80,16 @@ def _problems(seed: int) -> list:
 def _plan_family(family, problem, predictor, runs: int, seed: int) -> _Row:
     import numpy as np
 
+    from rpnn.guided import Guidance
     from rpnn.oracle import shortest_path
-    from rpnn.planning import PlannerSpec, Termination, make_planner
+    from rpnn.planners import is_neural, make_planner
+    from rpnn.planning import PlannerSpec, Termination
 
     c_star = shortest_path(problem).cost
-    spec = PlannerSpec(predictor=predictor)
     results = {}
     for name in PLANNERS:
-        planner = make_planner(name, spec)
+        guidance = Guidance(predictor=predictor) if is_neural(name) else None
+        planner = make_planner(name, PlannerSpec(), guidance)
         results[name] = [
             planner.solve(
                 problem,

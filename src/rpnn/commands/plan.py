@@ -8,8 +8,10 @@ import json
 from rpnn.commands._args import point, positive_int
 
 
-def _c_star(text: str) -> str | float:
-    if text in ("auto", "none"):
+def _c_star(text: str) -> str | float | None:
+    if text == "none":
+        return None
+    if text == "auto":
         return text
     try:
         value = float(text)
@@ -21,7 +23,8 @@ def _c_star(text: str) -> str | float:
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
-    from rpnn.planning import DEFAULT_BIAS, PLANNERS, RRTStarConfig
+    from rpnn.planners import PLANNERS
+    from rpnn.planning import DEFAULT_BIAS, RRTStarConfig
 
     defaults = RRTStarConfig()
     p = sub.add_parser(
@@ -87,57 +90,25 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=run)
 
 
-def _resolve_c_star(args: argparse.Namespace, problem) -> float | None:
-    if args.c_star == "none":
-        return None
-    if args.c_star == "auto":
-        from rpnn.oracle import shortest_path
-
-        return shortest_path(problem).cost
-    return float(args.c_star)
-
-
 def run(args: argparse.Namespace) -> int:
-    import numpy as np
-
-    from rpnn.errors import ConfigError
+    from rpnn.api import plan
     from rpnn.maps.io import load_mask_png, load_problem
-    from rpnn.planning import (
-        NEURAL_PLANNERS,
-        PlannerSpec,
-        RRTStarConfig,
-        Termination,
-        make_planner,
-    )
+    from rpnn.oracle import resolve_c_star
+    from rpnn.planning import RRTStarConfig
 
     problem = load_problem(
         args.map, start_xy=args.start, goal_xy=args.goal, scen_path=args.scen,
         scen_index=args.index,
     )  # fmt: skip
-    problem.check_reachable()
     region = load_mask_png(args.region) if args.region else None
-    spec = PlannerSpec(
-        region=region,
-        bias=args.bias,
+    c_star = resolve_c_star(args.c_star, problem)
+    result = plan(
+        problem, args.planner, c_star=c_star, epsilon=args.epsilon,
+        max_samples=args.max_samples, time_limit=args.time_limit, seed=args.seed,
+        bias=args.bias, region=region, checkpoint=args.checkpoint,
         rrt=RRTStarConfig(step=args.step, goal_radius=args.goal_radius),
-        checkpoint=args.checkpoint,
-    )
-    planner = make_planner(args.planner, spec)
-    if args.checkpoint and args.planner not in NEURAL_PLANNERS:
-        raise ConfigError(
-            f"--checkpoint is for the neural planners ({', '.join(NEURAL_PLANNERS)}), "
-            f"not {args.planner}"
-        )
-    c_star = _resolve_c_star(args, problem)
-    termination = Termination(args.epsilon, args.max_samples, args.time_limit)
-    result = planner.solve(
-        problem,
-        np.random.default_rng(args.seed),
-        c_star=c_star,
-        termination=termination,
         record_tree=bool(args.plot),
-        seed=args.seed,
-    )
+    )  # fmt: skip
     if args.plot:
         from rpnn.viz import save_problem_figure
 

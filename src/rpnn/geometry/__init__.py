@@ -1,6 +1,6 @@
 """Coordinate conventions and exact collision checks (compiled).
 
-Conventions (see DESIGN.md):
+Conventions (see docs/architecture.md):
 
 * A grid is a bool array of shape ``(H, W)``, ``True`` = obstacle, indexed ``[row, col]``,
   origin top-left.
@@ -15,10 +15,12 @@ from rpnn.geometry.collision import (
     segment_is_free,
 )
 from rpnn.geometry.coords import cell_center_xy, rc_to_xy, xy_to_rc
+from rpnn.geometry.paths import path_length
 
 __all__ = [
     "cell_center_xy",
     "path_is_free",
+    "path_length",
     "point_is_free",
     "rc_to_xy",
     "segment_is_free",

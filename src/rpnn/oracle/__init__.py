@@ -1,8 +1,8 @@
 """Exact optimal paths (the oracle) and the region labels built on them.
 
 The oracle computes the Euclidean shortest path of a point robot among the occupied
-cells under DESIGN.md's collision rule: A* over the reduced visibility graph of convex
-obstacle corners, with a compiled exact segment test. Its cost ``c*`` is what the
+cells under the collision rule of docs/architecture.md: A* over the reduced visibility
+graph of convex obstacle corners, with a compiled exact segment test. Its cost ``c*`` is what the
 planners' ``(1 + eps) c*`` termination rule and every optimality figure rest on.
 """
 
@@ -13,7 +13,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from rpnn.errors import UnreachableGoalError
+from rpnn.errors import ConfigError, UnreachableGoalError
+from rpnn.geometry import path_length
 from rpnn.geometry.collision import segment_is_free
 from rpnn.maps.grid import PlanningProblem
 from rpnn.oracle.corners import convex_corners
@@ -24,7 +25,7 @@ __all__ = [
     "DEFAULT_RADIUS_FRACTION",
     "OracleResult",
     "default_region_radius",
-    "path_length",
+    "resolve_c_star",
     "region_mask",
     "shortest_path",
 ]
@@ -59,12 +60,6 @@ class OracleResult:
             "time_s": float(self.time_s),
             "expanded": int(self.expanded),
         }
-
-
-def path_length(path_xy: np.ndarray) -> float:
-    """Euclidean length of a polyline of shape (N, 2)."""
-    path = np.asarray(path_xy, dtype=np.float64)
-    return float(np.hypot(*np.diff(path, axis=0).T).sum()) if len(path) > 1 else 0.0
 
 
 def shortest_path(problem: PlanningProblem) -> OracleResult:
@@ -125,3 +120,40 @@ def _walk_back(nodes: np.ndarray, parent: np.ndarray, goal: int) -> np.ndarray:
     while parent[order[-1]] >= 0:
         order.append(int(parent[order[-1]]))
     return nodes[order[::-1]].copy()
+
+
+def resolve_c_star(c_star: float | str | None, problem: PlanningProblem) -> float | None:
+    """The optimal cost a run terminates against.
+
+    Parameters
+    ----------
+    c_star : "auto", float or None
+        ``"auto"`` computes it exactly with :func:`shortest_path`; a number > 0 is used as
+        given; ``None`` means no early stop (returned as ``None``).
+    problem : PlanningProblem
+
+    Returns
+    -------
+    float or None
+
+    Raises
+    ------
+    ConfigError
+        If ``c_star`` is another string or not a positive number.
+    UnreachableGoalError
+        ``"auto"`` on a problem whose goal cannot be reached.
+    """
+    if c_star is None:
+        return None
+    if isinstance(c_star, str):
+        if c_star != "auto":
+            raise ConfigError(f"c_star must be 'auto', None or a cost > 0, got {c_star!r}")
+        problem.check_reachable()  # its message names the cause (walls or pinch points)
+        return shortest_path(problem).cost
+    try:
+        value = float(c_star)
+    except (TypeError, ValueError):
+        value = float("nan")
+    if not value > 0:
+        raise ConfigError(f"c_star must be 'auto', None or a cost > 0, got {c_star!r}")
+    return value

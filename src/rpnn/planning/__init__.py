@@ -1,7 +1,7 @@
-"""Sampling-based planners: one RRT* with pluggable samplers, and OMPL side by side."""
+"""Sampling-based planners that take a region (or none): one compiled RRT* with pluggable
+samplers, and OMPL's planners side by side. No model, no torch: the neural planners,
+which predict their region first, live one layer up in :mod:`rpnn.guided`."""
 
-from rpnn.planning.neural import NeuralPlanner
-from rpnn.planning.registry import NEURAL_PLANNERS, PLANNERS, PlannerSpec, make_planner
 from rpnn.planning.result import PlanResult
 from rpnn.planning.rrt_star import RRTStar, RRTStarConfig, gamma_star
 from rpnn.planning.samplers import (
@@ -11,14 +11,13 @@ from rpnn.planning.samplers import (
     RegionSampler,
     UniformSampler,
 )
+from rpnn.planning.spec import Planner, PlannerSpec
 from rpnn.planning.termination import Termination
 
 __all__ = [
     "DEFAULT_BIAS",
     "InformedSampler",
-    "NEURAL_PLANNERS",
-    "NeuralPlanner",
-    "PLANNERS",
+    "Planner",
     "PlannerSpec",
     "PlanResult",
     "RRTStar",
@@ -28,5 +27,4 @@ __all__ = [
     "Termination",
     "UniformSampler",
     "gamma_star",
-    "make_planner",
 ]

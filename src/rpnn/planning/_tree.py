@@ -5,9 +5,10 @@ runs in numba. A uniform grid of buckets of side ``step`` indexes the vertices; 
 rewire radius never exceeds ``step``, near neighbours are found in the 3 x 3 buckets
 around a point, and the nearest by scanning rings of buckets outwards.
 
-Integer state ``ints``: ``[0]`` vertices, ``[1]`` goal vertices, ``[2]`` best goal vertex
-(-1 none), ``[3]`` trace length, ``[4]`` sample index of the first solution (-1 none),
-``[5]`` samples drawn. Float state ``flts``: ``[0]`` best cost (inf none).
+Scalar state lives in two small arrays (numba kernels cannot mutate Python attributes):
+``ints`` indexed by :data:`N_VERTICES`, :data:`N_GOAL`, :data:`BEST_GOAL` (-1 none),
+:data:`TRACE_LEN`, :data:`FIRST_SOLUTION` (sample index of the first solution, -1 none) and
+:data:`SAMPLES` (samples drawn); ``flts`` indexed by :data:`BEST_COST` (inf none).
 """
 
 from __future__ import annotations
@@ -17,7 +18,16 @@ from numba import njit
 
 from rpnn.geometry.collision import segment_is_free
 
+# Indices into ``Tree.ints`` (numba compiles module-level ints as constants).
+N_VERTICES = 0
+N_GOAL = 1
+BEST_GOAL = 2
+TRACE_LEN = 3
+FIRST_SOLUTION = 4
+SAMPLES = 5
 N_INTS = 6
+# Index into ``Tree.flts``.
+BEST_COST = 0
 _EPS = 1e-12
 
 
@@ -53,7 +63,7 @@ class Tree:
         self.near_free = np.zeros(capacity, dtype=np.int8)
         self.stack = np.zeros(capacity, dtype=np.int64)
         self.ints = np.zeros(N_INTS, dtype=np.int64)
-        self.ints[2] = self.ints[4] = -1
+        self.ints[BEST_GOAL] = self.ints[FIRST_SOLUTION] = -1
         self.flts = np.array([np.inf])
 
     def arrays(self) -> tuple:
@@ -78,7 +88,34 @@ class Tree:
 
     @property
     def n_vertices(self) -> int:
-        return int(self.ints[0])
+        return int(self.ints[N_VERTICES])
+
+    @property
+    def samples(self) -> int:
+        """Samples drawn so far."""
+        return int(self.ints[SAMPLES])
+
+    @property
+    def best_cost(self) -> float:
+        """Cost of the best solution (``inf`` before the first)."""
+        return float(self.flts[BEST_COST])
+
+    @property
+    def best_goal(self) -> int | None:
+        """The goal vertex of the best solution, ``None`` before the first."""
+        g = int(self.ints[BEST_GOAL])
+        return g if g >= 0 else None
+
+    @property
+    def first_solution(self) -> int | None:
+        """Sample index at which the first solution appeared, ``None`` before it."""
+        s = int(self.ints[FIRST_SOLUTION])
+        return s if s >= 0 else None
+
+    def trace(self) -> tuple[np.ndarray, np.ndarray]:
+        """Best-cost trace: (samples (k,) int64, costs (k,) float64), copies."""
+        k = int(self.ints[TRACE_LEN])
+        return self.trace_samples[:k].copy(), self.trace_cost[:k].copy()
 
     def edges(self) -> np.ndarray:
         """Tree edges as ndarray of shape (E, 2, 2): ``[[parent_xy], [child_xy]]``."""
@@ -101,11 +138,6 @@ class Tree:
 
 
 @njit(cache=True)
-def _bucket(xy, step):
-    return int(xy[1] // step), int(xy[0] // step)
-
-
-@njit(cache=True)
 def add_vertex(
     x,
     y,
@@ -122,7 +154,7 @@ def add_vertex(
     step,
 ):
     """Append a vertex and link it to its parent and bucket; returns its index."""
-    v = ints[0]
+    v = ints[N_VERTICES]
     xy[v, 0] = x
     xy[v, 1] = y
     parent[v] = par
@@ -135,7 +167,7 @@ def add_vertex(
     bx = int(x // step)
     bucket_next[v] = bucket_head[by, bx]
     bucket_head[by, bx] = v
-    ints[0] = v + 1
+    ints[N_VERTICES] = v + 1
     return v
 
 
@@ -246,27 +278,27 @@ def _join_goal(occ, v, gx, gy, goal_radius, xy, goal_nodes, goal_dist, ints):
     dg = np.hypot(gx - xy[v, 0], gy - xy[v, 1])
     if dg > goal_radius or not segment_is_free(occ, xy[v, 0], xy[v, 1], gx, gy):
         return False
-    goal_nodes[ints[1]] = v
-    goal_dist[ints[1]] = dg
-    ints[1] += 1
+    goal_nodes[ints[N_GOAL]] = v
+    goal_dist[ints[N_GOAL]] = dg
+    ints[N_GOAL] += 1
     return True
 
 
 @njit(cache=True)
 def _update_best(cost, goal_nodes, goal_dist, trace_samples, trace_cost, ints, flts, target):
     """Refresh the best solution after a change; whether the target is reached."""
-    if ints[1] == 0:
+    if ints[N_GOAL] == 0:
         return False
-    g, c = _best_goal(goal_nodes, goal_dist, ints[1], cost)
-    if c < flts[0] - _EPS:
-        flts[0] = c
-        ints[2] = g
-        if ints[4] < 0:
-            ints[4] = ints[5]
-        trace_samples[ints[3]] = ints[5]
-        trace_cost[ints[3]] = c
-        ints[3] += 1
-    return flts[0] <= target
+    g, c = _best_goal(goal_nodes, goal_dist, ints[N_GOAL], cost)
+    if c < flts[BEST_COST] - _EPS:
+        flts[BEST_COST] = c
+        ints[BEST_GOAL] = g
+        if ints[FIRST_SOLUTION] < 0:
+            ints[FIRST_SOLUTION] = ints[SAMPLES]
+        trace_samples[ints[TRACE_LEN]] = ints[SAMPLES]
+        trace_cost[ints[TRACE_LEN]] = c
+        ints[TRACE_LEN] += 1
+    return flts[BEST_COST] <= target
 
 
 @njit(cache=True)
@@ -317,7 +349,7 @@ def extend(
     """
     m = samples.shape[0]
     for i in range(m):
-        ints[5] += 1
+        ints[SAMPLES] += 1
         sx = samples[i, 0]
         sy = samples[i, 1]
         nn = _nearest(sx, sy, xy, bucket_next, bucket_head, step)
@@ -332,7 +364,7 @@ def extend(
             d = step
         if not segment_is_free(occ, xy[nn, 0], xy[nn, 1], sx, sy):
             continue
-        n = ints[0] + 1.0
+        n = ints[N_VERTICES] + 1.0
         r = min(gamma * np.sqrt(np.log(n) / n), step)
         k = _collect_near(sx, sy, r, xy, bucket_next, bucket_head, step, near)
         # ChooseParent: cheapest collision-free near vertex (nearest is known free).

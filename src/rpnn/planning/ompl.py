@@ -100,10 +100,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from rpnn.errors import ConfigError, InvalidProblemError
-from rpnn.geometry import point_is_free, segment_is_free
+from rpnn.geometry import path_length, point_is_free, segment_is_free
 from rpnn.maps.grid import PlanningProblem
-from rpnn.planning.registry import PlannerSpec
 from rpnn.planning.result import PlanResult
+from rpnn.planning.spec import PlannerSpec
 from rpnn.planning.termination import Termination
 
 try:  # the optional extra
@@ -233,10 +233,6 @@ def _classes():
             return 1
 
     return SegmentMotionValidator, VisibleGoal
-
-
-def _length(path: np.ndarray) -> float:
-    return float(np.hypot(*np.diff(path, axis=0).T).sum()) if len(path) > 1 else 0.0
 
 
 def _touching_cells(x: float, y: float) -> tuple[list[int], list[int]]:
@@ -473,7 +469,7 @@ class OmplPlanner:
         if path is None:
             path, cost = np.zeros((0, 2)), math.inf
         else:
-            cost = _length(path)
+            cost = path_length(path)
         trace_samples = np.asarray(tracker.trace_samples, dtype=np.int64)
         trace_cost = np.asarray(tracker.trace_cost, dtype=np.float64)
         if len(trace_cost) and np.isfinite(cost) and abs(trace_cost[-1] - cost) <= 1e-9:
@@ -592,7 +588,7 @@ class _Tracker:
             path = self._best_goal_path()
             if path is None:  # pragma: no cover - bestCost finite means a goal vertex exists
                 return
-            full = _length(path)
+            full = path_length(path)
         if not full < self.best_cost:
             return
         self.best_cost = full

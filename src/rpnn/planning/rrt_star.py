@@ -23,6 +23,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from rpnn.errors import ConfigError
+from rpnn.geometry import path_length
 from rpnn.maps.grid import PlanningProblem
 from rpnn.planning import _tree
 from rpnn.planning.result import PlanResult
@@ -147,42 +148,42 @@ class RRTStar:
         done = _tree.add_root(
             occ, start[0], start[1], goal[0], goal[1], cfg.step, cfg.goal_radius, stop_at, *arrays
         )
-        first_time = 0.0 if tree.ints[4] >= 0 else None
-        while not done and tree.ints[5] < term.max_samples:
-            n = min(cfg.batch, term.max_samples - int(tree.ints[5]))
-            pts = draw(rng, n, float(tree.flts[0]))
+        first_time = 0.0 if tree.first_solution is not None else None
+        while not done and tree.samples < term.max_samples:
+            n = min(cfg.batch, term.max_samples - tree.samples)
+            pts = draw(rng, n, tree.best_cost)
             _tree.extend(
                 occ, pts, goal[0], goal[1], cfg.step, gamma, cfg.goal_radius, stop_at, *arrays
             )
-            if first_time is None and tree.ints[4] >= 0:
+            if first_time is None and tree.first_solution is not None:
                 first_time = time.perf_counter() - t0
-            done = bool(tree.flts[0] <= stop_at)
+            done = tree.best_cost <= stop_at
             if term.time_limit_s is not None and time.perf_counter() - t0 > term.time_limit_s:
                 break
         elapsed = time.perf_counter() - t0
         return self._result(problem, tree, target, elapsed, first_time, record_tree, seed)
 
     def _result(self, problem, tree, target, elapsed, first_time, record_tree, seed):
-        best = int(tree.ints[2])
-        if best >= 0:
+        best = tree.best_goal
+        if best is not None:
             path = tree.path_to(best, problem.goal)
-            cost = float(np.hypot(*np.diff(path, axis=0).T).sum())
+            cost = path_length(path)
         else:
             path, cost = np.zeros((0, 2)), math.inf
-        n_trace = int(tree.ints[3])
+        trace_samples, trace_cost = tree.trace()
         return PlanResult(
             planner=self.name,
             success=Termination.reached(cost, target),
             cost=cost,
             path_xy=path,
-            samples=int(tree.ints[5]),
+            samples=tree.samples,
             vertices=tree.n_vertices,
             time_s=elapsed,
-            first_solution_samples=int(tree.ints[4]) if tree.ints[4] >= 0 else None,
+            first_solution_samples=tree.first_solution,
             first_solution_time_s=first_time,
             target_cost=target,
             seed=seed,
-            trace_samples=tree.trace_samples[:n_trace].copy(),
-            trace_cost=tree.trace_cost[:n_trace].copy(),
+            trace_samples=trace_samples,
+            trace_cost=trace_cost,
             tree=tree.edges() if record_tree else None,
         )

@@ -3,7 +3,7 @@
 The network runs at its training resolution (e.g. 128 px for 256-cell maps; other map
 shapes keep their aspect ratio, each side rounded to a multiple of :data:`NET_MULTIPLE`
 so every model accepts it); its probability map is upsampled bilinearly to the map and
-thresholded at 0.5 (DESIGN.md).
+thresholded at 0.5 (docs/architecture.md).
 Model loading, inference and planning are timed separately by the callers.
 """
 
@@ -159,6 +159,10 @@ def load_predictor(checkpoint: str | Path | None = None, model: str = "rpnn") ->
 @lru_cache(maxsize=8)
 def _cached_predictor(path: str, mtime_ns: int) -> RegionPredictor:
     return RegionPredictor.load(path)
+
+
+#: Forget every cached predictor (e.g. after replacing a checkpoint in place in a test).
+load_predictor.cache_clear = _cached_predictor.cache_clear  # type: ignore[attr-defined]
 
 
 def resolve_checkpoint(checkpoint: str | Path | None, model: str = "rpnn") -> Path:

@@ -1,9 +1,9 @@
-"""Neural planners: a region predictor, a region sampler and RRT* (RPNN-RRT*, paper §3.3).
+"""RRT* guided by a predicted region: :class:`NeuralPlanner` and the table of them.
 
-A :class:`NeuralPlanner` predicts the promising region of a problem with a trained
-model (:class:`rpnn.inference.RegionPredictor`) and hands it to the compiled
-:class:`~rpnn.planning.rrt_star.RRTStar` through a region sampler. The planners of
-:data:`rpnn.planning.PLANNERS` built this way:
+A :class:`NeuralPlanner` predicts the promising region of a problem with a trained model
+(:class:`rpnn.inference.RegionPredictor`) and hands it to the compiled
+:class:`~rpnn.planning.RRTStar` through a region sampler. The planners of
+:data:`NEURAL_PLANNERS`:
 
 ==========================  ========  ===========================  =====================
 planner                     model     sampler                      empty-region fallback
@@ -15,14 +15,14 @@ planner                     model     sampler                      empty-region 
 ``mpt-rrt-star``            ``mpt``   ``RegionSampler``            ``UniformSampler``
 ==========================  ========  ===========================  =====================
 
-Where the weights come from (:class:`~rpnn.planning.registry.PlannerSpec`): a loaded
-``predictor`` (shared by many planners and runs) if given, else ``checkpoint``, else the
-model's bundled checkpoint (:mod:`rpnn.weights`). The model loads lazily, once per
-planner object, so torch is imported only when a neural planner first predicts. A
-``spec.region`` given to a neural planner replaces the prediction (no model is loaded,
+Where the weights come from (:class:`Guidance`): a loaded ``predictor`` (shared by many
+planners and runs) if given, else ``checkpoint``, else the model's bundled checkpoint
+(:mod:`rpnn.weights`), loaded through :func:`rpnn.inference.load_predictor`, the
+process-wide cache, on the first prediction (so torch loads only then). A ``spec.region``
+given to a neural planner replaces the prediction (no model is loaded,
 ``inference_time_s`` is 0): the same planner then runs on, e.g., the ground-truth region.
 
-Timing (DESIGN.md): ``PlanResult.time_s`` is planning alone; ``extras`` adds
+Timing (docs/architecture.md): ``PlanResult.time_s`` is planning alone; ``extras`` adds
 ``inference_time_s`` (region prediction, from encoding the input to the thresholded mask
 at map resolution), ``total_time_s`` (their sum), ``load_time_s`` (the one-off model
 load, the same on every result of one predictor), ``region_cells`` (free cells in the
@@ -34,23 +34,97 @@ from __future__ import annotations
 import dataclasses
 import logging
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
 
 from rpnn.maps.grid import PlanningProblem
-from rpnn.planning.result import PlanResult
-from rpnn.planning.rrt_star import RRTStar
-from rpnn.planning.samplers import RegionSampler, Sampler, UniformSampler
-from rpnn.planning.termination import Termination
+from rpnn.planning import (
+    InformedSampler,
+    PlannerSpec,
+    PlanResult,
+    RegionInformedSampler,
+    RegionSampler,
+    RRTStar,
+    Termination,
+    UniformSampler,
+)
+from rpnn.planning.samplers import Sampler
 
 if TYPE_CHECKING:
     from rpnn.inference import RegionPredictor
-    from rpnn.planning.registry import PlannerSpec
 
 logger = logging.getLogger(__name__)
+
+__all__ = ["NEURAL_PLANNERS", "Guidance", "NeuralKind", "NeuralPlanner", "model_of"]
+
+
+@dataclass(frozen=True, eq=False)
+class Guidance:
+    """Which trained model a neural planner predicts with.
+
+    Parameters
+    ----------
+    checkpoint : str or path, optional
+        A ``.safetensors`` file or run directory; ``None`` = the bundled checkpoint of
+        the planner's model (:mod:`rpnn.weights`).
+    predictor : RegionPredictor, optional
+        A loaded predictor, shared across many planners and runs so the model loads
+        once; takes precedence over ``checkpoint``.
+    """
+
+    checkpoint: str | Path | None = None
+    predictor: RegionPredictor | None = None
+
+
+@dataclass(frozen=True)
+class NeuralKind:
+    """One row of :data:`NEURAL_PLANNERS`.
+
+    Parameters
+    ----------
+    model : str
+        Model name (``"rpnn"``, ``"unet"``, ``"need"``, ``"mpt"``): whose bundled
+        checkpoint is used when the guidance names none.
+    sampler : callable
+        ``sampler(mask, bias) -> Sampler``: a region sampler class.
+    fallback : callable
+        ``fallback() -> Sampler``, used when the region holds no free cell (the
+        sampler's non-region share on its own, so the planner stays complete).
+    """
+
+    model: str
+    sampler: Callable[[np.ndarray, float], Sampler] = RegionSampler
+    fallback: Callable[[], Sampler] = UniformSampler
+
+
+#: The neural planners by registry name.
+NEURAL_PLANNERS: dict[str, NeuralKind] = {
+    "rpnn-rrt-star": NeuralKind("rpnn"),
+    "rpnn-informed-rrt-star": NeuralKind("rpnn", RegionInformedSampler, InformedSampler),
+    "unet-rrt-star": NeuralKind("unet"),
+    "need-rrt-star": NeuralKind("need"),
+    "mpt-rrt-star": NeuralKind("mpt"),
+}
+
+
+def model_of(planner: str) -> str | None:
+    """The model a planner needs (``None`` for a planner of :mod:`rpnn.planning`)."""
+    kind = NEURAL_PLANNERS.get(planner)
+    return None if kind is None else kind.model
+
+
+def needed_models(planners: Iterable[str]) -> list[str]:
+    """Models the given planners need, in first-use order."""
+    out: list[str] = []
+    for p in planners:
+        m = model_of(p)
+        if m is not None and m not in out:
+            out.append(m)
+    return out
 
 
 @dataclass(frozen=True, eq=False)
@@ -60,27 +134,20 @@ class NeuralPlanner:
     Parameters
     ----------
     name : str
-        Registry name reported in results (e.g. ``"rpnn-rrt-star"``).
-    model : str
-        Model name (``"rpnn"``, ``"unet"``, ``"need"``, ``"mpt"``): whose bundled
-        checkpoint is used when the spec names none.
+        Registry name reported in results (a key of :data:`NEURAL_PLANNERS`).
     spec : PlannerSpec
-        ``predictor`` / ``checkpoint`` / ``region``, ``bias`` (``b_h``) and ``rrt``.
-    sampler : callable
-        ``sampler(mask, bias) -> Sampler``: a region sampler class.
-    fallback : callable
-        ``fallback() -> Sampler``, used when the region holds no free cell (the
-        sampler's non-region share on its own, so the planner stays complete).
+        ``region`` (replaces the prediction when given), ``bias`` (``b_h``) and ``rrt``.
+    guidance : Guidance
+        Where the model comes from.
 
     Examples
     --------
     >>> import numpy as np
     >>> from rpnn.maps import GridMap, PlanningProblem
     >>> from rpnn.oracle import shortest_path
-    >>> from rpnn.planning import make_planner
     >>> occ = np.zeros((64, 64), dtype=bool); occ[:56, 32] = True
     >>> problem = PlanningProblem(GridMap(occ), (10.5, 5.5), (50.5, 5.5))
-    >>> planner = make_planner("rpnn-rrt-star")  # bundled weights, loaded on first use
+    >>> planner = NeuralPlanner("rpnn-rrt-star")  # bundled weights, loaded on first use
     >>> c_star = shortest_path(problem).cost
     >>> res = planner.solve(problem, np.random.default_rng(0), c_star=c_star)
     >>> res.success, res.region.shape, res.extras["model"]
@@ -90,29 +157,31 @@ class NeuralPlanner:
     """
 
     name: str
-    model: str
-    spec: PlannerSpec
-    sampler: Callable[[np.ndarray, float], Sampler] = RegionSampler
-    fallback: Callable[[], Sampler] = UniformSampler
-    _cache: dict = field(default_factory=dict, init=False, repr=False)
+    spec: PlannerSpec = field(default_factory=PlannerSpec)
+    guidance: Guidance = field(default_factory=Guidance)
+
+    @property
+    def kind(self) -> NeuralKind:
+        return NEURAL_PLANNERS[self.name]
+
+    @property
+    def model(self) -> str:
+        """Name of the model that predicts this planner's region."""
+        return self.kind.model
 
     def load(self) -> RegionPredictor:
-        """The region predictor, loaded on first call (``spec.predictor`` if given).
+        """The region predictor (``guidance.predictor``, or loaded through the cache).
 
         Raises
         ------
         CheckpointError
             If the checkpoint is missing or corrupt, or the model has no bundled one.
         """
-        if self.spec.predictor is not None:
-            return self.spec.predictor
-        if "predictor" not in self._cache:
-            from rpnn.inference import RegionPredictor, resolve_checkpoint
+        if self.guidance.predictor is not None:
+            return self.guidance.predictor
+        from rpnn.inference import load_predictor  # torch loads on the first prediction
 
-            path = resolve_checkpoint(self.spec.checkpoint, self.model)
-            self._cache["predictor"] = RegionPredictor.load(path)
-            logger.info("%s: loaded %s", self.name, path)
-        return self._cache["predictor"]
+        return load_predictor(self.guidance.checkpoint, self.model)
 
     def predict(self, problem: PlanningProblem) -> tuple[np.ndarray, float]:
         """Predict the region of ``problem`` with the model (ignores ``spec.region``).
@@ -173,13 +242,13 @@ class NeuralPlanner:
 
     def _sampler(self, problem: PlanningProblem, region: np.ndarray) -> tuple[Sampler, int]:
         """The region sampler and the region's free-cell count (fallback when 0)."""
-        sampler = self.sampler(region, self.spec.bias)  # checks b_h
+        sampler = self.kind.sampler(region, self.spec.bias)  # checks b_h
         if region.shape != problem.map.shape:
             return sampler, 0  # its bind raises, saying how to fix the mask
         cells = int(np.count_nonzero(region & ~problem.map.occupancy))
         if cells:
             return sampler, cells
-        fallback = self.fallback()
+        fallback = self.kind.fallback()
         logger.warning(
             "%s: the region holds no free cell; sampling with %s instead",
             self.name,

@@ -1,0 +1,25 @@
+"""Neural planners: a trained model predicts the region, RRT* samples from it (§3.3).
+
+This layer composes the two below it: the inference layer (:mod:`rpnn.inference`, which
+turns a problem into a region) and the planning layer (:mod:`rpnn.planning`, which takes a
+region). :data:`NEURAL_PLANNERS` is the one table of neural planners; the planner registry
+(:mod:`rpnn.planners`), the API, the CLI and the experiments all read it.
+"""
+
+from rpnn.guided.planner import (
+    NEURAL_PLANNERS,
+    Guidance,
+    NeuralKind,
+    NeuralPlanner,
+    model_of,
+    needed_models,
+)
+
+__all__ = [
+    "NEURAL_PLANNERS",
+    "Guidance",
+    "NeuralKind",
+    "NeuralPlanner",
+    "model_of",
+    "needed_models",
+]
