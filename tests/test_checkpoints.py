@@ -1,18 +1,22 @@
-"""Checkpoints: pickle-free round trips, self-describing weights files, clear errors."""
+"""Checkpoints: pickle-free round trips, self-describing weights files, resume state, errors."""
 
 from __future__ import annotations
 
 import json
 import struct
+import subprocess
+import sys
 
 import pytest
 import torch
 from safetensors import safe_open
 from safetensors.torch import save_file
 
+from rpnn.fileio import atomic_write_json
 from rpnn.models import ModelConfig, build_model
-from rpnn.training import checkpoints as ckpt
-from rpnn.training.checkpoints import CheckpointError, load_model, read_info
+from rpnn.models import checkpoint as ckpt
+from rpnn.models.checkpoint import CheckpointError, load_model, read_info
+from rpnn.training import resume
 
 
 @pytest.fixture(autouse=True)
@@ -85,7 +89,7 @@ def test_lone_file_is_self_describing(tmp_path):
     model = _model(variant="res-conv")
     cfg = ModelConfig("rpnn", width=4, variant="res-conv")
     ckpt.save_weights(run / ckpt.BEST, model, _info(cfg))
-    ckpt.write_json_atomic(run / ckpt.CONFIG, _info(cfg))
+    atomic_write_json(run / ckpt.CONFIG, _info(cfg))
     lone = tmp_path / "elsewhere" / "model.safetensors"
     lone.parent.mkdir()
     lone.write_bytes((run / ckpt.BEST).read_bytes())
@@ -103,7 +107,7 @@ def test_plain_safetensors_uses_config_json(tmp_path):
     save_file(model.state_dict(), str(tmp_path / "best.safetensors"))  # no metadata
     with pytest.raises(CheckpointError, match="not an rpnn checkpoint"):
         load_model(tmp_path / "best.safetensors")
-    ckpt.write_json_atomic(tmp_path / ckpt.CONFIG, _info(cfg))
+    atomic_write_json(tmp_path / ckpt.CONFIG, _info(cfg))
     loaded, info = load_model(tmp_path)
     assert info["model"] == cfg.to_dict()
 
@@ -170,9 +174,11 @@ def test_training_state_round_trip(tmp_path):
         sched.step(i / 3)
     rng_before = torch.get_rng_state()
     extra = {"epoch": 3, "iter": 5, "history": [{"epoch": 1, "val_dice": 0.5}]}
-    ckpt.save_training_state(tmp_path, optimizer=opt, scheduler=sched, model=model, extra=extra)
-    _assert_safetensors(tmp_path / ckpt.LAST_STATE)
-    sidecar = json.loads((tmp_path / ckpt.LAST_STATE_JSON).read_text())
+    resume.save_training_state(tmp_path, optimizer=opt, scheduler=sched, model=model, extra=extra)
+    _assert_safetensors(tmp_path / resume.LAST_STATE)
+    raw = (tmp_path / resume.LAST_STATE_JSON).read_text()
+    sidecar = json.loads(raw)
+    assert raw == json.dumps(sidecar, indent=1) + "\n"  # the bytes of earlier versions
     assert sidecar["epoch"] == 3 and sidecar["scheduler"]["T_0"] == 2
     torch.rand(10)  # move the RNG on; loading restores it
 
@@ -181,7 +187,7 @@ def test_training_state_round_trip(tmp_path):
         for p in model.parameters():
             p.add_(1.0)
     opt2, sched2 = make()
-    state = ckpt.load_training_state(tmp_path, optimizer=opt2, scheduler=sched2, model=model)
+    state = resume.load_training_state(tmp_path, optimizer=opt2, scheduler=sched2, model=model)
     assert all(torch.equal(v, model.state_dict()[k]) for k, v in saved.items())
     assert state["history"] == extra["history"]
     assert torch.equal(torch.get_rng_state(), rng_before)
@@ -196,18 +202,28 @@ def test_training_state_round_trip(tmp_path):
     small = torch.nn.Linear(2, 2)
     other = torch.optim.Adam(small.parameters())
     with pytest.raises(CheckpointError, match="does not fit this optimiser"):
-        ckpt.load_training_state(tmp_path, optimizer=other, scheduler=sched2)
+        resume.load_training_state(tmp_path, optimizer=other, scheduler=sched2)
     with pytest.raises(CheckpointError, match="does not fit this model"):
-        ckpt.load_training_state(tmp_path, optimizer=other, scheduler=sched2, model=small)
+        resume.load_training_state(tmp_path, optimizer=other, scheduler=sched2, model=small)
 
 
 def test_atomic_writes_leave_no_temp_files(tmp_path):
-    ckpt.write_json_atomic(tmp_path / "a.json", {"x": 1})
-    ckpt.write_json_atomic(tmp_path / "a.json", {"x": 2})
     ckpt.save_weights(tmp_path / "w.safetensors", _model(), _info(ModelConfig("rpnn", width=4)))
     ckpt.save_weights(tmp_path / "w.safetensors", _model(), _info(ModelConfig("rpnn", width=4)))
-    assert json.loads((tmp_path / "a.json").read_text()) == {"x": 2}
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["a.json", "w.safetensors"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["w.safetensors"]
+    assert (tmp_path / "w.safetensors").stat().st_mode & 0o777 == 0o644
+
+
+def test_weights_io_does_not_import_training():
+    """Inference reads weights through rpnn.models.checkpoint alone (layering, issue #9)."""
+    code = (
+        "import sys, rpnn.models.checkpoint\n"
+        "bad = sorted(m for m in sys.modules if m.split('.')[:2] in "
+        "(['rpnn', 'training'], ['rpnn', 'data'], ['rpnn', 'planning']))\n"
+        "print(bad)"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]"
 
 
 def test_ddp_wrapper_is_unwrapped(tmp_path):

@@ -19,10 +19,9 @@ from safetensors.torch import load_file
 from rpnn.commands import train as train_cmd
 from rpnn.data import GenerationConfig, generate_dataset
 from rpnn.data.torch_dataset import RegionDataset
-from rpnn.errors import ConfigError
+from rpnn.errors import CheckpointError, ConfigError
 from rpnn.models import ModelConfig, build_model
-from rpnn.training import TrainConfig, list_presets, load_model, load_preset, train
-from rpnn.training import checkpoints as ckpt
+from rpnn.training import TrainConfig, list_presets, load_model, load_preset, rundir, train
 from rpnn.training import loop as loop_mod
 from rpnn.training.metrics import dice
 
@@ -253,13 +252,13 @@ def test_run_directory_guards(tiny_run, tiny_data, tmp_path):
         train(tiny_data, TINY, out, progress=False)
     with pytest.raises(ConfigError, match="--resume: .*different config \\(differs in: seed\\)"):
         train(tiny_data, TINY.override(seed=9), out, resume=True, progress=False)
-    with pytest.raises(ckpt.CheckpointError, match="holds no training run"):
+    with pytest.raises(CheckpointError, match="holds no training run"):
         train(tiny_data, TINY, tmp_path / "empty", resume=True, progress=False)
     # A run that stopped before its first checkpoint: --resume explains, a rerun restarts.
     half = tmp_path / "half"
     half.mkdir()
     shutil.copy(out / "config.json", half / "config.json")
-    with pytest.raises(ckpt.CheckpointError, match="has no last checkpoint"):
+    with pytest.raises(CheckpointError, match="has no last checkpoint"):
         train(tiny_data, TINY, half, resume=True, progress=False)
     # Resuming a finished run trains nothing more and reports its result.
     again = train(tiny_data, TINY, out, resume=True, progress=False)
@@ -286,7 +285,7 @@ def test_cuda_amp_run_and_resume(tiny_data, tmp_path):
     assert cfg.amp
     first = train(tiny_data, cfg, tmp_path / "gpu", progress=False)
     assert first["device"] == "cuda" and np.isfinite(first["train_loss"])
-    state = json.loads((tmp_path / "gpu" / ckpt.LAST_STATE_JSON).read_text())
+    state = json.loads((tmp_path / "gpu" / rundir.LAST_STATE_JSON).read_text())
     assert state["scaler"]["scale"] > 0  # the GradScaler's state is part of the resume point
     again = train(tiny_data, cfg.override(epochs=2), tmp_path / "gpu", resume=True, progress=False)
     assert again["epoch"] == 2 and len(again["history"]) == 2

@@ -66,7 +66,7 @@ class RegionPredictor:
     @classmethod
     def load(cls, checkpoint: str | Path, *, device: str = "cpu") -> RegionPredictor:
         """Load a ``.safetensors`` checkpoint or a run directory (its ``best``)."""
-        from rpnn.training.checkpoints import load_model
+        from rpnn.models.checkpoint import load_model
 
         t0 = time.perf_counter()
         model, info = load_model(checkpoint, device=device)

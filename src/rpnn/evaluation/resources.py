@@ -110,8 +110,8 @@ def ensure_trained(data_dir, config, out_dir, *, progress: bool = True) -> Path:
         The run directory (its ``best.safetensors`` is the checkpoint).
     """
     from rpnn.training import train
-    from rpnn.training.checkpoints import CONFIG, LAST_STATE
     from rpnn.training.config import TrainConfig
+    from rpnn.training.rundir import CONFIG, LAST_STATE
 
     out = Path(out_dir)
     rec_path = out / CONFIG

@@ -15,7 +15,7 @@ What one run does (paper §4.1 where it says, our choices where it does not):
   ``sigmoid(logits) > 0.5`` and the label, both at the training resolution.
 * **Checkpoints.** ``best.safetensors`` (highest validation Dice so far) and
   ``last.safetensors`` + ``last.state.*`` after every epoch, ``config.json`` and
-  ``log.csv`` (see :mod:`rpnn.training.checkpoints`); all writes are atomic.
+  ``log.csv`` (see :mod:`rpnn.training.rundir`); all writes are atomic.
 * **Resume.** ``resume=True`` continues from ``last.*`` and gives the same weights as an
   uninterrupted run: weights are initialised after ``torch.manual_seed(seed)``; at the
   start of epoch ``e`` both the data order (a generator seeded from ``(seed, e)``) and
@@ -32,14 +32,12 @@ What one run does (paper §4.1 where it says, our choices where it does not):
   reduced; only rank 0 writes files, prints or shows a progress bar.
 * **Logging.** ``log.csv`` (``kind`` = ``iter`` every ``log_every`` iterations, ``epoch``
   once per epoch), a tqdm progress bar, and TensorBoard event files in ``RUN/tb`` when
-  ``tensorboard`` is installed.
+  ``tensorboard`` is installed (see :mod:`rpnn.training.logs`).
 """
 
 from __future__ import annotations
 
 import contextlib
-import csv
-import json
 import logging
 import math
 import time
@@ -51,16 +49,15 @@ from torch.utils.data import DataLoader, DistributedSampler, RandomSampler, Subs
 from tqdm.auto import tqdm
 
 from rpnn.errors import ConfigError, DatasetError, RpnnError
-from rpnn.training import checkpoints as ckpt
 from rpnn.training import distributed as D
-from rpnn.training.config import RESUMABLE_FIELDS, TrainConfig
+from rpnn.training import rundir
+from rpnn.training.config import TrainConfig
+from rpnn.training.logs import TrainingLog
+from rpnn.training.resume import load_training_state, save_training_state
 
 log = logging.getLogger(__name__)
 
 __all__ = ["TrainingError", "train", "validate"]
-
-LOG_FILE = "log.csv"
-RUN_FORMAT = "rpnn-run"
 
 
 class TrainingError(RpnnError):
@@ -73,12 +70,6 @@ class TrainingError(RpnnError):
 def epoch_seed(seed: int, epoch: int) -> int:
     """The seed of epoch ``epoch`` (0-based) of a run seeded with ``seed``."""
     return int(np.random.SeedSequence([int(seed), int(epoch)]).generate_state(1, np.uint64)[0] >> 1)
-
-
-def _rpnn_version() -> str:
-    from rpnn import __version__
-
-    return __version__
 
 
 @contextlib.contextmanager
@@ -99,166 +90,6 @@ def _backend_flags(device: torch.device):
         yield
     finally:
         torch.use_deterministic_algorithms(before, warn_only=warn_only)
-
-
-class _CsvLog:
-    """``log.csv``: header fixed by the first row; on resume, rows past the checkpoint go."""
-
-    FIXED = ("kind", "epoch", "iter", "lr")
-    TAIL = ("train_loss", "val_dice", "time_s")
-
-    def __init__(self, path: Path, enabled: bool, keep_epochs: int | None):
-        self.path = path
-        self.enabled = enabled
-        self.columns: list[str] | None = None
-        self._fh = None
-        if not enabled:
-            return
-        if keep_epochs is None or not path.exists():
-            path.unlink(missing_ok=True)
-            return
-        with open(path, newline="") as fh:
-            rows = list(csv.reader(fh))
-        if rows:
-            self.columns = rows[0]
-            kept = [r for r in rows[1:] if r and int(r[1]) <= keep_epochs]
-            tmp = path.with_name(f".{path.name}.tmp")
-            with open(tmp, "w", newline="") as fh:
-                csv.writer(fh).writerows([self.columns, *kept])
-            tmp.replace(path)
-
-    def write(self, row: dict) -> None:
-        if not self.enabled:
-            return
-        if self.columns is None:
-            terms = sorted(k for k in row if k not in self.FIXED + self.TAIL)
-            self.columns = [*self.FIXED, *terms, *self.TAIL]
-            with open(self.path, "w", newline="") as fh:
-                csv.writer(fh).writerow(self.columns)
-        if self._fh is None:
-            self._fh = open(self.path, "a", newline="")  # noqa: SIM115 - kept open for the run
-        csv.writer(self._fh).writerow([_fmt(row.get(c)) for c in self.columns])
-        self._fh.flush()  # so `tail -f log.csv` follows a run as it goes
-
-    def flush(self) -> None:
-        if self._fh is not None:
-            self._fh.flush()
-
-    def close(self) -> None:
-        if self._fh is not None:
-            self._fh.close()
-            self._fh = None
-
-
-def _fmt(v) -> str:
-    if v is None:
-        return ""
-    if isinstance(v, float):
-        return f"{v:.6g}"
-    return str(v)
-
-
-def _tensorboard(run_dir: Path, enabled: bool):
-    if not enabled:
-        return None
-    try:
-        from torch.utils.tensorboard import SummaryWriter
-    except Exception:  # tensorboard not installed (ImportError) or broken: skip silently
-        return None
-    return SummaryWriter(log_dir=str(run_dir / "tb"))
-
-
-# ---------------------------------------------------------------------- run directory
-
-
-def _read_run(out: Path) -> tuple[dict | None, TrainConfig | None]:
-    path = out / ckpt.CONFIG
-    if not path.is_file():
-        return None, None
-    try:
-        rec = json.loads(path.read_text())
-        return rec, TrainConfig.from_dict(rec["train"])
-    except (json.JSONDecodeError, KeyError, TypeError, RpnnError) as exc:
-        raise ckpt.CheckpointError(
-            f"{path} is not a readable rpnn run description ({exc}); choose another --out"
-        ) from None
-
-
-def _check_run(out: Path, config: TrainConfig, data_sha: str, resume: bool) -> bool:
-    """Decide whether to start fresh or resume in ``out``; raise when neither is safe.
-
-    Returns ``True`` to resume.
-    """
-    rec, old = _read_run(out)
-    has_last = (out / ckpt.LAST_STATE).is_file()
-    if resume:
-        if rec is None:
-            raise ckpt.CheckpointError(
-                f"--resume: {out} holds no training run ({ckpt.CONFIG} is missing); "
-                "start it without --resume"
-            )
-        if not has_last:
-            raise ckpt.CheckpointError(
-                f"--resume: {out} has no last checkpoint ({ckpt.LAST_STATE}); "
-                "the run stopped before its first epoch ended: start it again without --resume"
-            )
-        diffs = config.differences(old, ignore=RESUMABLE_FIELDS)
-        if diffs:
-            raise ConfigError(
-                f"--resume: {out} was trained with a different config (differs in: "
-                f"{', '.join(diffs)}); resume with the run's options (see {out / ckpt.CONFIG}) "
-                "or choose another --out"
-            )
-        old_sha = rec.get("dataset_sha256")
-        if old_sha != data_sha:
-            raise DatasetError(
-                f"--resume: {out} was trained on another dataset (sha256 {str(old_sha)[:12]}…, "
-                f"this one {data_sha[:12]}…); give the same --data or choose another --out"
-            )
-        return True
-    if rec is not None:
-        diffs = config.differences(old)
-        if rec.get("dataset_sha256") != data_sha:
-            diffs.append("dataset")
-        if diffs:
-            raise ConfigError(
-                f"{out} already holds a training run with a different config (differs in: "
-                f"{', '.join(diffs)}); choose another --out, or resume it with --resume and "
-                "its own options"
-            )
-        if has_last:
-            raise ConfigError(
-                f"{out} already holds this run (epoch {rec.get('epoch', 0)} of "
-                f"{rec.get('epochs', '?')} done); add --resume to continue it, or choose "
-                "another --out"
-            )
-    return False
-
-
-def _run_record(config, *, data_dir, cemp, shape, dist, n_params, epoch, metrics, best) -> dict:
-    counts = cemp.manifest["counts"]["per_split"]
-    return {
-        "format": RUN_FORMAT,
-        "format_version": 1,
-        "rpnn_version": _rpnn_version(),
-        "torch_version": torch.__version__,
-        "model": config.model.to_dict(),
-        "loss": config.loss,
-        "resolution": config.resolution,
-        "encoding": config.encoding,
-        "input_shape": list(shape),
-        "map_shape": list(cemp.shape),
-        "dataset_sha256": cemp.manifest["dataset_sha256"],
-        "data": {"dir": str(data_dir), "counts": counts},
-        "parameters": n_params,
-        "world_size": dist.world_size,
-        "device": dist.device.type,
-        "epoch": epoch,
-        "epochs": config.epochs,
-        "metrics": metrics,
-        "best": best,
-        "train": config.to_dict(),
-    }
 
 
 # ---------------------------------------------------------------------- validation
@@ -340,7 +171,7 @@ def train(
     config : TrainConfig
     out_dir : path
         The run directory ``RUN/`` (created). It must not hold another run unless
-        ``resume`` (see :mod:`rpnn.training.checkpoints` for what it gets).
+        ``resume`` (see :mod:`rpnn.training.rundir` for what it gets).
     resume : bool
         Continue from ``RUN/last.*``; the config must equal the run's except for
         ``epochs`` (which may grow), ``num_workers``, ``log_every``, ``device`` and
@@ -407,7 +238,7 @@ def _prepare(data_dir: Path, config: TrainConfig, out: Path, resume: bool) -> tu
         A split without samples (or not a dataset).
     ConfigError
         A model input not divisible by 16, or a bad config / run directory
-        (:func:`_check_run`).
+        (:func:`rpnn.training.rundir.check_run`).
     """
     from rpnn.data.reader import CempDataset
     from rpnn.data.torch_dataset import RegionDataset
@@ -433,7 +264,7 @@ def _prepare(data_dir: Path, config: TrainConfig, out: Path, resume: bool) -> tu
         )
     torch.manual_seed(config.seed)
     model = build_model(config.model)
-    do_resume = _check_run(out, config, cemp.manifest["dataset_sha256"], resume)
+    do_resume = rundir.check_run(out, config, cemp.manifest["dataset_sha256"], resume)
     return loss_cfg, cemp, train_ds, val_ds, model, do_resume
 
 
@@ -473,18 +304,13 @@ class _Run:
         if self.main:
             self._init_run_dir(do_resume)
         D.barrier(self.dist)
-        self.csv_log = _CsvLog(
-            self.out / LOG_FILE, self.main, self.start_epoch if do_resume else None
-        )
-        self.tb = _tensorboard(self.out, self.main)
+        self.logs = TrainingLog(self.out, self.main, self.start_epoch if do_resume else None)
         self.t_start = time.perf_counter() - self.elapsed
         try:
             for epoch in range(self.start_epoch, self.config.epochs):
                 self._epoch(epoch)
         finally:
-            self.csv_log.close()
-            if self.tb is not None:
-                self.tb.close()
+            self.logs.close()
         log.info(
             "rank %d/%d finished after epoch %d",
             self.dist.rank,
@@ -528,7 +354,7 @@ class _Run:
         """Load ``last.state.*`` into the model, optimiser, scheduler, scaler and loop state."""
         state = _agree(
             self.dist,
-            lambda: ckpt.load_training_state(
+            lambda: load_training_state(
                 self.out,
                 optimizer=self.optimizer,
                 scheduler=self.scheduler,
@@ -591,21 +417,10 @@ class _Run:
         have left ``last.safetensors`` / ``config.json`` one epoch behind: they are brought
         up to date.
         """
-        out = self.out
-        out.mkdir(parents=True, exist_ok=True)
         if not do_resume:
-            for name in (ckpt.BEST, ckpt.LAST, ckpt.LAST_STATE, ckpt.LAST_STATE_JSON):
-                (out / name).unlink(missing_ok=True)
-            ckpt.write_json_atomic(out / ckpt.CONFIG, self._record(0, {}))
-        elif self.history:
-            resumed_at = (self.start_epoch, self.global_iter)
-            try:
-                info = ckpt.read_info(out / ckpt.LAST)
-                stale = (info.get("epoch"), info.get("iter")) != resumed_at
-            except ckpt.CheckpointError:
-                stale = True
-            if stale:
-                self._write_epoch_files(self.history[-1], False, state=False)
+            rundir.start_fresh(self.out, self._record(0, {}))
+        elif self.history and rundir.last_is_stale(self.out, self.start_epoch, self.global_iter):
+            self._write_epoch_files(self.history[-1], False, state=False)
 
     # ------------------------------------------------------------------ one epoch
 
@@ -689,19 +504,13 @@ class _Run:
         """Rank 0, every ``log_every`` iterations: an ``iter`` row and TensorBoard scalars."""
         if self.global_iter % self.config.log_every != 0:
             return
-        row = {k: v for k, v in terms.items() if k != "total"}
-        row.update(
-            kind="iter",
+        self.logs.iteration(
             epoch=epoch + 1,
-            iter=self.global_iter,
+            step=self.global_iter,
             lr=lr,
-            train_loss=terms["total"],
+            terms=terms,
             time_s=time.perf_counter() - self.t_start,
         )
-        self.csv_log.write(row)
-        if self.tb is not None:
-            self.tb.add_scalar("train/loss", terms["total"], self.global_iter)
-            self.tb.add_scalar("train/lr", lr, self.global_iter)
 
     def _validate(self, epoch: int) -> float | None:
         """Validation Dice over all ranks after every ``val_every`` epochs and the last."""
@@ -743,19 +552,13 @@ class _Run:
         if self.progress:
             tqdm.write(summary)
         log.info(summary)
-        self.csv_log.write({"kind": "epoch", **entry})
-        self.csv_log.flush()
-        if self.tb is not None:
-            self.tb.add_scalar("epoch/train_loss", train_loss, epoch)
-            if val_dice is not None:
-                self.tb.add_scalar("epoch/val_dice", val_dice, epoch)
-            self.tb.flush()
+        self.logs.epoch(entry)
 
     # ------------------------------------------------------------------ files and result
 
     def _record(self, epoch: int, metrics: dict) -> dict:
         """The run description (``config.json``, weights metadata) after epoch ``epoch``."""
-        return _run_record(
+        return rundir.run_record(
             self.config,
             data_dir=self.data_dir,
             cemp=self.cemp,
@@ -778,9 +581,9 @@ class _Run:
         rec = self._record(entry["epoch"], metrics)
         rec["iter"] = entry["iter"]
         if is_best:
-            ckpt.save_weights(out / ckpt.BEST, self.model, {**rec, "checkpoint": "best"})
+            rundir.save_best(out, self.model, rec)
         if state:
-            ckpt.save_training_state(
+            save_training_state(
                 out,
                 optimizer=self.optimizer,
                 scheduler=self.scheduler,
@@ -796,8 +599,7 @@ class _Run:
                     "train": self.config.to_dict(),
                 },
             )
-        ckpt.save_weights(out / ckpt.LAST, self.model, {**rec, "checkpoint": "last"})
-        ckpt.write_json_atomic(out / ckpt.CONFIG, rec)
+        rundir.save_last(out, self.model, rec)
 
     def _last(self) -> dict:
         """The latest epoch's history entry (``{}`` before the first)."""
