@@ -132,6 +132,26 @@ def test_config_validation_and_overrides():
     assert o.differences(cpu) == ["batch_size", "epochs", "lr", "model.width", "resolution", "seed"]
 
 
+def test_package_import_is_lazy():
+    """A submodule loads without the loop and DDP; the package names load on first use."""
+    code = (
+        "import sys, rpnn.training, rpnn.training.losses\n"
+        "heavy = ('rpnn.training.loop', 'rpnn.training.distributed', 'rpnn.data.reader')\n"
+        "print(sorted(m for m in heavy if m in sys.modules))\n"
+        "from rpnn.training import train, load_model\n"
+        "import rpnn.training.loop, rpnn.models.checkpoint\n"
+        "print(train is rpnn.training.loop.train, load_model is rpnn.models.checkpoint.load_model)"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.split("\n")[:2] == ["[]", "True True"]
+    import rpnn.training
+
+    assert set(rpnn.training.__all__) <= set(dir(rpnn.training))
+    assert all(getattr(rpnn.training, name) is not None for name in rpnn.training.__all__)
+    with pytest.raises(AttributeError, match="no attribute 'nope'"):
+        rpnn.training.nope  # noqa: B018
+
+
 # ---------------------------------------------------------------------- a tiny run
 
 

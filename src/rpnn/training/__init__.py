@@ -15,12 +15,32 @@
 
 The weights themselves (save, load, :func:`load_model`) are
 :mod:`rpnn.models.checkpoint`; ``load_model``, ``read_info`` and ``CheckpointError``
-are re-exported here."""
+are re-exported here. The names below load their module on first use, so importing one
+submodule (e.g. the losses) does not load the loop, the data loaders or DDP.
+"""
 
-from rpnn.errors import CheckpointError
-from rpnn.models.checkpoint import load_model, read_info
-from rpnn.training.config import TrainConfig, list_presets, load_preset
-from rpnn.training.loop import TrainingError, train
+from __future__ import annotations
+
+import importlib
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from rpnn.errors import CheckpointError
+    from rpnn.models.checkpoint import load_model, read_info
+    from rpnn.training.config import TrainConfig, list_presets, load_preset
+    from rpnn.training.loop import TrainingError, train
+
+#: Public name -> the module that defines it.
+_EXPORTS = {
+    "CheckpointError": "rpnn.errors",
+    "TrainConfig": "rpnn.training.config",
+    "TrainingError": "rpnn.training.loop",
+    "list_presets": "rpnn.training.config",
+    "load_model": "rpnn.models.checkpoint",
+    "load_preset": "rpnn.training.config",
+    "read_info": "rpnn.models.checkpoint",
+    "train": "rpnn.training.loop",
+}
 
 __all__ = [
     "CheckpointError",
@@ -32,3 +52,15 @@ __all__ = [
     "read_info",
     "train",
 ]
+
+
+def __getattr__(name: str):
+    if name not in _EXPORTS:
+        raise AttributeError(f"module 'rpnn.training' has no attribute {name!r}")
+    value = getattr(importlib.import_module(_EXPORTS[name]), name)
+    globals()[name] = value  # later look-ups skip this function
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted({*globals(), *__all__})
