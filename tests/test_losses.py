@@ -270,8 +270,6 @@ def test_unknown_preset_lists_valid_ones():
         L.loss_preset("focal")
     for name in L.LOSS_PRESETS:
         assert name in str(e.value)
-    with pytest.raises(ConfigError):
-        L.HybridLoss("nope")
 
 
 # --------------------------------------------------------------------------- total loss
@@ -418,22 +416,6 @@ def test_loss_config_round_trip_and_validation():
         L.LossConfig(side_terms=("focal",))
     with pytest.raises(ConfigError, match="no term"):
         L.LossConfig(wbce=0, dice=0, alpha=0, deep_supervision=False)
-
-
-def test_modules_match_functions():
-    out, target = rpnn_output(requires_grad=False), region_target()
-    prob = torch.sigmoid(out.logits)
-    w = L.purity_weights(target, prob, 0.5)
-    assert torch.equal(
-        L.WeightedBCELoss(0.5)(out.logits, target), L.weighted_bce(out.logits, target, w)
-    )
-    assert torch.equal(L.DiceLoss()(out.logits, target), L.dice_loss(prob, target))
-    assert torch.equal(L.PurityLoss()(out.logits, target), L.purity_loss(prob, target))
-    module = L.HybridLoss("wbce+dice")
-    loss = module(out, target)
-    ref, terms = L.total_loss(out, target, "wbce+dice")
-    assert torch.equal(loss, ref) and module.last_terms == terms
-    assert "wbce=1.0" in repr(module)
 
 
 def test_docstring_examples():

@@ -1,6 +1,5 @@
 """The hybrid loss of RPNN (paper §3.2, Eq. 4-9) and its Table 2 ablations.
 
-Pure functions on tensors come first, thin :class:`torch.nn.Module` wrappers second.
 All tensors are batches of single-channel maps of shape ``(B, 1, H, W)``; ``target`` is
 the region label in ``{0, 1}`` (float), ``logits`` are pre-sigmoid scores and ``prob``
 is ``sigmoid(logits)``.
@@ -69,7 +68,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass, fields
 
 import torch
-from torch import Tensor, nn
+from torch import Tensor
 from torch.nn import functional as F
 
 from rpnn.errors import ConfigError
@@ -79,11 +78,7 @@ __all__ = [
     "LOSS_PRESETS",
     "PURITY_KERNEL",
     "SIDE_TERMS",
-    "DiceLoss",
-    "HybridLoss",
     "LossConfig",
-    "PurityLoss",
-    "WeightedBCELoss",
     "bce",
     "deep_supervision_loss",
     "deep_supervision_weights",
@@ -546,61 +541,3 @@ def total_loss(
     log = {name: float(v.detach()) for name, v in values.items()}
     log["total"] = float(loss.detach())
     return loss, log
-
-
-# --------------------------------------------------------------------------- modules
-
-
-class WeightedBCELoss(nn.Module):
-    """Module form of purity-weighted BCE: ``forward(logits, target)`` (Eq. 4-5)."""
-
-    def __init__(self, sigma_smoothing: float = 1.0) -> None:
-        super().__init__()
-        self.sigma_smoothing = float(sigma_smoothing)
-
-    def forward(self, logits: Tensor, target: Tensor) -> Tensor:
-        w = purity_weights(target, torch.sigmoid(logits), self.sigma_smoothing)
-        return weighted_bce(logits, target, w)
-
-
-class DiceLoss(nn.Module):
-    """Module form of :func:`dice_loss` on logits: ``forward(logits, target)`` (Eq. 6)."""
-
-    def __init__(self, eps: float = 1.0) -> None:
-        super().__init__()
-        self.eps = float(eps)
-
-    def forward(self, logits: Tensor, target: Tensor) -> Tensor:
-        return dice_loss(torch.sigmoid(logits), target, self.eps)
-
-
-class PurityLoss(nn.Module):
-    """Module form of :func:`purity_loss` on logits: ``forward(logits, target)`` (Eq. 7)."""
-
-    def forward(self, logits: Tensor, target: Tensor) -> Tensor:
-        return purity_loss(torch.sigmoid(logits), target)
-
-
-class HybridLoss(nn.Module):
-    """Module form of :func:`total_loss`.
-
-    ``forward(output, target)`` returns the scalar loss; the per-term values of the last
-    call are in :attr:`last_terms`.
-
-    Parameters
-    ----------
-    config : LossConfig or str
-        Term weights or a :data:`LOSS_PRESETS` name (default: the hybrid loss, Eq. 9).
-    """
-
-    def __init__(self, config: LossConfig | str = "hybrid") -> None:
-        super().__init__()
-        self.config = loss_preset(config)
-        self.last_terms: dict[str, float] = {}
-
-    def forward(self, output: SegOutput | Tensor, target: Tensor) -> Tensor:
-        loss, self.last_terms = total_loss(output, target, self.config)
-        return loss
-
-    def extra_repr(self) -> str:
-        return ", ".join(f"{k}={v}" for k, v in self.config.weights().items())
