@@ -27,8 +27,6 @@ from rpnn.models.blocks import (
 )
 from rpnn.models.registry import VARIANTS, count_parameters
 
-#: Models written in parallel; their tests skip (with the reason) until they import.
-LAZY = {"need", "mpt"}
 CASES = [(name, variant) for name in MODELS for variant in VARIANTS[name]]
 IDS = [f"{name}/{variant}" for name, variant in CASES]
 SIZES = [(64, 64), (32, 96)]
@@ -40,11 +38,6 @@ def _gen(seed: int = 0) -> torch.Generator:
 
 
 def _build(name: str, variant: str = "default", width: int = WIDTH) -> nn.Module:
-    if name in LAZY:
-        try:
-            importlib.import_module(f"rpnn.models.{name}")
-        except Exception as exc:  # being written concurrently: skip, say why
-            pytest.skip(f"rpnn.models.{name} does not import yet: {exc!r}")
     torch.manual_seed(0)
     return build_model(ModelConfig(name, width=width, variant=variant))
 
