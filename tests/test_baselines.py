@@ -10,7 +10,7 @@ import torch
 
 from rpnn.errors import ConfigError
 from rpnn.models.base import ModelConfig, SegOutput
-from rpnn.models.mpt import MPT, patch_labels, sinusoidal_position_encoding_2d
+from rpnn.models.mpt import MPT, sinusoidal_position_encoding_2d
 from rpnn.models.need import NEED
 
 WIDTH = 8
@@ -142,38 +142,6 @@ def test_sinusoidal_encoding_known_values():
     torch.testing.assert_close(pe[5], torch.cat([row, col]).float())
     with pytest.raises(ValueError, match="divisible by 4"):
         sinusoidal_position_encoding_2d(2, 2, 6)
-
-
-def test_patch_labels_known_answers():
-    y = torch.zeros(2, 1, 8, 12, dtype=torch.bool)
-    y[0, 0, 5, 2] = True  # patch (1, 0)
-    y[1, 0, 3, 11] = True  # patch (0, 2)
-    y[1, 0, 4, 4] = True  # patch (1, 1)
-    out = patch_labels(y, 4)
-    assert out.dtype == torch.float32
-    assert out.shape == (2, 1, 2, 3)
-    assert out[0, 0].tolist() == [[0, 0, 0], [1, 0, 0]]
-    assert out[1, 0].tolist() == [[0, 0, 1], [0, 1, 0]]
-    # Soft labels keep their maximum; the dtype is kept.
-    soft = torch.zeros(1, 1, 4, 4, dtype=torch.float64)
-    soft[0, 0, 0, 1] = 0.25
-    soft[0, 0, 1, 0] = 0.75
-    soft[0, 0, 3, 3] = 1.0
-    res = patch_labels(soft, 2)
-    assert res.dtype == torch.float64
-    assert res[0, 0].tolist() == [[0.75, 0.0], [0.0, 1.0]]
-    # patch_size 1 is the identity; the whole map as one patch is "any".
-    assert torch.equal(patch_labels(y, 1), y.float())
-    assert patch_labels(y[:1, :, :, :8], 8).flatten().tolist() == [1.0]
-
-
-def test_patch_labels_bad_input():
-    with pytest.raises(ValueError, match="multiples of 8"):
-        patch_labels(torch.zeros(1, 1, 12, 16), 8)
-    with pytest.raises(ValueError, match=r"\(B, 1, H, W\)"):
-        patch_labels(torch.zeros(16, 16), 8)
-    with pytest.raises(ValueError, match=r"\(B, 1, H, W\)"):
-        patch_labels(torch.zeros(1, 2, 16, 16), 8)
 
 
 @pytest.mark.parametrize(

@@ -382,6 +382,25 @@ def test_patch_labels_and_patch_loss_known_value():
     assert torch.allclose(L.patch_loss(patch_logits, target), manual, atol=1e-6)
 
 
+def test_patch_labels_known_answers():
+    """A patch is region when any of its pixels is; soft labels keep their maximum."""
+    y = torch.zeros(2, 1, 8, 12)
+    y[0, 0, 5, 2] = 1.0  # patch (1, 0)
+    y[1, 0, 3, 11] = 1.0  # patch (0, 2)
+    y[1, 0, 4, 4] = 1.0  # patch (1, 1)
+    out = L.patch_labels(y, (2, 3))
+    assert out.shape == (2, 1, 2, 3)
+    assert out[0, 0].tolist() == [[0, 0, 0], [1, 0, 0]]
+    assert out[1, 0].tolist() == [[0, 0, 1], [0, 1, 0]]
+    soft = torch.zeros(1, 1, 4, 4)
+    soft[0, 0, 0, 1], soft[0, 0, 1, 0], soft[0, 0, 3, 3] = 0.25, 0.75, 1.0
+    assert L.patch_labels(soft, (2, 2))[0, 0].tolist() == [[0.75, 0.0], [0.0, 1.0]]
+    assert torch.equal(L.patch_labels(y, (8, 12)), y)  # one-pixel patches
+    assert L.patch_labels(y[:1, :, :, :8], (1, 1)).flatten().tolist() == [1.0]
+    with pytest.raises(ValueError, match=r"\(B, 1, H, W\)"):
+        L.patch_labels(torch.zeros(1, 2, 16, 16), (2, 2))
+
+
 def test_mpt_total_loss_uses_patch_logits_only():
     target = region_target()
     patch_logits = torch.randn(2, 1, 2, 2, requires_grad=True)

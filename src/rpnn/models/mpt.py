@@ -41,12 +41,11 @@ contains any part of the ground-truth region and 0 otherwise::
 
     patch_label = adaptive_max_pool2d(label, (H / p, W / p))   # = max_pool2d(label, p)
 
-available as :func:`patch_labels`. The recommended loss for MPT is binary cross-entropy
-between ``output.patch_logits`` and ``patch_labels(label, model.patch_size)`` (MPT uses a
-two-class cross-entropy per patch, which is the same loss with one logit); a loss module
-should use ``patch_logits`` whenever it is not ``None``. Dice and the other metrics are
-computed on ``logits`` at full resolution like for every model, so MPT pays for the pixels
-its coarse patches add.
+(:func:`rpnn.training.losses.patch_labels`). The loss is binary cross-entropy between
+``output.patch_logits`` and these labels (:func:`rpnn.training.losses.patch_loss`, the
+``mpt`` loss preset; MPT uses a two-class cross-entropy per patch, which is the same loss
+with one logit). Dice and the other metrics are computed on ``logits`` at full
+resolution like for every model, so MPT pays for the pixels its coarse patches add.
 
 Options (``config.options``; defaults scale with ``w``):
 
@@ -92,55 +91,13 @@ from rpnn.errors import ConfigError
 from rpnn.models.base import ModelConfig, SegOutput
 from rpnn.models.need import check_input
 
-__all__ = ["MPT", "OPTIONS", "patch_labels", "sinusoidal_position_encoding_2d"]
+__all__ = ["MPT", "OPTIONS", "sinusoidal_position_encoding_2d"]
 
 #: Options MPT understands (``config.options`` keys); see the module docstring.
 OPTIONS = ("patch_size", "d_model", "depth", "heads", "mlp_ratio", "dropout")
 
 #: Channels per attention head the default head count aims at.
 HEAD_WIDTH = 32
-
-
-def patch_labels(label: torch.Tensor, patch_size: int) -> torch.Tensor:
-    """Patch targets for MPT: 1 where a patch contains any part of the region.
-
-    Parameters
-    ----------
-    label : Tensor of shape (B, 1, H, W), bool or float in [0, 1]
-        Region label at model resolution; ``H`` and ``W`` divisible by ``patch_size``.
-    patch_size : int
-        Patch side ``p`` in pixels (``model.patch_size``).
-
-    Returns
-    -------
-    Tensor of shape (B, 1, H / p, W / p)
-        The maximum of ``label`` over each ``p x p`` patch, in ``label``'s floating dtype
-        (``float32`` for a bool label).
-
-    Raises
-    ------
-    ValueError
-        If ``label`` is not 4-D with one channel, or ``H, W`` are not multiples of ``p``.
-
-    Examples
-    --------
-    >>> y = torch.zeros(1, 1, 4, 4); y[0, 0, 3, 0] = 1
-    >>> patch_labels(y, 2)[0, 0].tolist()
-    [[0.0, 0.0], [1.0, 0.0]]
-    """
-    p = int(patch_size)
-    if p < 1:
-        raise ValueError(f"patch_size must be >= 1, got {patch_size}")
-    if label.ndim != 4 or label.shape[1] != 1:
-        raise ValueError(f"label must have shape (B, 1, H, W), got {tuple(label.shape)}")
-    h, w = int(label.shape[2]), int(label.shape[3])
-    if h % p or w % p or h == 0 or w == 0:
-        raise ValueError(
-            f"label size {h}x{w} is not divisible by the patch size {p}; use H and W that "
-            f"are multiples of {p}"
-        )
-    y = label if torch.is_floating_point(label) else label.float()
-    return F.max_pool2d(y, kernel_size=p, stride=p)
 
 
 def sinusoidal_position_encoding_2d(
