@@ -1,7 +1,7 @@
 """Region-prediction metrics at map resolution (numpy; used by ``rpnn evaluate``).
 
-Masks are bool arrays of shape ``(H, W)`` indexed ``[row, col]`` (DESIGN.md); points are
-``(x, y)`` floats in cell units, cell ``(r, c)`` being the closed square
+Masks are bool arrays of shape ``(H, W)`` indexed ``[row, col]`` (docs/architecture.md);
+points are ``(x, y)`` floats in cell units, cell ``(r, c)`` being the closed square
 ``[c, c+1] x [r, r+1]``.
 
 Overlap metrics
@@ -19,7 +19,7 @@ Planning metrics
     :func:`connectivity`: whether the predicted free cells, 4-connected, join a cell
     holding the start to a cell holding the goal. Diagonal neighbours are not joined:
     crossing at a corner is forbidden when the other two cells are obstacles (a pinch
-    point, DESIGN.md) and runs outside the region otherwise.
+    point, docs/architecture.md) and runs outside the region otherwise.
 Aggregation
     :func:`evaluate_sample` computes all of them for one sample; :func:`summarise` turns
     per-sample dicts into the keys ``rpnn evaluate --json`` prints.
