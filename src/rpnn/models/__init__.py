@@ -2,6 +2,8 @@
 
 Build one by name with :func:`build_model` from a :class:`ModelConfig`; every model maps
 ``(B, C, H, W)`` in ``[0, 1]`` (``H, W`` divisible by 16) to a :class:`SegOutput`.
+Trained weights are saved and loaded (pickle-free, self-describing) by
+:mod:`rpnn.models.checkpoint`.
 """
 
 from rpnn.models.base import ModelConfig, SegOutput
