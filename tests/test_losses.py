@@ -270,8 +270,6 @@ def test_unknown_preset_lists_valid_ones():
         L.loss_preset("focal")
     for name in L.LOSS_PRESETS:
         assert name in str(e.value)
-    with pytest.raises(ConfigError):
-        L.HybridLoss("nope")
 
 
 # --------------------------------------------------------------------------- total loss
@@ -384,6 +382,25 @@ def test_patch_labels_and_patch_loss_known_value():
     assert torch.allclose(L.patch_loss(patch_logits, target), manual, atol=1e-6)
 
 
+def test_patch_labels_known_answers():
+    """A patch is region when any of its pixels is; soft labels keep their maximum."""
+    y = torch.zeros(2, 1, 8, 12)
+    y[0, 0, 5, 2] = 1.0  # patch (1, 0)
+    y[1, 0, 3, 11] = 1.0  # patch (0, 2)
+    y[1, 0, 4, 4] = 1.0  # patch (1, 1)
+    out = L.patch_labels(y, (2, 3))
+    assert out.shape == (2, 1, 2, 3)
+    assert out[0, 0].tolist() == [[0, 0, 0], [1, 0, 0]]
+    assert out[1, 0].tolist() == [[0, 0, 1], [0, 1, 0]]
+    soft = torch.zeros(1, 1, 4, 4)
+    soft[0, 0, 0, 1], soft[0, 0, 1, 0], soft[0, 0, 3, 3] = 0.25, 0.75, 1.0
+    assert L.patch_labels(soft, (2, 2))[0, 0].tolist() == [[0.75, 0.0], [0.0, 1.0]]
+    assert torch.equal(L.patch_labels(y, (8, 12)), y)  # one-pixel patches
+    assert L.patch_labels(y[:1, :, :, :8], (1, 1)).flatten().tolist() == [1.0]
+    with pytest.raises(ValueError, match=r"\(B, 1, H, W\)"):
+        L.patch_labels(torch.zeros(1, 2, 16, 16), (2, 2))
+
+
 def test_mpt_total_loss_uses_patch_logits_only():
     target = region_target()
     patch_logits = torch.randn(2, 1, 2, 2, requires_grad=True)
@@ -418,22 +435,6 @@ def test_loss_config_round_trip_and_validation():
         L.LossConfig(side_terms=("focal",))
     with pytest.raises(ConfigError, match="no term"):
         L.LossConfig(wbce=0, dice=0, alpha=0, deep_supervision=False)
-
-
-def test_modules_match_functions():
-    out, target = rpnn_output(requires_grad=False), region_target()
-    prob = torch.sigmoid(out.logits)
-    w = L.purity_weights(target, prob, 0.5)
-    assert torch.equal(
-        L.WeightedBCELoss(0.5)(out.logits, target), L.weighted_bce(out.logits, target, w)
-    )
-    assert torch.equal(L.DiceLoss()(out.logits, target), L.dice_loss(prob, target))
-    assert torch.equal(L.PurityLoss()(out.logits, target), L.purity_loss(prob, target))
-    module = L.HybridLoss("wbce+dice")
-    loss = module(out, target)
-    ref, terms = L.total_loss(out, target, "wbce+dice")
-    assert torch.equal(loss, ref) and module.last_terms == terms
-    assert "wbce=1.0" in repr(module)
 
 
 def test_docstring_examples():

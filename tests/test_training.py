@@ -19,10 +19,9 @@ from safetensors.torch import load_file
 from rpnn.commands import train as train_cmd
 from rpnn.data import GenerationConfig, generate_dataset
 from rpnn.data.torch_dataset import RegionDataset
-from rpnn.errors import ConfigError
+from rpnn.errors import CheckpointError, ConfigError
 from rpnn.models import ModelConfig, build_model
-from rpnn.training import TrainConfig, list_presets, load_model, load_preset, train
-from rpnn.training import checkpoints as ckpt
+from rpnn.training import TrainConfig, list_presets, load_model, load_preset, rundir, train
 from rpnn.training import loop as loop_mod
 from rpnn.training.metrics import dice
 
@@ -131,6 +130,26 @@ def test_config_validation_and_overrides():
         64,
     )
     assert o.differences(cpu) == ["batch_size", "epochs", "lr", "model.width", "resolution", "seed"]
+
+
+def test_package_import_is_lazy():
+    """A submodule loads without the loop and DDP; the package names load on first use."""
+    code = (
+        "import sys, rpnn.training, rpnn.training.losses\n"
+        "heavy = ('rpnn.training.loop', 'rpnn.training.distributed', 'rpnn.data.reader')\n"
+        "print(sorted(m for m in heavy if m in sys.modules))\n"
+        "from rpnn.training import train, load_model\n"
+        "import rpnn.training.loop, rpnn.models.checkpoint\n"
+        "print(train is rpnn.training.loop.train, load_model is rpnn.models.checkpoint.load_model)"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.split("\n")[:2] == ["[]", "True True"]
+    import rpnn.training
+
+    assert set(rpnn.training.__all__) <= set(dir(rpnn.training))
+    assert all(getattr(rpnn.training, name) is not None for name in rpnn.training.__all__)
+    with pytest.raises(AttributeError, match="no attribute 'nope'"):
+        rpnn.training.nope  # noqa: B018
 
 
 # ---------------------------------------------------------------------- a tiny run
@@ -253,13 +272,13 @@ def test_run_directory_guards(tiny_run, tiny_data, tmp_path):
         train(tiny_data, TINY, out, progress=False)
     with pytest.raises(ConfigError, match="--resume: .*different config \\(differs in: seed\\)"):
         train(tiny_data, TINY.override(seed=9), out, resume=True, progress=False)
-    with pytest.raises(ckpt.CheckpointError, match="holds no training run"):
+    with pytest.raises(CheckpointError, match="holds no training run"):
         train(tiny_data, TINY, tmp_path / "empty", resume=True, progress=False)
     # A run that stopped before its first checkpoint: --resume explains, a rerun restarts.
     half = tmp_path / "half"
     half.mkdir()
     shutil.copy(out / "config.json", half / "config.json")
-    with pytest.raises(ckpt.CheckpointError, match="has no last checkpoint"):
+    with pytest.raises(CheckpointError, match="has no last checkpoint"):
         train(tiny_data, TINY, half, resume=True, progress=False)
     # Resuming a finished run trains nothing more and reports its result.
     again = train(tiny_data, TINY, out, resume=True, progress=False)
@@ -286,7 +305,7 @@ def test_cuda_amp_run_and_resume(tiny_data, tmp_path):
     assert cfg.amp
     first = train(tiny_data, cfg, tmp_path / "gpu", progress=False)
     assert first["device"] == "cuda" and np.isfinite(first["train_loss"])
-    state = json.loads((tmp_path / "gpu" / ckpt.LAST_STATE_JSON).read_text())
+    state = json.loads((tmp_path / "gpu" / rundir.LAST_STATE_JSON).read_text())
     assert state["scaler"]["scale"] > 0  # the GradScaler's state is part of the resume point
     again = train(tiny_data, cfg.override(epochs=2), tmp_path / "gpu", resume=True, progress=False)
     assert again["epoch"] == 2 and len(again["history"]) == 2
