@@ -176,7 +176,7 @@ def test_connectivity_blocked_by_gap():
 def test_connectivity_across_pinch_point_is_not_connected():
     occ = b([[0, 1], [1, 0]])
     pred = np.ones((2, 2), bool)
-    assert not segment_is_free(occ, 0.5, 0.5, 1.5, 1.5)  # DESIGN.md's rule agrees
+    assert not segment_is_free(occ, 0.5, 0.5, 1.5, 1.5)  # the collision rule agrees
     assert not M.connectivity(pred, occ, (0.5, 0.5), (1.5, 1.5))
     # a start sitting on the pinch point itself touches both free cells
     assert M.connectivity(pred, occ, (1.0, 1.0), (1.5, 1.5))

@@ -1,9 +1,9 @@
 """Approximate any-angle lattice search with a conservative collision test (numba).
 
 An independent cross-check of :mod:`rpnn.oracle` that does not use rpnn's collision code.
-Every path it returns is valid under the real rule (DESIGN.md, convention 2) — it even stays
-strictly inside free space — so its length is an *upper bound* of the exact optimum; with
-``k = 2`` it is usually within about 1 % of it on 128 x 128 maps.
+Every path it returns is valid under the real rule (docs/architecture.md, convention 2) —
+it even stays strictly inside free space — so its length is an *upper bound* of the exact
+optimum; with ``k = 2`` it is usually within about 1 % of it on 128 x 128 maps.
 
 Method
 ------

@@ -4,7 +4,7 @@ Written independently of :mod:`rpnn.geometry.collision` and :mod:`rpnn.oracle`, 
 Python with exact rational arithmetic (:class:`fractions.Fraction`; every float is a dyadic
 rational, so the conversion is exact). Use it on maps up to about 40 x 40 cells.
 
-The collision rule (DESIGN.md, convention 2) is implemented straight from its geometric
+The collision rule (docs/architecture.md, convention 2) is implemented straight from its geometric
 statement. Obstacles ``O`` are the occupied closed unit squares plus everything outside the
 map. A segment with endpoints ``p0 != p1`` is free iff its *open* part (endpoints excluded)
 

@@ -1,6 +1,6 @@
 """One planning run -> one tidy record; run seeds.
 
-Seeds (DESIGN.md §3): run ``r`` of unit ``u`` of part ``p`` is seeded by the
+Seeds (docs/architecture.md, convention 3): run ``r`` of unit ``u`` of part ``p`` is seeded by the
 :class:`numpy.random.SeedSequence` child ``SeedSequence(seed, spawn_key=(p, u, r))``,
 exactly the grandchild ``SeedSequence(seed).spawn(...)[p].spawn(...)[u].spawn(...)[r]``.
 Every planner of one run gets the same seed.

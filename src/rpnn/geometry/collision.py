@@ -1,11 +1,11 @@
 """Exact collision checks for a point robot among occupied grid cells (numba-compiled).
 
-The rule (DESIGN.md): obstacles are the occupied closed squares plus everything outside
-the map. A segment is free when it is the limit of segments strictly inside free space:
-it may run along a wall or touch a corner, but it may not enter an occupied cell's
-interior, run along an edge that has obstacles on both sides, or pass through a *pinch
-point* (a grid point where exactly two diagonally opposite cells are occupied). A
-segment may *end* at a pinch point.
+The rule (docs/architecture.md, convention 2): obstacles are the occupied closed squares
+plus everything outside the map. A segment is free when it is the limit of segments
+strictly inside free space: it may run along a wall or touch a corner, but it may not
+enter an occupied cell's interior, run along an edge that has obstacles on both sides, or
+pass through a *pinch point* (a grid point where exactly two diagonally opposite cells are
+occupied). A segment may *end* at a pinch point.
 
 The check walks the segment's crossings with the grid lines in order: every open piece
 between two consecutive crossings lies in one cell (or on one cell edge, for a segment

@@ -7,7 +7,7 @@ from numba import njit
 
 from rpnn.errors import ConfigError
 
-#: Default region radius as a share of the map side (DESIGN.md: 3 %, about 8 cells at 256).
+#: Default region radius as a share of the map side (3 %, about 8 cells at 256).
 DEFAULT_RADIUS_FRACTION = 0.03
 _MIN_RADIUS = float(np.sqrt(0.5))
 
