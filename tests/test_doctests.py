@@ -8,12 +8,11 @@ import pytest
 MODULES = [
     "rpnn.maps.grid",
     "rpnn.oracle",
-    "rpnn.maps.io.png",
+    "rpnn.maps.encoding",
     "rpnn.maps.families",
     "rpnn.planning.rrt_star",
     "rpnn.planning.ompl",
     "rpnn.planning.neural",
-    "rpnn.inference",
     "rpnn.weights",
     "rpnn.api",
 ]

@@ -11,15 +11,9 @@ from torch.utils.data import DataLoader
 
 from rpnn.data import CempDataset, GenerationConfig, generate_dataset
 from rpnn.data.reader import SPLITS
-from rpnn.data.torch_dataset import (
-    ENCODINGS,
-    RegionDataset,
-    encode_input,
-    resample_label,
-    target_shape,
-)
+from rpnn.data.torch_dataset import RegionDataset
 from rpnn.errors import DatasetError
-from rpnn.viz import GOAL_RGB, START_RGB, rgb_encoding
+from rpnn.maps.encoding import ENCODINGS, GOAL_RGB, START_RGB, resample_label, rgb_encoding
 
 COUNT = 10
 SIZE = 64
@@ -136,23 +130,9 @@ def test_non_square_maps_scale_proportionally(wide_root):
     assert ds[1]["input"].shape == (3, 40, 24) and ds[1]["label"].shape == (1, 40, 24)
 
 
-def test_target_shape_rules():
-    assert target_shape((64, 64)) == (64, 64)
-    assert target_shape((64, 64), 16) == (16, 16)
-    assert target_shape((64, 128), 32) == (16, 32)
-    assert target_shape((100, 30), 10) == (10, 3)
-    assert target_shape((64, 64), (8, 16)) == (8, 16)
-    assert target_shape((64, 64), np.int64(32)) == (32, 32)
-    for bad in (0, -4, 2.5, True, (0, 4), (4,), (4, 4, 4), (4.5, 4)):
-        with pytest.raises(ValueError, match="resolution"):
-            target_shape((64, 64), bad)
-
-
 def test_unknown_encoding_lists_valid_ones(root):
     with pytest.raises(ValueError, match="valid: rgb, channels"):
         RegionDataset(root, encoding="grey")
-    with pytest.raises(ValueError, match="valid: rgb, channels"):
-        encode_input(np.zeros((8, 8), bool), (1, 1), (6, 6), (8, 8), "onehot")
 
 
 # ------------------------------------------------------------------ encodings

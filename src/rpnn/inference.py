@@ -18,25 +18,8 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
-from rpnn.data.torch_dataset import encode_input, target_shape
+from rpnn.maps.encoding import encode_input, net_input_shape
 from rpnn.maps.grid import PlanningProblem
-
-#: Network input sides are rounded to a multiple of this (every model's down-sampling).
-NET_MULTIPLE = 16
-
-
-def net_input_shape(map_shape: tuple[int, int], resolution=None) -> tuple[int, int]:
-    """Network input shape for a map: :func:`~rpnn.data.torch_dataset.target_shape`,
-    each side rounded to the nearest multiple of :data:`NET_MULTIPLE` (at least one).
-
-    Examples
-    --------
-    >>> net_input_shape((256, 256), 128), net_input_shape((40, 72), 128)
-    ((128, 128), (64, 128))
-    """
-    h, w = target_shape(map_shape, resolution)
-    m = NET_MULTIPLE
-    return max(m, m * round(h / m)), max(m, m * round(w / m))
 
 
 @dataclass(eq=False)

@@ -40,6 +40,7 @@ import os
 from pathlib import Path
 
 from rpnn.errors import ConfigError, InvalidProblemError, MapFormatError
+from rpnn.maps.encoding import MARK_RADIUS_FRACTION, default_mark_radius
 from rpnn.maps.grid import GridMap, PlanningProblem
 from rpnn.maps.io._common import _existing_file, _make_problem
 from rpnn.maps.io.movingai import (
@@ -51,11 +52,9 @@ from rpnn.maps.io.movingai import (
 )
 from rpnn.maps.io.npy import load_npy, save_npy
 from rpnn.maps.io.png import (
-    MARK_RADIUS_FRACTION,
     _mark_masks,
     _problem_from_rgb,
     _read_image,
-    default_mark_radius,
     load_map_png,
     load_mask_png,
     load_problem_png,

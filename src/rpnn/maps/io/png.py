@@ -26,14 +26,13 @@ from scipy import ndimage
 
 from rpnn.errors import ConfigError, InvalidMapError, InvalidProblemError, MapFormatError
 from rpnn.geometry.coords import cell_center_xy
+from rpnn.maps.encoding import default_mark_radius, disk_mask
 from rpnn.maps.grid import GridMap, PlanningProblem
 from rpnn.maps.io._common import _as_gridmap, _existing_file, _grid, _make_problem
 
 logger = logging.getLogger(__name__)
 
 __all__ = [
-    "MARK_RADIUS_FRACTION",
-    "default_mark_radius",
     "load_map_png",
     "load_mask_png",
     "load_problem_png",
@@ -43,9 +42,6 @@ __all__ = [
     "save_mask_png",
     "save_problem_png",
 ]
-
-#: Default start/goal disk radius as a fraction of ``max(H, W)`` (DESIGN.md: ≈ 1.5 %).
-MARK_RADIUS_FRACTION = 0.015
 
 # Reference colours of the RGB encoding, in the order used to break ties (white, black
 # first, so that no neutral grey is ever taken for a mark).
@@ -213,45 +209,10 @@ def load_mask_png(path: str | os.PathLike) -> np.ndarray:
 # ---------------------------------------------------------------- RGB problem PNGs
 
 
-def default_mark_radius(shape: tuple[int, int]) -> float:
-    """Start/goal disk radius in cells: 1.5 % of ``max(H, W)``, at least 1.
-
-    Parameters
-    ----------
-    shape : tuple of int
-        ``(H, W)``.
-
-    Examples
-    --------
-    >>> default_mark_radius((256, 256))
-    3.84
-    >>> default_mark_radius((5, 7))
-    1.0
-    """
-    h, w = shape
-    return max(1.0, MARK_RADIUS_FRACTION * max(h, w))
-
-
 def _seed_cell(xy: tuple[float, float], shape: tuple[int, int]) -> tuple[int, int]:
     """A free cell touching a free point (the one below/right of grid lines)."""
     x, y = xy
     return min(int(math.floor(y)), shape[0] - 1), min(int(math.floor(x)), shape[1] - 1)
-
-
-def _disk(xy: tuple[float, float], radius: float, shape: tuple[int, int]) -> np.ndarray:
-    """Cells whose centre is within ``radius`` of ``xy``; ndarray (H, W) bool."""
-    h, w = shape
-    x, y = xy
-    r0 = max(0, int(math.floor(y - radius - 0.5)))
-    r1 = min(h, int(math.ceil(y + radius + 0.5)) + 1)
-    c0 = max(0, int(math.floor(x - radius - 0.5)))
-    c1 = min(w, int(math.ceil(x + radius + 0.5)) + 1)
-    out = np.zeros(shape, dtype=np.bool_)
-    if r0 < r1 and c0 < c1:
-        rows = np.arange(r0, r1, dtype=np.float64)[:, None] + 0.5
-        cols = np.arange(c0, c1, dtype=np.float64)[None, :] + 0.5
-        out[r0:r1, c0:c1] = (cols - x) ** 2 + (rows - y) ** 2 <= radius * radius + 1e-9
-    return out
 
 
 def _finish_mark(cells: np.ndarray, xy: tuple[float, float], seed: tuple[int, int]) -> np.ndarray:
@@ -315,8 +276,8 @@ def render_problem_rgb(problem: PlanningProblem, radius: float | None = None) ->
             f"(row {s_seed[0]}, col {s_seed[1]}); an RGB problem image cannot tell them "
             "apart; move them at least one cell apart"
         )
-    start = _disk(problem.start_xy, r, shape) & ~occ
-    goal = _disk(problem.goal_xy, r, shape) & ~occ
+    start = disk_mask(shape, problem.start_xy, r) & ~occ
+    goal = disk_mask(shape, problem.goal_xy, r) & ~occ
     both = start & goal
     if both.any():
         rc = np.argwhere(both)

@@ -1,0 +1,278 @@
+"""The model-input contract (rpnn.maps.encoding): shapes, resampling, marks, encodings."""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+from torch.nn import functional as F
+
+import rpnn.maps.encoding as enc
+from rpnn.maps import GridMap, PlanningProblem
+from rpnn.maps.encoding import (
+    ENCODINGS,
+    GOAL_RGB,
+    NET_MULTIPLE,
+    START_RGB,
+    area_resample,
+    channel_encoding,
+    default_mark_radius,
+    disk_mask,
+    encode_input,
+    net_input_shape,
+    resample_label,
+    rgb_encoding,
+    target_shape,
+)
+from rpnn.maps.io import render_problem_rgb
+
+
+def _reference_resample(values: np.ndarray, out_shape) -> np.ndarray:
+    """Slow reference: dense overlap matrices."""
+
+    def overlap(n_in, n_out):
+        scale = n_in / n_out
+        lo = np.arange(n_out) * scale
+        cells = np.arange(n_in)
+        a = np.minimum(lo[:, None] + scale, cells + 1.0) - np.maximum(lo[:, None], cells)
+        return np.clip(a, 0.0, None) / scale
+
+    v = np.asarray(values, dtype=np.float64)
+    return overlap(v.shape[0], out_shape[0]) @ v @ overlap(v.shape[1], out_shape[1]).T
+
+
+def _problem(shape=(64, 64)) -> PlanningProblem:
+    occ = np.zeros(shape, dtype=bool)
+    h, w = shape
+    occ[h // 4 : 3 * h // 4, w // 2 - 2 : w // 2 + 2] = True
+    return PlanningProblem(GridMap(occ), (5.5, 10.5), (w - 5.5, h - 10.5))
+
+
+def _coloured(img: np.ndarray, rgb) -> np.ndarray:
+    return np.all(img == np.array(rgb, np.float32)[:, None, None], axis=0)
+
+
+# ------------------------------------------------------------------ module hygiene
+
+
+def test_encoding_imports_only_numpy_errors_and_geometry():
+    tree = ast.parse(Path(enc.__file__).read_text())
+    imported = {a.name for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names}
+    imported |= {n.module for n in ast.walk(tree) if isinstance(n, ast.ImportFrom)}
+    allowed_rpnn = ("rpnn.errors", "rpnn.geometry")
+    for name in imported:
+        if name.startswith("rpnn"):
+            assert name.startswith(allowed_rpnn), name
+        else:
+            assert name in {"__future__", "collections.abc", "numpy"}, name
+
+
+# ------------------------------------------------------------------ shapes
+
+
+def test_target_shape_rules():
+    assert target_shape((64, 64)) == (64, 64)
+    assert target_shape((64, 64), 16) == (16, 16)
+    assert target_shape((64, 128), 32) == (16, 32)
+    assert target_shape((100, 30), 10) == (10, 3)
+    assert target_shape((64, 64), (8, 16)) == (8, 16)
+    assert target_shape((64, 64), np.int64(32)) == (32, 32)
+    for bad in (0, -4, 2.5, True, (0, 4), (4,), (4, 4, 4), (4.5, 4)):
+        with pytest.raises(ValueError, match="resolution"):
+            target_shape((64, 64), bad)
+
+
+@pytest.mark.parametrize(
+    ("shape", "resolution", "expected"),
+    [((256, 256), 128, (128, 128)), ((40, 72), 128, (64, 128)), ((256, 20), 128, (128, 16))],
+)
+def test_net_input_shape_rounds_to_the_net_multiple(shape, resolution, expected):
+    got = net_input_shape(shape, resolution)
+    assert got == expected and got[0] % NET_MULTIPLE == 0 and got[1] % NET_MULTIPLE == 0
+
+
+# ------------------------------------------------------------------ area resampling
+
+
+@pytest.mark.parametrize(
+    "out_shape", [(32, 32), (64, 64), (100, 100), (128, 128), (300, 300), (50, 70), (77, 333)]
+)
+def test_area_resample_matches_reference(out_shape):
+    v = np.random.default_rng(0).random((128, 128)) < 0.3
+    out = area_resample(v, out_shape)
+    assert out.shape == out_shape and out.dtype == np.float32
+    np.testing.assert_allclose(out, _reference_resample(v, out_shape), atol=1e-5)
+    assert abs(out.mean() - v.mean()) < 1e-5  # area averaging preserves the mean
+
+
+def test_area_resample_checkerboard_is_grey():
+    checker = (np.add.outer(np.arange(64), np.arange(64)) % 2).astype(bool)
+    np.testing.assert_allclose(area_resample(checker, (32, 32)), 0.5)
+
+
+# ------------------------------------------------------------------ label resampling
+
+_LABEL_SHAPES = [
+    ((64, 64), (32, 32)),
+    ((64, 64), (128, 128)),
+    ((64, 64), (48, 48)),
+    ((64, 64), (96, 20)),
+    ((37, 53), (16, 16)),
+    ((37, 53), (75, 128)),
+    ((45, 77), (11, 131)),
+    ((131, 67), (128, 66)),
+    ((5, 9), (1, 1)),
+    ((7, 3), (7, 8)),
+    ((1, 13), (4, 5)),
+]
+
+
+@pytest.mark.parametrize(("shape", "out"), _LABEL_SHAPES)
+def test_resample_label_equals_torch_adaptive_max_pool(shape, out):
+    rng = np.random.default_rng(sum(shape) + sum(out))
+    for density in (0.02, 0.3, 0.9):
+        mask = rng.random(shape) < density
+        ref = F.adaptive_max_pool2d(torch.from_numpy(mask.astype(np.float32))[None, None], out)
+        got = resample_label(mask, out)
+        assert got.dtype == np.float32 and got.shape == out
+        np.testing.assert_array_equal(got, ref[0, 0].numpy())
+    values = rng.random(shape).astype(np.float32)  # the max, not just "any"
+    ref = F.adaptive_max_pool2d(torch.from_numpy(values)[None, None], out)[0, 0].numpy()
+    np.testing.assert_array_equal(resample_label(values, out), ref)
+
+
+def test_resample_label_keeps_the_map_resolution_label():
+    m = np.random.default_rng(3).random((9, 6)) < 0.5
+    np.testing.assert_array_equal(resample_label(m, (9, 6)), m.astype(np.float32))
+    with pytest.raises(ValueError, match="2-D"):
+        resample_label(np.zeros((2, 2, 2), dtype=bool), (1, 1))
+
+
+# ------------------------------------------------------------------ marks
+
+
+def test_default_mark_radius_is_one_rule():
+    assert default_mark_radius((256, 256)) == pytest.approx(3.84)
+    assert default_mark_radius((100, 200)) == pytest.approx(3.0)
+    assert default_mark_radius((5, 7)) == 1.0
+    assert default_mark_radius((128, 64)) == pytest.approx(enc.MARK_RADIUS_FRACTION * 128)
+
+
+def test_disk_mask_is_the_pixels_within_the_radius():
+    rng = np.random.default_rng(7)
+    rr, cc = np.mgrid[:23, :31]
+    for _ in range(300):
+        cx, cy = rng.uniform(0, 31), rng.uniform(0, 23)
+        radius = rng.uniform(0.75, 6)  # > sqrt(1/2): the point's own pixel is inside
+        expected = (cc + 0.5 - cx) ** 2 + (rr + 0.5 - cy) ** 2 <= radius * radius
+        np.testing.assert_array_equal(disk_mask((23, 31), (cx, cy), radius), expected)
+
+
+def test_disk_mask_never_vanishes_inside_the_image():
+    for cx, cy in ((3.0, 4.0), (0.01, 9.99), (7.99, 0.2)):
+        mask = disk_mask((10, 8), (cx, cy), 0.1)
+        assert mask.sum() == 1 and mask[int(cy), int(cx)]
+    assert not disk_mask((10, 8), (30.0, 30.0), 2.0).any()  # far outside: nothing
+
+
+def test_problem_png_marks_are_the_model_input_disks():
+    """The RGB problem PNG and the rgb encoding draw the same disks (free map, map size)."""
+    occ = np.zeros((256, 200), dtype=bool)
+    p = PlanningProblem(GridMap(occ), (40.5, 30.5), (170.5, 220.5))
+    png = render_problem_rgb(p)
+    x = rgb_encoding(occ, p.start_xy, p.goal_xy)
+    np.testing.assert_array_equal(np.all(png == (255, 0, 0), axis=-1), _coloured(x, START_RGB))
+    np.testing.assert_array_equal(np.all(png == (0, 0, 255), axis=-1), _coloured(x, GOAL_RGB))
+
+
+# ------------------------------------------------------------------ encodings
+
+
+def test_rgb_encoding_colours_at_map_size():
+    p = _problem()
+    img = rgb_encoding(p.map.occupancy, p.start_xy, p.goal_xy)
+    assert img.shape == (3, 64, 64) and img.dtype == np.float32
+    assert img.min() >= 0.0 and img.max() <= 1.0
+    np.testing.assert_array_equal(img[:, 32, 32], [0, 0, 0])  # obstacle: black
+    np.testing.assert_array_equal(img[:, 2, 60], [1, 1, 1])  # free: white
+    np.testing.assert_array_equal(img[:, 10, 5], START_RGB)  # start cell (row 10, col 5)
+    np.testing.assert_array_equal(img[:, 53, 58], GOAL_RGB)
+    red, blue = _coloured(img, START_RGB), _coloured(img, GOAL_RGB)
+    # radius 1.5 % of 64 < 1 -> 1 px: the disk covers the cell and its 4 neighbours at most
+    assert 1 <= red.sum() <= 5 and 1 <= blue.sum() <= 5
+
+
+def test_rgb_encoding_disk_radius_scales_with_size():
+    occ = np.zeros((256, 256), dtype=bool)
+    img = rgb_encoding(occ, (128.5, 128.5), (20.5, 20.5))
+    red = (img[0] == 1) & (img[1] == 0)
+    radius = 0.015 * 256
+    assert red.sum() == pytest.approx(np.pi * radius**2, rel=0.25)
+    ys, xs = np.nonzero(red)
+    assert xs.mean() == pytest.approx(128, abs=0.6) and ys.mean() == pytest.approx(128, abs=0.6)
+
+
+@pytest.mark.parametrize("size", [32, 100, 128, 512])
+def test_rgb_encoding_resizes_square_maps(size):
+    p = _problem((256, 256))
+    img = rgb_encoding(p.map.occupancy, p.start_xy, p.goal_xy, size=size)
+    assert img.shape == (3, size, size) and img.dtype == np.float32
+    assert 0.0 <= img.min() and img.max() <= 1.0
+    grey = img[1]  # green is untouched by the disks
+    reference = 1.0 - _reference_resample(p.map.occupancy, (size, size))
+    disks = (img[0] != img[1]) | (img[2] != img[1])
+    np.testing.assert_allclose(grey[~disks], reference[~disks], atol=1e-5)
+    s = size / 256
+    r, c = int(p.start_xy[1] * s), int(p.start_xy[0] * s)
+    np.testing.assert_array_equal(img[:, r, c], START_RGB)
+    r, c = int(p.goal_xy[1] * s), int(p.goal_xy[0] * s)
+    np.testing.assert_array_equal(img[:, r, c], GOAL_RGB)
+
+
+def test_rgb_encoding_grey_values_when_downsampling():
+    occ = np.zeros((64, 64), dtype=bool)
+    occ[:, 33] = True  # a 1-cell wall becomes a half-grey column at half resolution
+    img = rgb_encoding(occ, (5.5, 5.5), (60.5, 60.5), size=32)
+    np.testing.assert_allclose(img[:, 20, 16], 0.5)
+
+
+def test_rgb_encoding_non_square_keeps_the_scale():
+    p = _problem((200, 300))
+    img = rgb_encoding(p.map.occupancy, p.start_xy, p.goal_xy, size=150)
+    assert img.shape == (3, 100, 150)
+    img2 = rgb_encoding(p.map.occupancy, p.start_xy, p.goal_xy, size=(40, 60))
+    assert img2.shape == (3, 40, 60)
+    assert rgb_encoding(p.map.occupancy, p.start_xy, p.goal_xy).shape == (3, 200, 300)
+
+
+@pytest.mark.parametrize("fn", [rgb_encoding, channel_encoding])
+def test_encodings_reject_bad_input(fn):
+    with pytest.raises(ValueError, match="2-D"):
+        fn(np.zeros((2, 3, 4), dtype=bool), (1, 1), (2, 2))
+    with pytest.raises(ValueError, match="resolution"):
+        fn(np.zeros((8, 8), dtype=bool), (1, 1), (2, 2), size=0)
+
+
+@pytest.mark.parametrize("shape", [(64, 64), (32, 32), (48, 20), (128, 128)])
+def test_channel_disks_are_the_rgb_disks(shape):
+    p = _problem((64, 64))
+    occ = p.map.occupancy
+    x = encode_input(occ, p.start_xy, p.goal_xy, shape, "rgb")
+    c = encode_input(occ, p.start_xy, p.goal_xy, shape, "channels")
+    np.testing.assert_array_equal(c[1] == 1, _coloured(x, START_RGB))
+    np.testing.assert_array_equal(c[2] == 1, _coloured(x, GOAL_RGB))
+    np.testing.assert_array_equal(c[0], area_resample(occ, shape))
+
+
+def test_encode_input_dispatches_and_checks_the_name():
+    p = _problem()
+    for name, fn in ENCODINGS.items():
+        np.testing.assert_array_equal(
+            encode_input(p.map.occupancy, p.start_xy, p.goal_xy, (32, 32), name),
+            fn(p.map.occupancy, p.start_xy, p.goal_xy, (32, 32)),
+        )
+    with pytest.raises(ValueError, match="valid: rgb, channels"):
+        encode_input(p.map.occupancy, p.start_xy, p.goal_xy, (32, 32), "onehot")
