@@ -54,7 +54,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from rpnn.data.generate import GenerationConfig, generate_dataset
+    from rpnn.data.generate import generate_dataset
+    from rpnn.data.layout import GenerationConfig
 
     config = GenerationConfig(
         count=args.count,

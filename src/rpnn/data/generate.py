@@ -10,102 +10,32 @@ shards ``j`` with ``j % K == I``).
 
 from __future__ import annotations
 
-import hashlib
 import json
 import logging
 import multiprocessing as mp
 import time
-from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 import numpy as np
 from tqdm.auto import tqdm
 
 from rpnn.data import shards as fmt
+from rpnn.data.layout import (
+    GENERATION_FILE,
+    GenerationConfig,
+    load_complete_shard,
+    shard_name,
+    stats_name,
+)
+from rpnn.data.merge import finalize, write_part_record
 from rpnn.errors import ConfigError, DatasetError, InvalidMapError
-from rpnn.maps.families import FAMILIES, generate_map, sample_problem
-from rpnn.oracle import default_region_radius, region_mask, shortest_path
+from rpnn.fileio import atomic_write_bytes, atomic_write_json
+from rpnn.maps.families import generate_map, sample_problem
+from rpnn.oracle import region_mask, shortest_path
 
 log = logging.getLogger(__name__)
 
-GENERATION_FILE = "generation.json"
-MANIFEST_FILE = "manifest.json"
 _MAP_ATTEMPTS = 20
-
-
-@dataclass(frozen=True)
-class GenerationConfig:
-    """Parameters of a dataset; all of them are recorded in the manifest.
-
-    Parameters
-    ----------
-    count : int
-        Number of samples.
-    size : tuple of int
-        Map shape ``(H, W)``; the paper uses ``(256, 256)``.
-    families : tuple of str
-        Map families (see :data:`rpnn.maps.families.FAMILIES`), assigned round-robin.
-    seed : int
-        Master seed.
-    shard_size : int
-        Samples per shard file.
-    region_radius : float or None
-        Label radius in cells; ``None`` = 3 % of the map side.
-    min_distance_fraction : float
-        Start and goal are at least this share of the map side apart.
-    split : tuple of float
-        Train/val/test shares, stratified by family.
-    """
-
-    count: int
-    size: tuple[int, int] = (256, 256)
-    families: tuple[str, ...] = field(default_factory=lambda: tuple(FAMILIES))
-    seed: int = 0
-    shard_size: int = 500
-    region_radius: float | None = None
-    min_distance_fraction: float = 0.5
-    split: tuple[float, float, float] = (0.8, 0.1, 0.1)
-
-    def __post_init__(self) -> None:
-        object.__setattr__(self, "size", tuple(int(s) for s in self.size))
-        object.__setattr__(self, "families", tuple(self.families))
-        if self.count < 1:
-            raise ConfigError(f"count must be at least 1, got {self.count}")
-        if len(self.size) != 2 or min(self.size) < 32:
-            raise ConfigError(f"size must be (H, W) with both at least 32, got {self.size}")
-        if not self.families:
-            raise ConfigError("give at least one map family")
-        unknown = [f for f in self.families if f not in FAMILIES]
-        if unknown:
-            raise ConfigError(f"unknown map families {unknown}; valid: {', '.join(FAMILIES)}")
-        if len(set(self.families)) != len(self.families):
-            raise ConfigError(f"families listed twice: {list(self.families)}")
-        if self.shard_size < 1:
-            raise ConfigError(f"shard_size must be at least 1, got {self.shard_size}")
-        if not (len(self.split) == 3 and min(self.split) >= 0 and abs(sum(self.split) - 1) < 1e-9):
-            raise ConfigError(f"split must be three non-negative shares summing to 1: {self.split}")
-        if self.region_radius is None:
-            object.__setattr__(self, "region_radius", default_region_radius(self.size))
-
-    @property
-    def n_shards(self) -> int:
-        return -(-self.count // self.shard_size)
-
-    def shard_range(self, shard_id: int) -> range:
-        lo = shard_id * self.shard_size
-        return range(lo, min(lo + self.shard_size, self.count))
-
-    def params(self) -> dict:
-        """JSON-ready parameters (what the manifest records)."""
-        d = asdict(self)
-        d["size"] = list(self.size)
-        d["families"] = list(self.families)
-        d["split"] = list(self.split)
-        return d
-
-    def params_hash(self) -> str:
-        blob = json.dumps({"v": fmt.FORMAT_VERSION, **self.params()}, sort_keys=True)
-        return hashlib.sha256(blob.encode()).hexdigest()[:16]
 
 
 def sample_seed(seed: int, index: int) -> int:
@@ -191,29 +121,9 @@ def _write_shard(job: tuple[str, GenerationConfig, int]) -> int:
     out, config, shard_id = job
     data, stats = _build_shard(config, shard_id)
     root = Path(out)
-    fmt.atomic_write_bytes(root / fmt.shard_name(shard_id), data)
-    fmt.atomic_write_json(root / "stats" / f"shard-{shard_id:05d}.json", stats)
+    atomic_write_bytes(root / shard_name(shard_id), data)
+    atomic_write_json(root / stats_name(shard_name(shard_id)), stats)
     return shard_id
-
-
-def load_complete_shard(root: Path, config: GenerationConfig, shard_id: int) -> dict | None:
-    """Arrays of shard ``shard_id`` if it exists, reads back and belongs to ``config``."""
-    path = root / fmt.shard_name(shard_id)
-    if not path.exists():
-        return None
-    try:
-        arrays = fmt.read_shard(path)
-    except DatasetError as exc:
-        log.warning("%s; regenerating it", exc)
-        return None
-    meta = arrays["meta"]
-    expected = config.shard_range(shard_id)
-    ok = (
-        meta.get("params_hash") == config.params_hash()
-        and meta.get("shard_id") == shard_id
-        and arrays["indices"].tolist() == list(expected)
-    )
-    return arrays if ok else None
 
 
 def _claim_directory(root: Path, config: GenerationConfig) -> None:
@@ -227,7 +137,7 @@ def _claim_directory(root: Path, config: GenerationConfig) -> None:
                 f"({existing.get('params')}); use another --out or delete that directory"
             )
     else:
-        fmt.atomic_write_json(gen_file, params)
+        atomic_write_json(gen_file, params)
 
 
 def generate_dataset(
@@ -250,6 +160,7 @@ def generate_dataset(
     part : (int, int)
         ``(I, K)``: make only shards ``j`` with ``j % K == I``. With ``K > 1`` the part is
         recorded in ``parts/`` and :func:`rpnn.data.merge.merge_parts` writes the manifest.
+        File names are those of :mod:`rpnn.data.layout`.
     progress : bool
         Show a progress bar.
 
@@ -258,8 +169,6 @@ def generate_dataset(
     Path
         ``manifest.json`` when the dataset is complete, else the part record.
     """
-    from rpnn.data.merge import finalize, write_part_record
-
     i, k = part
     if not 0 <= i < k:
         raise ConfigError(f"part must satisfy 0 <= I < K, got {i}/{k}")

@@ -4,33 +4,24 @@ from __future__ import annotations
 
 import hashlib
 import json
-import shutil
 from pathlib import Path
 
 import numpy as np
 
 from rpnn import __version__
 from rpnn.data import shards as fmt
-from rpnn.data.generate import GENERATION_FILE, MANIFEST_FILE, GenerationConfig, load_complete_shard
+from rpnn.data.layout import (
+    GENERATION_FILE,
+    MANIFEST_FILE,
+    GenerationConfig,
+    load_complete_shard,
+    load_generation_config,
+    part_record_name,
+    shard_name,
+    stats_name,
+)
 from rpnn.errors import DatasetError
-
-
-def load_generation_config(root: Path) -> GenerationConfig:
-    """The :class:`GenerationConfig` recorded in ``root/generation.json``."""
-    path = Path(root) / GENERATION_FILE
-    if not path.exists():
-        raise DatasetError(f"{root} is not an rpnn dataset directory (no {GENERATION_FILE})")
-    record = json.loads(path.read_text())
-    if record.get("format_version") != fmt.FORMAT_VERSION:
-        raise DatasetError(
-            f"{root} uses dataset format {record.get('format_version')}, this rpnn reads "
-            f"format {fmt.FORMAT_VERSION}; regenerate it with this version"
-        )
-    p = dict(record["params"])
-    p["size"] = tuple(p["size"])
-    p["families"] = tuple(p["families"])
-    p["split"] = tuple(p["split"])
-    return GenerationConfig(**p)
+from rpnn.fileio import atomic_write_bytes, atomic_write_json, sha256_file
 
 
 def split_indices(config: GenerationConfig, families: np.ndarray) -> dict[str, list[int]]:
@@ -82,16 +73,16 @@ def finalize(root: Path) -> Path:
         rng = config.shard_range(j)
         shard_records.append(
             {
-                "file": fmt.shard_name(j),
+                "file": shard_name(j),
                 "first_index": rng.start,
                 "count": len(rng),
-                "sha256": fmt.sha256_file(root / fmt.shard_name(j)),
+                "sha256": sha256_file(root / shard_name(j)),
             }
         )
     if missing:
         raise DatasetError(
             f"{root} misses {len(missing)} of {config.n_shards} shards (first: "
-            f"{fmt.shard_name(missing[0])}); generate the missing parts, then merge again"
+            f"{shard_name(missing[0])}); generate the missing parts, then merge again"
         )
     split = split_indices(config, families)
     digest = hashlib.sha256("".join(s["sha256"] for s in shard_records).encode()).hexdigest()
@@ -113,12 +104,9 @@ def finalize(root: Path) -> Path:
         "split": split,
     }
     path = root / MANIFEST_FILE
-    fmt.atomic_write_json(path, manifest)
+    # indent=1, sort_keys=True: the manifest's bytes are part of the dataset's identity.
+    atomic_write_json(path, manifest, indent=1, sort_keys=True)
     return path
-
-
-def part_record_name(part: tuple[int, int]) -> str:
-    return f"parts/part-{part[0]}-of-{part[1]}.json"
 
 
 def write_part_record(root: Path, config: GenerationConfig, part: tuple[int, int]) -> Path:
@@ -128,10 +116,10 @@ def write_part_record(root: Path, config: GenerationConfig, part: tuple[int, int
     record = {
         "part": [i, k],
         "params_hash": config.params_hash(),
-        "shards": {fmt.shard_name(j): fmt.sha256_file(root / fmt.shard_name(j)) for j in shard_ids},
+        "shards": {shard_name(j): sha256_file(root / shard_name(j)) for j in shard_ids},
     }
     path = Path(root) / part_record_name(part)
-    fmt.atomic_write_json(path, record)
+    atomic_write_json(path, record)
     return path
 
 
@@ -161,7 +149,7 @@ def merge_parts(out: str | Path, parts: list[str | Path]) -> Path:
         if load_generation_config(out) != config:
             raise DatasetError(f"{out} holds a dataset with other parameters; pick a new --out")
     else:
-        shutil.copyfile(sources[0] / GENERATION_FILE, out / GENERATION_FILE)
+        atomic_write_bytes(out / GENERATION_FILE, (sources[0] / GENERATION_FILE).read_bytes())
     for src in sources:
         if src.resolve() == out.resolve():
             continue
@@ -169,16 +157,16 @@ def merge_parts(out: str | Path, parts: list[str | Path]) -> Path:
             record = json.loads(record_path.read_text())
             for name, digest in record["shards"].items():
                 _copy_checked(src / name, out / name, digest)
-                stats = Path("stats") / Path(name).name.replace(".npz", ".json")
+                stats = stats_name(name)
                 if (src / stats).exists():
-                    fmt.atomic_write_bytes(out / stats, (src / stats).read_bytes())
+                    atomic_write_bytes(out / stats, (src / stats).read_bytes())
     return finalize(out)
 
 
 def _copy_checked(src: Path, dst: Path, digest: str) -> None:
-    if dst.exists() and fmt.sha256_file(dst) == digest:
+    if dst.exists() and sha256_file(dst) == digest:
         return
     data = src.read_bytes()
     if hashlib.sha256(data).hexdigest() != digest:
         raise DatasetError(f"{src} does not match the checksum its part recorded; regenerate it")
-    fmt.atomic_write_bytes(dst, data)
+    atomic_write_bytes(dst, data)

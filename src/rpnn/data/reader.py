@@ -10,8 +10,9 @@ from pathlib import Path
 import numpy as np
 
 from rpnn.data import shards as fmt
-from rpnn.data.generate import MANIFEST_FILE
+from rpnn.data.layout import GENERATION_FILE, MANIFEST_FILE
 from rpnn.errors import DatasetError
+from rpnn.fileio import sha256_file
 from rpnn.maps.grid import GridMap, PlanningProblem
 
 SPLITS = ("train", "val", "test")
@@ -83,7 +84,7 @@ class CempDataset:
             hint = (
                 "generation was interrupted or its parts are not merged: rerun the same "
                 "`rpnn generate` command, or `rpnn dataset merge`"
-                if (self.root / "generation.json").exists()
+                if (self.root / GENERATION_FILE).exists()
                 else "make one with `rpnn generate --out DIR --count N`"
             )
             raise DatasetError(f"{self.root} is not a finished rpnn dataset ({hint})")
@@ -132,7 +133,7 @@ class CempDataset:
     def verify(self) -> None:
         """Check every shard's SHA-256 against the manifest."""
         for s in self._shards:
-            if fmt.sha256_file(self.root / s["file"]) != s["sha256"]:
+            if sha256_file(self.root / s["file"]) != s["sha256"]:
                 raise DatasetError(
                     f"{self.root / s['file']} does not match its checksum in the manifest; "
                     "it was modified or damaged: regenerate that shard"

@@ -1,4 +1,4 @@
-"""The shard file format and atomic, byte-reproducible writes.
+"""The shard file format: deterministic ``.npz`` bytes and reading them back.
 
 A shard is a ``.npz`` file (a zip of ``.npy`` arrays, readable by :func:`numpy.load`)
 holding ``n`` consecutive samples. Maps and regions are bit-packed row-major with
@@ -20,17 +20,15 @@ name               dtype, shape       meaning
 ``meta``           uint8 (m,)         UTF-8 JSON: format version, shard id, parameter hash
 =================  =================  ====================================================
 
-Zip entries carry a fixed timestamp so the same content gives the same bytes. A shard is
-written to a temporary file, flushed to disk and renamed into place, so a file under its
-final name is always complete.
+Zip entries carry a fixed timestamp so the same content gives the same bytes. The
+generator writes a shard with :func:`rpnn.fileio.atomic_write_bytes`, so a file under its
+final name (:func:`rpnn.data.layout.shard_name`) is always complete.
 """
 
 from __future__ import annotations
 
-import hashlib
 import io
 import json
-import os
 import zipfile
 from pathlib import Path
 
@@ -53,35 +51,6 @@ SHARD_ARRAYS = (
     "meta",
 )
 _ZIP_DATE = (1980, 1, 1, 0, 0, 0)
-
-
-def shard_name(shard_id: int) -> str:
-    """Relative path of shard ``shard_id`` inside a dataset directory."""
-    return f"shards/shard-{shard_id:05d}.npz"
-
-
-def sha256_file(path: Path) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for block in iter(lambda: f.read(1 << 20), b""):
-            h.update(block)
-    return h.hexdigest()
-
-
-def atomic_write_bytes(path: Path, data: bytes) -> None:
-    """Write ``data`` to ``path`` so that ``path`` is never seen half-written."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
-    with open(tmp, "wb") as f:
-        f.write(data)
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
-
-
-def atomic_write_json(path: Path, obj: dict) -> None:
-    atomic_write_bytes(path, (json.dumps(obj, indent=1, sort_keys=True) + "\n").encode())
 
 
 def encode_shard(arrays: dict[str, np.ndarray]) -> bytes:

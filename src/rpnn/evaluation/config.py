@@ -130,7 +130,7 @@ class DatasetConfig:
 
     def generation(self):
         """The :class:`rpnn.data.GenerationConfig` these values describe."""
-        from rpnn.data.generate import GenerationConfig
+        from rpnn.data.layout import GenerationConfig
 
         return GenerationConfig(
             count=self.count, size=(self.size, self.size), seed=self.seed,

@@ -69,7 +69,7 @@ def ensure_dataset(cfg: DatasetConfig, *, progress: bool = True):
         the config (the message lists the differences).
     """
     from rpnn.data import CempDataset, generate_dataset
-    from rpnn.data.generate import MANIFEST_FILE
+    from rpnn.data.layout import MANIFEST_FILE
 
     root = Path(cfg.dir)
     gen = cfg.generation()
