@@ -9,6 +9,7 @@ MODULES = [
     "rpnn.maps.grid",
     "rpnn.oracle",
     "rpnn.maps.encoding",
+    "rpnn.maps.io.problem_png",
     "rpnn.data.layout",
     "rpnn.maps.families",
     "rpnn.planning.rrt_star",

@@ -143,6 +143,26 @@ def test_mask_rejects_bad_arrays(tmp_path):
 # ------------------------------------------------------------------- problem PNG
 
 
+def test_front_door_names_and_their_homes():
+    """rpnn.maps.io keeps every public name; each PNG concern lives in its own module."""
+    homes = {
+        "rpnn.maps.io.png": ("load_map_png", "save_map_png", "load_mask_png", "save_mask_png"),
+        "rpnn.maps.io.problem_png": (
+            "render_problem_rgb",
+            "parse_problem_rgb",
+            "save_problem_png",
+            "load_problem_png",
+        ),
+        "rpnn.maps.encoding": ("MARK_RADIUS_FRACTION", "default_mark_radius"),
+    }
+    for module, names in homes.items():
+        for name in names:
+            assert name in mio.__all__
+            obj = getattr(mio, name)
+            assert getattr(obj, "__module__", module) == module, name
+    assert all(hasattr(mio, name) for name in mio.__all__)
+
+
 def test_default_mark_radius():
     assert mio.default_mark_radius((256, 256)) == pytest.approx(3.84)
     assert mio.default_mark_radius((100, 200)) == pytest.approx(3.0)

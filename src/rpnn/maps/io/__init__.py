@@ -5,8 +5,9 @@ Formats
 RGB problem PNG (the paper's encoding)
     White = free, black = obstacle, a red disk at the start and a blue disk at the goal.
     :func:`save_problem_png` / :func:`load_problem_png`; the in-memory versions are
-    :func:`render_problem_rgb` / :func:`parse_problem_rgb`. Mark pixels are *free* cells.
-    In :mod:`rpnn.maps.io.png`.
+    :func:`render_problem_rgb` / :func:`parse_problem_rgb`. Mark pixels are *free* cells;
+    the disk radius is :func:`default_mark_radius` (:mod:`rpnn.maps.encoding`, the model
+    input's rule). In :mod:`rpnn.maps.io.problem_png`.
 Black/white (or greyscale) map PNG
     Dark = obstacle, light = free, transparent = free. :func:`save_map_png` /
     :func:`load_map_png`. In :mod:`rpnn.maps.io.png`.
@@ -43,6 +44,7 @@ from rpnn.errors import ConfigError, InvalidProblemError, MapFormatError
 from rpnn.maps.encoding import MARK_RADIUS_FRACTION, default_mark_radius
 from rpnn.maps.grid import GridMap, PlanningProblem
 from rpnn.maps.io._common import _existing_file, _make_problem
+from rpnn.maps.io._raster import _mark_masks, _read_image
 from rpnn.maps.io.movingai import (
     MovingAIScenario,
     load_movingai_map,
@@ -51,17 +53,12 @@ from rpnn.maps.io.movingai import (
     save_movingai_scen,
 )
 from rpnn.maps.io.npy import load_npy, save_npy
-from rpnn.maps.io.png import (
-    _mark_masks,
+from rpnn.maps.io.png import load_map_png, load_mask_png, save_map_png, save_mask_png
+from rpnn.maps.io.problem_png import (
     _problem_from_rgb,
-    _read_image,
-    load_map_png,
-    load_mask_png,
     load_problem_png,
     parse_problem_rgb,
     render_problem_rgb,
-    save_map_png,
-    save_mask_png,
     save_problem_png,
 )
 
