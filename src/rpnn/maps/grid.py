@@ -81,7 +81,7 @@ class GridMap:
 
         Free space is connected through shared cell edges only: two diagonal free cells
         whose other two neighbours are occupied meet at a pinch point, which a path may
-        not cross (DESIGN.md, collision rule).
+        not cross (docs/architecture.md, collision rule).
 
         Returns
         -------
