@@ -1,9 +1,9 @@
 """Region prediction with a trained model: from a problem to a region mask.
 
 The network runs at its training resolution (e.g. 128 px for 256-cell maps; other map
-shapes keep their aspect ratio, each side rounded to a multiple of :data:`NET_MULTIPLE`
-so every model accepts it); its probability map is upsampled bilinearly to the map and
-thresholded at 0.5 (docs/architecture.md).
+shapes keep their aspect ratio, each side rounded to a multiple of
+:data:`rpnn.maps.encoding.NET_MULTIPLE` so every model accepts it); its probability map
+is upsampled bilinearly to the map and thresholded at 0.5 (docs/architecture.md).
 Model loading, inference and planning are timed separately by the callers.
 """
 
@@ -20,6 +20,7 @@ import torch.nn.functional as F
 
 from rpnn.maps.encoding import encode_input, net_input_shape
 from rpnn.maps.grid import PlanningProblem
+from rpnn.models.checkpoint import load_model
 
 
 @dataclass(eq=False)
@@ -49,8 +50,6 @@ class RegionPredictor:
     @classmethod
     def load(cls, checkpoint: str | Path, *, device: str = "cpu") -> RegionPredictor:
         """Load a ``.safetensors`` checkpoint or a run directory (its ``best``)."""
-        from rpnn.models.checkpoint import load_model
-
         t0 = time.perf_counter()
         model, info = load_model(checkpoint, device=device)
         return cls(

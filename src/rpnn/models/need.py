@@ -32,7 +32,7 @@ Deviations from the original (all deliberate or forced by the missing code):
    "UNet-like encoder-decoder", not NEED's published table; the width multiplier
    ``config.width`` (paper scale 64) is ours.
 2. Input is this project's RGB encoding (white free, black obstacle, red start disk, blue
-   goal disk; see :mod:`rpnn.viz`) at any ``H, W`` divisible by 16, not NEED's own input
+   goal disk; see :mod:`rpnn.maps.encoding`) at any ``H, W`` divisible by 16, not NEED's own input
    format and fixed map size.
 3. Labels are the dilated *exact* optimal-path region of this project (see
    :func:`rpnn.oracle.region_mask`), not NEED's labels from (sub)optimal planner paths;

@@ -67,10 +67,10 @@ class TrainConfig:
         :func:`default_loss` for the model (``"mpt"`` for MPT, else ``"hybrid"``).
     resolution : int or None
         Model-side image size (longer side, pixels; see
-        :func:`rpnn.data.torch_dataset.target_shape`); both sides must be divisible by 16.
+        :func:`rpnn.maps.encoding.target_shape`); both sides must be divisible by 16.
         ``None`` = map resolution.
     encoding : {"rgb", "channels"}
-        Input encoding (:data:`rpnn.data.torch_dataset.ENCODINGS`).
+        Input encoding (:data:`rpnn.maps.encoding.ENCODINGS`).
     epochs : int
         Number of passes over the training split.
     batch_size : int

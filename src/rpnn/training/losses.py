@@ -49,7 +49,7 @@ Decisions the paper leaves open
   masks give exactly 0 and two empty masks give 0, not ``0/0``.
 * **Π^l** is ``adaptive_max_pool2d`` to the side output's size: "any region pixel in
   the block", the same rule the dataset uses to resample labels
-  (:func:`rpnn.data.torch_dataset.resample_label`); nearest-neighbour would drop
+  (:func:`rpnn.maps.encoding.resample_label`); nearest-neighbour would drop
   one-pixel-wide parts of the region.
 * **Per-level loss of deep supervision**: the same pixel losses as the row it belongs
   to, without the purity loss: ``wBCE + Dice`` for the ``wbce`` rows (the default),
