@@ -15,15 +15,6 @@ from rpnn.training import checkpoints as ckpt
 from rpnn.training.checkpoints import CheckpointError, load_model, read_info
 
 
-@pytest.fixture(autouse=True)
-def one_thread():
-    # Tiny models gain nothing from threads, and OpenMP spinning on a busy 2-core box hurts.
-    before = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield
-    torch.set_num_threads(before)
-
-
 def _model(name="rpnn", width=4, seed=0, **kw):
     torch.manual_seed(seed)
     return build_model(ModelConfig(name, width=width, **kw))

@@ -13,7 +13,6 @@ import sys
 
 import numpy as np
 import pytest
-import torch
 
 try:  # pytest puts tests/ on sys.path (no tests/__init__.py)
     from test_planners import DEFAULT_TERM, PROBLEMS, case, check_contract
@@ -36,14 +35,6 @@ NAMES = [
 #: Neural planners whose model ships with weights.
 AVAILABLE = [n for n in NAMES if NEURAL_PLANNERS[n] in BUNDLED]
 TIMING_KEYS = {"inference_time_s", "total_time_s", "load_time_s", "region_cells", "model"}
-
-
-@pytest.fixture(autouse=True, scope="module")
-def _one_thread():
-    threads = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield
-    torch.set_num_threads(threads)
 
 
 @pytest.fixture(scope="module")

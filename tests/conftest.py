@@ -1,0 +1,94 @@
+"""Fixtures shared by the test files: one torch thread, tiny datasets, a tiny trained run.
+
+Everything here is session-scoped and built on first use, so a file that needs a dataset
+or a trained model pays for it once per test session, whichever file asks first.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from rpnn.data import GenerationConfig, generate_dataset
+from rpnn.models import ModelConfig
+from rpnn.training.config import TrainConfig
+
+#: The training tests' dataset: 24 maps of 64 x 64 (train 20, val 2, test 2).
+TINY_DATA = GenerationConfig(count=24, size=(64, 64), shard_size=8, seed=3)
+
+#: A dataset whose test split holds every map family (8 maps: the seven scenarios), with
+#: train (9) and val (4) maps to train on: what the planning experiments need.
+SCENARIO_DATA = GenerationConfig(
+    count=21, size=(64, 64), shard_size=7, seed=3, split=(0.4, 0.2, 0.4)
+)
+
+#: A tiny RPNN at 32 px: ~15 iterations per 3-epoch run on TINY_DATA, about a second.
+TINY_TRAIN = TrainConfig(
+    model=ModelConfig("rpnn", width=6),
+    resolution=32,
+    epochs=3,
+    batch_size=4,
+    lr=3e-3,
+    t_0=10,
+    log_every=2,
+    device="cpu",
+)
+
+
+@pytest.fixture(autouse=True, scope="session")
+def one_thread():
+    """One torch thread: tiny models gain nothing from threads, and OpenMP spinning on a
+    busy 2-core machine hurts."""
+    import torch
+
+    before = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield
+    torch.set_num_threads(before)
+
+
+@pytest.fixture(scope="session")
+def tiny_data(tmp_path_factory) -> Path:
+    """The :data:`TINY_DATA` dataset directory."""
+    out = tmp_path_factory.mktemp("cemp-tiny")
+    generate_dataset(out, TINY_DATA, progress=False)
+    return out
+
+
+@pytest.fixture(scope="session")
+def scenario_data(tmp_path_factory) -> Path:
+    """The :data:`SCENARIO_DATA` dataset directory."""
+    out = tmp_path_factory.mktemp("cemp-scenarios")
+    generate_dataset(out, SCENARIO_DATA, progress=False)
+    return out
+
+
+@pytest.fixture(scope="session")
+def tiny_run(tiny_data, tmp_path_factory) -> tuple[Path, dict]:
+    """``(run directory, train() result)`` of :data:`TINY_TRAIN` on :func:`tiny_data`.
+
+    Read it, do not write to it: other files share it.
+    """
+    from rpnn.training import train
+
+    out = tmp_path_factory.mktemp("runs") / "tiny"
+    return out, train(tiny_data, TINY_TRAIN, out, progress=False)
+
+
+@pytest.fixture(scope="session")
+def dataset_section():
+    """``dataset_section(root)``: the ``dataset:`` mapping of an experiment config that
+    names the dataset at ``root`` with its generation parameters (``rpnn reproduce``
+    refuses a dataset made with other ones)."""
+
+    def section(root: Path) -> dict:
+        params = json.loads((Path(root) / "manifest.json").read_text())["params"]
+        return {
+            "dir": str(root), "count": params["count"], "size": params["size"][0],
+            "seed": params["seed"], "shard_size": params["shard_size"],
+            "split": params["split"], "workers": 1,
+        }  # fmt: skip
+
+    return section
