@@ -9,15 +9,14 @@ import os
 import shutil
 import subprocess
 import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
 import torch
 from safetensors.torch import load_file
 
+from conftest import TINY_TRAIN as TINY  # the config of the shared tiny_run fixture
 from rpnn.commands import train as train_cmd
-from rpnn.data import GenerationConfig, generate_dataset
 from rpnn.data.torch_dataset import RegionDataset
 from rpnn.errors import ConfigError
 from rpnn.models import ModelConfig, build_model
@@ -25,42 +24,6 @@ from rpnn.training import TrainConfig, list_presets, load_model, load_preset, tr
 from rpnn.training import checkpoints as ckpt
 from rpnn.training import loop as loop_mod
 from rpnn.training.metrics import dice
-
-# A tiny RPNN at 32 px: ~15 iterations per 3-epoch run, about a second on one core.
-TINY = TrainConfig(
-    model=ModelConfig("rpnn", width=6),
-    resolution=32,
-    epochs=3,
-    batch_size=4,
-    lr=3e-3,
-    t_0=10,
-    log_every=2,
-    device="cpu",
-)
-
-
-@pytest.fixture(autouse=True)
-def one_thread():
-    # Tiny models gain nothing from threads, and OpenMP spinning on a busy 2-core box hurts.
-    before = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield
-    torch.set_num_threads(before)
-
-
-@pytest.fixture(scope="session")
-def tiny_data(tmp_path_factory) -> Path:
-    out = tmp_path_factory.mktemp("cemp-train")
-    config = GenerationConfig(count=24, size=(64, 64), shard_size=8, seed=3)
-    generate_dataset(out, config, progress=False)
-    return out
-
-
-@pytest.fixture(scope="module")
-def tiny_run(tiny_data, tmp_path_factory):
-    out = tmp_path_factory.mktemp("runs") / "tiny"
-    result = train(tiny_data, TINY, out, progress=False)
-    return out, result
 
 
 def _weights(path) -> dict[str, torch.Tensor]:
@@ -98,10 +61,10 @@ def test_preset_errors(tmp_path):
         load_preset("nope")
     bad = tmp_path / "bad.yaml"
     bad.write_text("epochs: 3\nbatchsize: 4\n")
-    with pytest.raises(ConfigError, match="unknown training config keys \\['batchsize'\\]"):
+    with pytest.raises(ConfigError, match="training config: unknown key 'batchsize'; valid: amp, "):
         load_preset(bad)
     bad.write_text("model: {name: rpnn, depth: 3}\n")
-    with pytest.raises(ConfigError, match="unknown model config keys"):
+    with pytest.raises(ConfigError, match="model config: unknown key 'depth'; valid: in_channels"):
         load_preset(bad)
     good = tmp_path / "good.yaml"
     good.write_text("model: {name: unet, width: 8}\nresolution: 64\n")

@@ -15,8 +15,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "reproduce",
         help="reproduce a table or figure of the paper (records, summary, report, figures)",
         description=(
-            "Run one experiment of the paper (or `all`, in order) from "
-            "configs/reproduce/SCALE/EXPERIMENT.yaml, appending one record per run to "
+            "Run one experiment of the paper (or `all`, in order) from the config "
+            "rpnn/configs/reproduce/SCALE/EXPERIMENT.yaml shipped in the package, appending "
+            "one record per run to "
             "OUT/records.jsonl, then write OUT/summary.json, OUT/report.md (with the paper's "
             "numbers beside ours) and the figures. Interrupted runs resume: rerun the same "
             "command. The dataset and trained models are reused when present."
@@ -25,7 +26,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("experiment", choices=[*EXPERIMENTS, "all"])
     p.add_argument("--scale", default="cpu", choices=SCALES, help="config set (default cpu)")
     p.add_argument(
-        "--config", help="YAML config instead of configs/reproduce/SCALE/EXPERIMENT.yaml"
+        "--config",
+        help="YAML file whose keys override the shipped SCALE/EXPERIMENT.yaml config",
     )
     p.add_argument("--out", help="output folder (default reports/EXPERIMENT-SCALE)")
     p.add_argument(

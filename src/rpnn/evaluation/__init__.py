@@ -3,7 +3,7 @@
 One concern per module:
 
 * :mod:`~rpnn.evaluation.config` -- frozen experiment configs read from
-  ``configs/reproduce/<scale>/<experiment>.yaml`` (unknown keys raise ``ConfigError``).
+  ``rpnn/configs/reproduce/<scale>/<experiment>.yaml`` (unknown keys raise ``ConfigError``).
 * :mod:`~rpnn.evaluation.records` -- the append-only, resumable ``records.jsonl`` store.
 * :mod:`~rpnn.evaluation.stats` -- medians, quartiles (IQR) and success rates of runs.
 * :mod:`~rpnn.evaluation.scenarios` -- the deterministic choice of scenario problems.

@@ -1,4 +1,4 @@
-"""Experiment configs: ``configs/reproduce/<scale>/<experiment>.yaml`` -> frozen dataclasses.
+"""Experiment configs: ``rpnn/configs/reproduce/<scale>/<experiment>.yaml`` -> dataclasses.
 
 Each experiment reads one YAML mapping. Its keys are fields of :class:`ExperimentConfig`;
 which ones an experiment accepts is listed in :data:`EXPERIMENT_KEYS`, and any other key
@@ -26,12 +26,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from types import MappingProxyType
 
-import yaml
-
+from rpnn.config import check_keys, from_mapping, read_yaml_mapping, shipped_config
 from rpnn.errors import ConfigError
 
 __all__ = [
-    "CONFIG_DIR",
     "EXPERIMENTS",
     "EXPERIMENT_KEYS",
     "SCALES",
@@ -43,8 +41,9 @@ __all__ = [
     "load_config",
 ]
 
-#: ``configs/reproduce`` at the repository root.
-CONFIG_DIR = Path(__file__).resolve().parents[3] / "configs" / "reproduce"
+#: The folder of the experiment configs among the shipped configs
+#: (``rpnn/configs/reproduce/<scale>/<experiment>.yaml``).
+_REPRODUCE = "reproduce"
 
 #: Experiments in the order ``rpnn reproduce all`` runs them.
 EXPERIMENTS: tuple[str, ...] = (
@@ -76,23 +75,6 @@ EXPERIMENT_KEYS: dict[str, frozenset[str]] = {
     "fig7": frozenset(_COMMON | _PLAN | {"run"}),
     "fig8": frozenset({"table4_config", "table4_out", "planners"}),
 }
-
-
-def _check_keys(d: Mapping, valid, where: str) -> None:
-    if not isinstance(d, Mapping):
-        raise ConfigError(f"{where}: expected a mapping, got {type(d).__name__}")
-    for key in d:
-        if key not in valid:
-            raise ConfigError(f"{where}: unknown key {key!r}; valid: {', '.join(sorted(valid))}")
-
-
-def _build(cls, d: Mapping, where: str):
-    names = {f.name for f in dataclasses.fields(cls)}
-    _check_keys(d, names, where)
-    try:
-        return cls(**d)
-    except TypeError as exc:
-        raise ConfigError(f"{where}: {exc}") from None
 
 
 @dataclass(frozen=True)
@@ -187,17 +169,32 @@ class TrainRow:
 
 
 def _models(value) -> Mapping[str, ModelSource]:
-    if value is None:
-        value = {}
-    _check_keys(value, {"rpnn", "unet", "need", "mpt"}, "models")
+    """``models``: model name -> checkpoint source (a string or a :class:`ModelSource` mapping)."""
     out = {}
-    for name, src in value.items():
+    for name, src in check_keys(value or {}, {"rpnn", "unet", "need", "mpt"}, "models").items():
         if isinstance(src, str):
             src = {"checkpoint": src}
-        out[name] = (
-            src if isinstance(src, ModelSource) else _build(ModelSource, src, f"models.{name}")
-        )
+        if not isinstance(src, ModelSource):
+            src = from_mapping(ModelSource, src, f"models.{name}")
+        out[name] = src
     return MappingProxyType(out)
+
+
+def _dataset(value) -> DatasetConfig:
+    return from_mapping(DatasetConfig, value or {}, "dataset")
+
+
+def _rows(value) -> tuple[TrainRow, ...]:
+    return tuple(from_mapping(TrainRow, r, f"rows[{i}]") for i, r in enumerate(value or []))
+
+
+#: How :meth:`ExperimentConfig.from_dict` turns nested YAML values into field values.
+_CONVERT = {
+    "dataset": _dataset,
+    "models": _models,
+    "rows": _rows,
+    "train_overrides": lambda v: v or {},
+}
 
 
 _DEFAULT_MODELS = {"rpnn": "bundled", "unet": "bundled", "need": "bundled", "mpt": "bundled"}
@@ -219,7 +216,8 @@ class ExperimentConfig:
     seed : int
         Master seed; run seeds are ``SeedSequence(seed)`` children.
     train_preset : str
-        Training preset (``configs/train/<name>.yaml`` or a path) for ``checkpoint: train``.
+        Training preset (a name shipped in ``rpnn/configs/train`` or a ``.yaml`` path) for
+        ``checkpoint: train``.
     train_overrides : mapping
         :class:`~rpnn.training.TrainConfig` fields replaced on top of the preset.
     runs_dir : str or None
@@ -315,28 +313,16 @@ class ExperimentConfig:
         """
         if experiment not in EXPERIMENTS:
             raise ConfigError(f"unknown experiment {experiment!r}; valid: {', '.join(EXPERIMENTS)}")
-        d = dict(d or {})
         where = f"{experiment} config"
-        _check_keys(d, EXPERIMENT_KEYS[experiment] | {"experiment", "scale"}, where)
-        if d.pop("experiment", experiment) != experiment:
-            raise ConfigError(f"{where}: it says experiment {d['experiment']!r}")
-        d.setdefault("scale", scale)
-        if "dataset" in d:
-            d["dataset"] = _build(DatasetConfig, d["dataset"] or {}, "dataset")
-        if "models" in d:
-            d["models"] = _models(d["models"])
-        if "rows" in d:
-            rows = d["rows"] or []
-            d["rows"] = tuple(_build(TrainRow, r, f"rows[{i}]") for i, r in enumerate(rows))
-        for key in ("train_overrides",):
-            if key in d and not isinstance(d[key] or {}, Mapping):
-                raise ConfigError(f"{where}: {key} must be a mapping")
-            if key in d:
-                d[key] = d[key] or {}
-        try:
-            return cls(experiment=experiment, **d)
-        except TypeError as exc:
-            raise ConfigError(f"{where}: {exc}") from None
+        valid = EXPERIMENT_KEYS[experiment] | {"experiment", "scale"}
+        d = check_keys(d or {}, valid, where)
+        said = d.pop("experiment", experiment)
+        if said != experiment:
+            raise ConfigError(f"{where}: it says experiment {said!r}")
+        if not isinstance(d.get("train_overrides") or {}, Mapping):
+            raise ConfigError(f"{where}: train_overrides must be a mapping")
+        d = {"experiment": experiment, "scale": scale, **d}
+        return from_mapping(cls, d, where, valid=valid, convert=_CONVERT)
 
     def to_dict(self) -> dict:
         """JSON/YAML-ready fields (for the report)."""
@@ -362,19 +348,12 @@ class ExperimentConfig:
         return Path(self.runs_dir or f"runs/reproduce-{self.scale}")
 
 
-def config_path(experiment: str, scale: str) -> Path:
-    """``configs/reproduce/<scale>/<experiment>.yaml``."""
-    return CONFIG_DIR / scale / f"{experiment}.yaml"
+def config_path(experiment: str, scale: str):
+    """The shipped ``rpnn/configs/reproduce/<scale>/<experiment>.yaml`` (a Traversable).
 
-
-def _read_yaml(p: Path) -> dict:
-    try:
-        data = yaml.safe_load(p.read_text())
-    except yaml.YAMLError as exc:
-        raise ConfigError(f"{p} is not valid YAML: {exc}") from None
-    if data is not None and not isinstance(data, Mapping):
-        raise ConfigError(f"{p}: expected a mapping of config keys")
-    return dict(data or {})
+    It may not exist (an unknown scale); read it with :func:`load_config`.
+    """
+    return shipped_config(_REPRODUCE, scale, f"{experiment}.yaml")
 
 
 def load_config(experiment: str, *, scale: str = "cpu", path: str | Path | None = None):
@@ -384,7 +363,8 @@ def load_config(experiment: str, *, scale: str = "cpu", path: str | Path | None 
     ----------
     experiment : str
     scale : str
-        Picks ``configs/reproduce/<scale>/<experiment>.yaml`` and labels the outputs.
+        Picks the shipped ``rpnn/configs/reproduce/<scale>/<experiment>.yaml`` and labels
+        the outputs.
     path : path, optional
         A YAML file whose keys *override* the scale's config (``dataset`` key by key);
         the scale's file is then optional.
@@ -396,15 +376,16 @@ def load_config(experiment: str, *, scale: str = "cpu", path: str | Path | None 
     base_path = config_path(experiment, scale)
     if path is None and not base_path.is_file():
         raise ConfigError(
-            f"no config for {experiment} at {base_path} (valid scales: {', '.join(SCALES)})"
+            f"no shipped config for {experiment} at scale {scale!r} "
+            f"(valid scales: {', '.join(SCALES)}; or give a config file)"
         )
-    data = _read_yaml(base_path) if base_path.is_file() else {}
+    data = read_yaml_mapping(base_path) if base_path.is_file() else {}
     where = base_path
     if path is not None:
         p = Path(path)
         if not p.is_file():
             raise ConfigError(f"config file {p} does not exist")
-        extra = _read_yaml(p)
+        extra = read_yaml_mapping(p)
         if isinstance(data.get("dataset"), Mapping) and isinstance(extra.get("dataset"), Mapping):
             extra["dataset"] = {**data["dataset"], **extra["dataset"]}
         data.update(extra)

@@ -1,9 +1,10 @@
 """Training configuration: :class:`TrainConfig` and its YAML presets.
 
-A preset is a YAML file in ``configs/train/`` (``cpu``, ``paper``) whose keys are the
-fields of :class:`TrainConfig`; ``model`` is a mapping with the fields of
-:class:`~rpnn.models.base.ModelConfig`. :func:`load_preset` reads one by name (or from a
-path); :meth:`TrainConfig.override` applies command-line values on top of it.
+A preset is a YAML file whose keys are the fields of :class:`TrainConfig`; ``model`` is a
+mapping with the fields of :class:`~rpnn.models.base.ModelConfig`. The named presets
+(``cpu``, ``paper``) ship inside the package, in ``rpnn/configs/train/``.
+:func:`load_preset` reads one by name (or from a path); :meth:`TrainConfig.override`
+applies command-line values on top of it.
 
 Examples
 --------
@@ -19,24 +20,23 @@ True
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import yaml
-
+from rpnn.config import check_keys, from_mapping, read_yaml_mapping, shipped_config, shipped_names
 from rpnn.errors import ConfigError
 from rpnn.models.base import ModelConfig
 
 __all__ = [
-    "PRESET_DIR",
     "TrainConfig",
     "default_loss",
     "list_presets",
     "load_preset",
 ]
 
-#: Where the named presets live (``configs/train`` at the repository root).
-PRESET_DIR = Path(__file__).resolve().parents[3] / "configs" / "train"
+#: The folder of the named presets among the shipped configs (``rpnn/configs/train``).
+_PRESETS = "train"
 
 #: Fields that may change between an interrupted run and its ``--resume`` without
 #: changing the result (``epochs`` may grow to extend a run).
@@ -181,27 +181,9 @@ class TrainConfig:
         ConfigError
             On an unknown key (the message lists the valid ones) or a bad value.
         """
-        if not isinstance(d, dict):
-            raise ConfigError(f"a training config is a mapping, got {type(d).__name__}")
-        names = [f.name for f in dataclasses.fields(cls)]
-        unknown = sorted(set(d) - set(names))
-        if unknown:
-            raise ConfigError(f"unknown training config keys {unknown}; valid: {', '.join(names)}")
-        kwargs = dict(d)
-        model = kwargs.get("model", {})
-        if isinstance(model, dict):
-            model_keys = {"name", "width", "variant", "in_channels", "options"}
-            bad = sorted(set(model) - model_keys)
-            if bad:
-                raise ConfigError(
-                    f"unknown model config keys {bad}; valid: {', '.join(sorted(model_keys))}"
-                )
-            model = ModelConfig.from_dict({"name": "rpnn", "width": 64, **model})
-        kwargs["model"] = model
-        try:
-            return cls(**kwargs)
-        except TypeError as exc:
-            raise ConfigError(f"bad training config: {exc}") from None
+        if isinstance(d, Mapping):
+            d = {"model": {}, **d}  # a missing model is the default ModelConfig
+        return from_mapping(cls, d, "training config", convert={"model": _model_config})
 
     def override(
         self,
@@ -252,9 +234,18 @@ def _flat(d: dict, prefix: str = "") -> dict:
     return out
 
 
+def _model_config(value) -> ModelConfig:
+    """The ``model`` entry of a training config: a mapping of :class:`ModelConfig` fields."""
+    if not isinstance(value, Mapping):
+        return value  # a ModelConfig already, or a bad value TrainConfig rejects
+    fields = [f.name for f in dataclasses.fields(ModelConfig)]
+    model = check_keys(value, fields, "model config")
+    return ModelConfig.from_dict({"name": "rpnn", "width": 64, **model})
+
+
 def list_presets() -> list[str]:
-    """Names of the presets in :data:`PRESET_DIR`."""
-    return sorted(p.stem for p in PRESET_DIR.glob("*.yaml"))
+    """Names of the presets shipped in ``rpnn/configs/train``."""
+    return shipped_names(_PRESETS)
 
 
 def load_preset(name_or_path: str | Path) -> TrainConfig:
@@ -276,21 +267,16 @@ def load_preset(name_or_path: str | Path) -> TrainConfig:
         Unknown preset (the message lists the valid ones), unreadable YAML or bad keys.
     """
     text = str(name_or_path)
-    path = Path(text)
-    if not (text.endswith((".yaml", ".yml")) or path.is_file()):
-        path = PRESET_DIR / f"{text}.yaml"
-        if not path.is_file():
-            valid = ", ".join(list_presets()) or f"none found in {PRESET_DIR}"
+    source = Path(text)
+    if not (text.endswith((".yaml", ".yml")) or source.is_file()):
+        source = shipped_config(_PRESETS, f"{text}.yaml")
+        if not source.is_file():
+            valid = ", ".join(list_presets()) or "none shipped"
             raise ConfigError(f"unknown training preset {text!r}; valid: {valid} (or a .yaml path)")
-    elif not path.is_file():
-        raise ConfigError(f"training preset file {path} does not exist")
-    try:
-        data = yaml.safe_load(path.read_text())
-    except yaml.YAMLError as exc:
-        raise ConfigError(f"{path} is not valid YAML: {exc}") from None
-    if data is None:
-        data = {}
+    elif not source.is_file():
+        raise ConfigError(f"training preset file {source} does not exist")
+    data = read_yaml_mapping(source)
     try:
         return TrainConfig.from_dict(data)
     except ConfigError as exc:
-        raise ConfigError(f"{path}: {exc}") from None
+        raise ConfigError(f"{source}: {exc}") from None

@@ -1,5 +1,5 @@
 # Table 4 (paper §4.3) at paper scale: models trained with the `paper` training preset
-# (configs/train/paper.yaml: 256 px, width 64, 150 epochs; a GPU job) into
+# (256 px, width 64, 150 epochs; a GPU job) into
 # runs/reproduce-paper/<model>/, reused once finished.
 #
 #   rpnn reproduce table4 --scale paper        # -> reports/table4-paper/

@@ -1,7 +1,7 @@
 # Table 3 (paper §4.2): region prediction of UNet, NEED, MPT and RPNN on the test split.
 #
 #   rpnn reproduce table3 --scale paper       # -> reports/table3-paper/
-# Paper scale: every model trained with the paper preset (configs/train/paper.yaml, 256 px,
+# Paper scale: every model trained with the paper preset (train/paper.yaml, 256 px,
 # width 64, 150 epochs; a GPU job) into runs/reproduce-paper/<model>/, reused once finished.
 dataset:
   dir: data/cemp
