@@ -4,16 +4,16 @@
   on a log axis, whiskers at 1.5 IQR, outliers as dots.
 * :func:`problem_grid` -- a grid of map panels (map, region, tree, path) for Figs. 1, 6
   and 7, from the arrays stored beside the records.
-Every PNG is written to a temporary name and moved into place.
+Every PNG is written atomically (:func:`rpnn.fileio.atomic_output`).
 """
 
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
+
+from rpnn.fileio import atomic_output
 
 __all__ = ["fig8_boxplots", "problem_grid", "save_figure"]
 
@@ -40,18 +40,10 @@ def save_figure(fig, path: str | Path, dpi: int = 110) -> Path:
     """Write a matplotlib ``Figure`` as PNG atomically."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
 
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
     FigureCanvasAgg(fig)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=".png")
-    os.close(fd)
-    try:
+    with atomic_output(path, suffix=".png") as tmp:
         fig.savefig(tmp, format="png", dpi=dpi, bbox_inches="tight")
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return path
+    return Path(path)
 
 
 def fig8_boxplots(records: list[dict], planners: list[str], path: str | Path) -> Path | None:

@@ -1,10 +1,9 @@
-"""Report plumbing: provenance, atomic writes and markdown tables.
+"""Report plumbing: provenance, JSON summaries and markdown tables.
 
 Every ``report.md`` starts with :func:`provenance_section`: the exact command, the
 machine (platform, CPU count), the date, the rpnn version, the git commit (when the
-package runs from a checkout) and the config. Files are written to a temporary name in
-the same folder and moved into place with :func:`os.replace`, so a reader never sees
-half a summary or half a figure.
+package runs from a source checkout) and the config. Reports and summaries are written
+atomically (:mod:`rpnn.fileio`), so a reader never sees half a summary.
 """
 
 from __future__ import annotations
@@ -13,14 +12,15 @@ import json
 import os
 import platform
 import subprocess
-import tempfile
 from datetime import datetime, timezone
 from pathlib import Path
 
 import yaml
 
+from rpnn.fileio import atomic_write_text
+
 __all__ = [
-    "atomic_write_text",
+    "checkout_root",
     "fmt_iqr",
     "fmt_pct",
     "git_commit",
@@ -31,36 +31,33 @@ __all__ = [
     "write_json",
 ]
 
-_REPO = Path(__file__).resolve().parents[3]
 
+def checkout_root() -> Path | None:
+    """The source checkout rpnn runs from (``src/rpnn`` under it), ``None`` when installed."""
+    import rpnn
 
-def atomic_write_text(path: str | Path, text: str) -> Path:
-    """Write ``text`` to ``path`` through a temporary file and :func:`os.replace`."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return path
+    root = Path(rpnn.__file__).resolve().parents[2]
+    return root if (root / "pyproject.toml").is_file() else None
 
 
 def write_json(path: str | Path, obj) -> Path:
-    """:func:`atomic_write_text` of ``obj`` as indented JSON (non-finite floats -> null)."""
+    """Write ``obj`` atomically as indented JSON (non-finite floats -> null)."""
     from rpnn.evaluation.records import _clean
 
     return atomic_write_text(path, json.dumps(_clean(obj), indent=1, allow_nan=False) + "\n")
 
 
 def git_commit() -> str | None:
-    """Short commit of the checkout rpnn runs from (``+dirty`` with local changes)."""
+    """Short commit of the checkout rpnn runs from (``+dirty`` with local changes).
+
+    ``None`` for an installed package (no checkout) or where git is unavailable.
+    """
+    root = checkout_root()
+    if root is None:
+        return None
     try:
         run = lambda *a: subprocess.run(  # noqa: E731
-            ["git", *a], cwd=_REPO, capture_output=True, text=True, timeout=10, check=True
+            ["git", *a], cwd=root, capture_output=True, text=True, timeout=10, check=True
         ).stdout.strip()
         commit = run("rev-parse", "--short", "HEAD")
         dirty = run("status", "--porcelain", "--untracked-files=no")

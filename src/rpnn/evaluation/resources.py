@@ -11,13 +11,13 @@
 
 from __future__ import annotations
 
-import hashlib
 import json
 import logging
 from pathlib import Path
 
 from rpnn.errors import CheckpointError, ConfigError
 from rpnn.evaluation.config import DatasetConfig, ExperimentConfig
+from rpnn.fileio import sha256_file
 
 log = logging.getLogger(__name__)
 
@@ -27,22 +27,12 @@ __all__ = [
     "ensure_dataset",
     "ensure_trained",
     "resolve_checkpoint",
-    "sha256_file",
     "train_config",
 ]
 
 
 class ModelUnavailable(CheckpointError):
     """A configured model has no checkpoint yet (e.g. no bundled weights for it)."""
-
-
-def sha256_file(path: str | Path) -> str:
-    """SHA-256 hex digest of a file."""
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for chunk in iter(lambda: f.read(1 << 20), b""):
-            h.update(chunk)
-    return h.hexdigest()
 
 
 def _param_diffs(have: dict, want: dict) -> list[str]:

@@ -9,13 +9,14 @@ from __future__ import annotations
 
 from rpnn.evaluation.experiments import _regions
 from rpnn.evaluation.experiments._common import Context
-from rpnn.evaluation.report import atomic_write_text, markdown_table, provenance_section, write_json
+from rpnn.evaluation.report import markdown_table, provenance_section, write_json
 from rpnn.evaluation.resources import (
     ModelUnavailable,
     checkpoint_provenance,
     ensure_dataset,
     resolve_checkpoint,
 )
+from rpnn.fileio import atomic_write_text
 
 KEY_FIELDS = _regions.KEY_FIELDS
 summarise = _regions.summarise

@@ -10,8 +10,6 @@ the same for every planner, and ``record_tree=True``.
 
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -23,6 +21,7 @@ from rpnn.evaluation.methods import build_planners, needed_models
 from rpnn.evaluation.resources import ensure_dataset
 from rpnn.evaluation.runs import plan_record, run_seed
 from rpnn.evaluation.scenarios import pick_scenarios
+from rpnn.fileio import atomic_output
 
 KEY_FIELDS = ("scenario", "method")
 ARRAYS = "arrays"
@@ -30,12 +29,8 @@ ARRAYS = "arrays"
 
 def save_arrays(ctx: Context, name: str, **arrays) -> str:
     """Write ``OUT/arrays/<name>.npz`` atomically; return its path relative to ``OUT``."""
-    folder = ctx.out / ARRAYS
-    folder.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{name}.", suffix=".npz")
-    os.close(fd)
-    np.savez_compressed(tmp, **{k: v for k, v in arrays.items() if v is not None})
-    os.replace(tmp, folder / f"{name}.npz")
+    with atomic_output(ctx.out / ARRAYS / f"{name}.npz", suffix=".npz") as tmp:
+        np.savez_compressed(tmp, **{k: v for k, v in arrays.items() if v is not None})
     return f"{ARRAYS}/{name}.npz"
 
 

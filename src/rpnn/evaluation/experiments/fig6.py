@@ -12,11 +12,11 @@ from rpnn.evaluation.experiments import _panels
 from rpnn.evaluation.experiments._common import Context
 from rpnn.evaluation.figures import problem_grid
 from rpnn.evaluation.report import (
-    atomic_write_text,
     markdown_table,
     provenance_section,
     write_json,
 )
+from rpnn.fileio import atomic_write_text
 
 KEY_FIELDS = _panels.KEY_FIELDS
 MODELS = ("need", "mpt", "rpnn")

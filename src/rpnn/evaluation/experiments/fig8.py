@@ -2,7 +2,7 @@
 
 Fig. 8 runs nothing of its own: it reads ``table4_out/records.jsonl`` (default
 ``reports/table4-<scale>``) and, when that file is absent, runs Table 4 first with
-``table4_config`` (default ``configs/reproduce/<scale>/table4.yaml``).
+``table4_config`` (default: the shipped ``<scale>/table4.yaml``).
 """
 
 from __future__ import annotations
@@ -11,8 +11,9 @@ from pathlib import Path
 
 from rpnn.evaluation.experiments._common import Context
 from rpnn.evaluation.figures import fig8_boxplots
-from rpnn.evaluation.report import atomic_write_text, provenance_section, write_json
+from rpnn.evaluation.report import provenance_section, write_json
 from rpnn.evaluation.stats import group_records, summarise_runs
+from rpnn.fileio import atomic_write_text
 
 KEY_FIELDS = ()
 

@@ -10,8 +10,9 @@ from __future__ import annotations
 from rpnn.evaluation import paper
 from rpnn.evaluation.experiments import _regions
 from rpnn.evaluation.experiments._common import Context, load_predictors
-from rpnn.evaluation.report import atomic_write_text, provenance_section, write_json
+from rpnn.evaluation.report import provenance_section, write_json
 from rpnn.evaluation.resources import ensure_dataset
+from rpnn.fileio import atomic_write_text
 
 KEY_FIELDS = _regions.KEY_FIELDS
 MODELS = ("unet", "need", "mpt", "rpnn")

@@ -26,7 +26,6 @@ from rpnn.evaluation.experiments._common import Context, load_predictors, termin
 from rpnn.evaluation.figures import fig8_boxplots
 from rpnn.evaluation.methods import build_planners, model_of, needed_models
 from rpnn.evaluation.report import (
-    atomic_write_text,
     fmt_iqr,
     fmt_pct,
     markdown_table,
@@ -37,6 +36,7 @@ from rpnn.evaluation.resources import ensure_dataset
 from rpnn.evaluation.runs import plan_record, run_seed
 from rpnn.evaluation.scenarios import pick_scenarios, split_problems
 from rpnn.evaluation.stats import group_records, reduction, summarise_runs
+from rpnn.fileio import atomic_write_text
 
 log = logging.getLogger(__name__)
 
