@@ -4,33 +4,19 @@ import json
 
 import numpy as np
 import pytest
-import torch
 
 from rpnn.cli import main
-from rpnn.commands.evaluate import evaluate_split
-from rpnn.data import CempDataset, GenerationConfig, generate_dataset
+from rpnn.data import CempDataset
+from rpnn.evaluation.regions import evaluate_split
 from rpnn.inference import RegionPredictor, predict_region
 from rpnn.maps.io import load_mask_png, save_map_png
-from rpnn.models import ModelConfig
-from rpnn.training.config import TrainConfig
-from rpnn.training.loop import train
 from rpnn.training.metrics import dice
-
-TINY = TrainConfig(
-    model=ModelConfig("rpnn", width=6), resolution=32, epochs=2, batch_size=4, lr=3e-3,
-    t_0=10, device="cpu",
-)  # fmt: skip
 
 
 @pytest.fixture(scope="module")
-def run(tmp_path_factory):
-    torch.set_num_threads(1)
-    data = tmp_path_factory.mktemp("cemp-infer")
-    generate_dataset(data, GenerationConfig(count=24, size=(64, 64), shard_size=8, seed=5),
-                     progress=False)  # fmt: skip
-    out = tmp_path_factory.mktemp("runs") / "tiny"
-    train(data, TINY, out, progress=False)
-    return data, out
+def run(tiny_data, tiny_run):
+    """The shared tiny dataset and the run trained on it (tests/conftest.py)."""
+    return tiny_data, tiny_run[0]
 
 
 def test_predictor_upsamples_to_map_and_thresholds(run):

@@ -28,43 +28,20 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=run)
 
 
-def evaluate_split(data, predictor, split="test", *, batch=16, limit=None, threshold=0.5,
-                   progress=True) -> dict:  # fmt: skip
-    """Metrics of ``predictor`` over a split (see :func:`rpnn.training.metrics.summarise`)."""
-    from tqdm.auto import tqdm
-
-    from rpnn.data.reader import CempDataset
-    from rpnn.evaluation.regions import iter_region_metrics
-    from rpnn.training.metrics import summarise
-
-    ds = data if isinstance(data, CempDataset) else CempDataset(data)
-    indices = ds.split_indices(split)[:limit]
-    rows = []
-    with tqdm(total=len(indices), unit="map", disable=not progress, desc="evaluate") as bar:
-        for _, metrics in iter_region_metrics(ds, predictor, indices, batch=batch,
-                                              threshold=threshold):  # fmt: skip
-            rows.append(metrics)
-            bar.update(1)
-    return summarise(rows)
-
-
 def run(args: argparse.Namespace) -> int:
-    from rpnn.inference import RegionPredictor
+    from rpnn.evaluation.regions import evaluate_checkpoint
 
-    predictor = RegionPredictor.load(args.checkpoint)
-    summary = evaluate_split(
-        args.data, predictor, args.split, batch=args.batch, limit=args.limit,
+    result = evaluate_checkpoint(
+        args.data, args.checkpoint, args.split, batch=args.batch, limit=args.limit,
         threshold=args.threshold, progress=not args.no_progress,
     )  # fmt: skip
-    summary.update(
-        {"split": args.split, "checkpoint": str(args.checkpoint), "model": predictor.info["model"]}
-    )
     if args.json:
-        print(json.dumps(summary))
+        print(json.dumps(result.to_dict()))
         return 0
+    summary = result.metrics
     print(
-        f"{args.split}: {summary['count']} samples, model {predictor.info['model']['name']} "
-        f"at {predictor.resolution} px"
+        f"{args.split}: {summary['count']} samples, model {result.model['name']} "
+        f"at {result.resolution} px"
     )
     print(f"Dice            {100 * summary['dice_mean']:.2f} ± {100 * summary['dice_std']:.2f} %")
     for key in ("iou", "precision", "recall", "path_coverage", "connectivity"):
