@@ -20,7 +20,10 @@ try:  # pytest puts tests/ on sys.path (no tests/__init__.py)
 except ImportError:  # pragma: no cover - run from the repository root as a package
     from tests.reference import lattice, visgraph_slow
 
+from rpnn import oracle
+from rpnn.errors import UnreachableGoalError
 from rpnn.geometry import path_is_free, segment_is_free
+from rpnn.maps import GridMap, PlanningProblem, families
 
 
 def grid(text: str) -> np.ndarray:
@@ -338,10 +341,6 @@ def test_lattice_paths_pass_the_kernel():
 
 def oracle_cost(occ, s, g):
     """``(cost, path)`` of ``rpnn.oracle.shortest_path``; ``(inf, None)`` if unreachable."""
-    oracle = pytest.importorskip("rpnn.oracle")
-    from rpnn.errors import UnreachableGoalError
-    from rpnn.maps import GridMap, PlanningProblem
-
     try:
         res = oracle.shortest_path(PlanningProblem(GridMap(occ), s, g))
     except UnreachableGoalError:
@@ -390,7 +389,6 @@ def test_oracle_never_longer_than_lattice():
 
 
 def test_oracle_never_longer_than_lattice_on_families():
-    families = pytest.importorskip("rpnn.maps.families")
     rng = np.random.default_rng(6)
     for name in sorted(families.FAMILIES):
         grid_map = families.generate_map(name, (40, 40), rng)
