@@ -154,12 +154,10 @@ def _recompute(records):
 
 
 @pytest.mark.slow
-def test_reproduce_table4_tiny_end_to_end_and_resume(tmp_path):
-    data = tmp_path / "cemp"
+def test_reproduce_table4_tiny_end_to_end_and_resume(scenario_data, dataset_section, tmp_path):
     out = tmp_path / "out"
     cfg = {
-        "dataset": {"dir": str(data), "count": 14, "size": 64, "seed": 3, "workers": 1,
-                    "shard_size": 7, "split": [0.0, 0.0, 1.0]},
+        "dataset": dataset_section(scenario_data),
         "models": {"rpnn": "bundled"},
         "runs": 2,
         "max_samples": 800,
@@ -225,6 +223,108 @@ def test_reproduce_table4_tiny_end_to_end_and_resume(tmp_path):
         from rpnn.evaluation.resources import ensure_dataset
 
         ensure_dataset(load_config("table4", path=path).dataset)
+
+
+# ------------------------------------------------------------ every experiment, tiny
+
+EXPERIMENTS = ("table1", "table2", "table3", "table4", "fig1", "fig6", "fig7", "fig8")
+#: The figure each experiment draws.
+FIGURES = {"table4": "fig8.png", "fig1": "fig1.png", "fig6": "fig6.png", "fig7": "fig7.png",
+           "fig8": "fig8.png"}  # fmt: skip
+
+
+def _tiny_config(experiment, tmp, tiny, scenarios, run) -> tuple[dict, int]:
+    """A config that runs ``experiment`` in seconds, and how many records it makes.
+
+    ``tiny`` and ``scenarios`` are ``dataset:`` sections (the training tests' dataset,
+    whose test split has 2 maps; the one whose test split holds every family); ``run`` is
+    the shared tiny trained RPNN.
+    """
+    plan = {"dataset": scenarios, "models": {"rpnn": run}, "max_samples": 300,
+            "warmup": False, "planners": ["rrt-star", "rpnn-rrt-star"]}  # fmt: skip
+    if experiment == "table1":  # trains its row with the shipped cpu preset, made tiny
+        overrides = {"epochs": 1, "resolution": 32, "batch_size": 8, "device": "cpu"}
+        return {"dataset": tiny, "runs_dir": str(tmp / "runs"), "train_preset": "cpu",
+                "train_overrides": overrides, "batch": 4,
+                "rows": [{"name": "conv-down", "variant": "conv-down",
+                          "loss": "bce+dice"}]}, 2  # fmt: skip
+    if experiment == "table2":
+        return {"dataset": tiny, "rows": [{"name": "shared", "checkpoint": run}]}, 2
+    if experiment == "table3":  # a missing checkpoint is skipped and named in the report
+        return {"dataset": tiny, "models": {"rpnn": run, "mpt": str(tmp / "nope")}}, 2
+    if experiment == "table4":  # 7 scenarios x 2 planners + 7 split problems x 2 + sweep 7
+        return {**plan, "runs": 1, "split_problems_per_family": 1, "sweep_biases": [1.0],
+                "sweep_runs": 1}, 14 + 14 + 7  # fmt: skip
+    if experiment == "fig1":
+        return {**plan, "scenario": 2}, 2
+    if experiment == "fig6":  # truth and RPNN per scenario
+        return {"dataset": scenarios, "models": {"rpnn": run}}, 14
+    if experiment == "fig7":
+        return plan, 14
+    table4 = tmp / "t4.yaml"  # fig8 runs Table 4 first when its records are absent
+    table4.write_text(
+        yaml.safe_dump(
+            {
+                **plan,
+                "planners": ["rrt-star"],
+                "runs": 1,
+                "split_problems_per_family": 0,
+                "sweep_biases": [],
+            }
+        )
+    )
+    return {"table4_config": str(table4), "table4_out": str(tmp / "t4"),
+            "planners": ["rrt-star"]}, 7  # fmt: skip
+
+
+def _outputs(out, figure) -> dict[str, bytes]:
+    names = ["summary.json", "report.md", *([figure] if figure else [])]
+    return {n: (out / n).read_bytes() for n in names}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("experiment", EXPERIMENTS)
+def test_every_experiment_runs_tiny(experiment, tiny_data, scenario_data, tiny_run,
+                                    dataset_section, tmp_path, monkeypatch):  # fmt: skip
+    from rpnn.evaluation.experiments import module
+
+    monkeypatch.chdir(tmp_path)  # nothing lands in the checkout (runs/, reports/)
+    cfg, count = _tiny_config(experiment, tmp_path, dataset_section(tiny_data),
+                              dataset_section(scenario_data), str(tiny_run[0]))  # fmt: skip
+    path = tmp_path / f"{experiment}.yaml"
+    path.write_text(yaml.safe_dump(cfg))
+    out = tmp_path / "out"
+    argv = ["reproduce", experiment, "--config", str(path), "--out", str(out), "--no-progress"]
+    assert main(argv) == 0
+
+    source = tmp_path / "t4" if experiment == "fig8" else out
+    records = read_records(source / "records.jsonl")
+    assert len(records) == count
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary.pop("experiment") == experiment
+    assert summary == json.loads(json.dumps(module(experiment).summarise(records)))
+    report = (out / "report.md").read_text()
+    assert report.startswith("# ") and "## How this was made" in report
+    assert f"rpnn reproduce {experiment} --scale cpu --config {path}" in report
+    figure = FIGURES.get(experiment)
+    if figure:
+        assert (out / figure).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+        assert f"({figure})" in report
+    for r in records:  # the figure experiments store each panel's arrays beside its record
+        if "arrays" in r:
+            with np.load(out / r["arrays"]) as z:
+                assert z["occupancy"].shape == (64, 64)
+    if experiment == "table1":  # its row was trained, with the experiment's run name
+        assert (tmp_path / "runs" / "table1-conv-down" / "best.safetensors").is_file()
+    if experiment == "table3":
+        assert "mpt" in report.split("**Not run**")[1]
+
+    # --report-only redraws the same summary, report and figure from the stored files.
+    before = _outputs(out, figure)
+    for name in before:
+        (out / name).unlink()
+    assert main([*argv, "--report-only"]) == 0
+    assert _outputs(out, figure) == before
 
 
 @pytest.mark.parametrize(
