@@ -25,9 +25,13 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import MappingProxyType
+from typing import TYPE_CHECKING
 
 from rpnn.config import check_keys, from_mapping, read_yaml_mapping, shipped_config
 from rpnn.errors import ConfigError
+
+if TYPE_CHECKING:
+    from importlib.resources.abc import Traversable
 
 __all__ = [
     "EXPERIMENTS",
@@ -348,8 +352,8 @@ class ExperimentConfig:
         return Path(self.runs_dir or f"runs/reproduce-{self.scale}")
 
 
-def config_path(experiment: str, scale: str):
-    """The shipped ``rpnn/configs/reproduce/<scale>/<experiment>.yaml`` (a Traversable).
+def config_path(experiment: str, scale: str) -> Traversable:
+    """The shipped ``rpnn/configs/reproduce/<scale>/<experiment>.yaml``.
 
     It may not exist (an unknown scale); read it with :func:`load_config`.
     """
