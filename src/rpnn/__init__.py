@@ -9,19 +9,7 @@ weights, :mod:`rpnn.weights`) and the RRT* planners. One call plans a path:
 
 from rpnn.errors import RpnnError
 from rpnn.maps.grid import GridMap, PlanningProblem
-
-
-def _installed_version() -> str:
-    # pyproject.toml is the one source of the version; the installed metadata carries it.
-    from importlib.metadata import PackageNotFoundError, version
-
-    try:
-        return version("rpnn")
-    except PackageNotFoundError:  # a source tree on sys.path that was never installed
-        return "0+unknown"
-
-
-__version__ = _installed_version()
+from rpnn.version import __version__
 
 __all__ = ["GridMap", "PlanningProblem", "RpnnError", "__version__", "plan", "predict_region"]
 

@@ -11,8 +11,8 @@ import importlib
 import logging
 import sys
 
-from rpnn import __version__
 from rpnn.errors import RpnnError
+from rpnn.version import __version__
 
 # name -> module under rpnn.commands; explicit so the help lists them in this order.
 COMMANDS: dict[str, str] = {

@@ -8,7 +8,6 @@ from pathlib import Path
 
 import numpy as np
 
-from rpnn import __version__
 from rpnn.data import shards as fmt
 from rpnn.data.layout import (
     GENERATION_FILE,
@@ -22,6 +21,7 @@ from rpnn.data.layout import (
 )
 from rpnn.errors import DatasetError
 from rpnn.fileio import atomic_write_bytes, atomic_write_json, sha256_file
+from rpnn.version import __version__
 
 
 def split_indices(config: GenerationConfig, families: np.ndarray) -> dict[str, list[int]]:

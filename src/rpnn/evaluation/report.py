@@ -87,7 +87,7 @@ def machine() -> dict:
 
 def provenance(command: str, config: dict) -> dict:
     """What made a result: command, config, machine, date, rpnn version, git commit."""
-    from rpnn import __version__
+    from rpnn.version import __version__
 
     return {
         "command": command,

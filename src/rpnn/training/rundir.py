@@ -141,7 +141,7 @@ def check_run(out: Path, config: TrainConfig, data_sha: str, resume: bool) -> bo
 
 
 def _rpnn_version() -> str:
-    from rpnn import __version__
+    from rpnn.version import __version__
 
     return __version__
 
