@@ -5,6 +5,7 @@ import math
 
 import pytest
 import torch
+from torch.nn import functional as F
 
 from rpnn.errors import ConfigError
 from rpnn.models.base import SegOutput
@@ -305,6 +306,56 @@ def test_total_loss_terms_match_the_pure_functions():
         assert terms[k] == pytest.approx(v.item(), rel=1e-6), k
     manual = 2 * wbce + 0.5 * bce + 3 * dice + 0.25 * pur + sup
     assert torch.allclose(loss, manual, rtol=1e-6)
+
+
+def test_total_loss_gradients_match_the_pure_functions():
+    """The fused loss (one purity convolution per level, a label pyramid) has the
+    gradient of the plain sum of the pure terms."""
+    cfg = L.LossConfig(alpha=1.0)
+    base, target = rpnn_output(), region_target()
+
+    def fresh():
+        return SegOutput(
+            base.logits.detach().clone().requires_grad_(),
+            tuple(s.detach().clone().requires_grad_() for s in base.side),
+        )
+
+    fused = fresh()
+    L.total_loss(fused, target, cfg)[0].backward()
+    plain = fresh()
+    prob = torch.sigmoid(plain.logits)
+
+    def level(s, t):
+        ps = torch.sigmoid(s)
+        return L.weighted_bce(s, t, L.purity_weights(t, ps)) + L.dice_loss(ps, t)
+
+    manual = (
+        L.weighted_bce(plain.logits, target, L.purity_weights(target, prob))
+        + L.dice_loss(prob, target)
+        + L.purity_loss(prob, target)
+        + sum(
+            b * level(s, F.adaptive_max_pool2d(target, s.shape[-2:]))
+            for b, s in zip(L.deep_supervision_weights(len(plain.side)), plain.side)
+        )
+    )
+    manual.backward()
+    for a, b in zip((fused.logits, *fused.side), (plain.logits, *plain.side)):
+        assert torch.allclose(a.grad, b.grad, rtol=1e-5, atol=1e-9)
+
+
+def test_deep_supervision_label_pyramid_equals_pooling_the_full_label():
+    target = torch.rand(2, 1, 128, 96, generator=torch.Generator().manual_seed(1)) > 0.8
+    target = target.float()
+    sizes = [(64, 48), (32, 24), (16, 12), (5, 3), (2, 1)]  # halvings, then odd sizes
+    seen = []
+
+    def record(s, t):
+        seen.append(t)
+        return s.sum()
+
+    L.deep_supervision_loss([torch.zeros(2, 1, *hw) for hw in sizes], target, record)
+    for t, hw in zip(seen, sizes, strict=True):
+        assert torch.equal(t, F.adaptive_max_pool2d(target, hw)), hw
 
 
 def test_total_loss_without_side_outputs_has_no_sup_term():

@@ -23,6 +23,7 @@ from rpnn.models import ModelConfig, build_model
 from rpnn.training import TrainConfig, list_presets, load_model, load_preset, rundir, train
 from rpnn.training import loop as loop_mod
 from rpnn.training.metrics import dice
+from rpnn.training.precision import recorded_mode
 
 
 def _weights(path) -> dict[str, torch.Tensor]:
@@ -158,12 +159,16 @@ def test_validation_dice_matches_metrics(tiny_run, tiny_data):
     """The loop's validation Dice = mean of metrics.dice over val samples at 32 px."""
     out, result = tiny_run
     model, info = load_model(out, which="last")
+    mode = recorded_mode(json.loads((out / "config.json").read_text()), "cpu")
+    model = mode.model(model)
     ds = RegionDataset(tiny_data, "val", resolution=info["resolution"])
     scores = []
     with torch.no_grad():
         for i in range(len(ds)):
             item = ds[i]
-            prob = torch.sigmoid(model(item["input"][None]).logits)[0, 0]
+            with mode.autocast():
+                logits = model(mode.batch(item["input"][None])).logits
+            prob = torch.sigmoid(logits.float())[0, 0]
             scores.append(dice(prob.numpy() > 0.5, item["label"][0].numpy() > 0.5))
     assert result["history"][-1]["val_dice"] == pytest.approx(np.mean(scores), abs=1e-12)
 

@@ -37,7 +37,14 @@ def _add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--workers", type=non_negative_int, help="data-loading worker processes")
     p.add_argument("--seed", type=int)
     p.add_argument("--device", choices=("auto", "cpu", "cuda"), help="default auto")
-    p.add_argument("--no-amp", action="store_true", help="no mixed precision on CUDA")
+    p.add_argument(
+        "--no-amp",
+        action="store_true",
+        help="float32 throughout (default: float16 on CUDA, bfloat16 on a CPU that has it)",
+    )
+    p.add_argument(
+        "--no-channels-last", action="store_true", help="keep tensors in the contiguous layout"
+    )
     p.add_argument("--resume", action="store_true", help="continue RUN from its last checkpoint")
     p.add_argument("--no-progress", action="store_true", help="hide the progress bar")
     p.set_defaults(func=run)
@@ -75,6 +82,7 @@ def build_config(args: argparse.Namespace):
         seed=args.seed,
         device=args.device,
         amp=False if args.no_amp else None,
+        channels_last=False if args.no_channels_last else None,
     )
 
 

@@ -40,7 +40,11 @@ _PRESETS = "train"
 
 #: Fields that may change between an interrupted run and its ``--resume`` without
 #: changing the result (``epochs`` may grow to extend a run).
-RESUMABLE_FIELDS = frozenset({"epochs", "num_workers", "log_every", "device", "in_memory"})
+#: ``amp`` and ``channels_last`` are checked through the run's recorded numeric mode
+#: instead (:func:`rpnn.training.precision.check_resume`).
+RESUMABLE_FIELDS = frozenset(
+    {"epochs", "num_workers", "log_every", "device", "in_memory", "amp", "channels_last"}
+)
 
 DEVICES = ("auto", "cpu", "cuda")
 
@@ -95,8 +99,12 @@ class TrainConfig:
     in_memory : bool
         Keep every dataset shard in memory (about 16 kB per 256 x 256 sample).
     amp : bool
-        Mixed precision (float16 autocast + gradient scaling) when training on CUDA;
-        ignored on CPU.
+        Mixed precision: float16 autocast + gradient scaling on CUDA, bfloat16 autocast
+        on a CPU with bfloat16 instructions (float32 on one without); losses and metrics
+        stay float32 (:mod:`rpnn.training.precision`).
+    channels_last : bool
+        Keep weights and batches in the channels-last memory format (faster convolutions
+        on CPU and CUDA).
     grad_clip : float or None
         Clip the global gradient norm to this value; ``None`` = no clipping.
     log_every : int
@@ -122,6 +130,7 @@ class TrainConfig:
     num_workers: int = 0
     in_memory: bool = True
     amp: bool = True
+    channels_last: bool = True
     grad_clip: float | None = None
     log_every: int = 50
     val_every: int = 1

@@ -24,8 +24,11 @@ What one run does (paper §4.1 where it says, our choices where it does not):
   ``torch.use_deterministic_algorithms`` is on during training. (Identical on the same
   machine, PyTorch build and thread count.) The global RNG state is restored when
   :func:`train` returns.
-* **Devices.** CUDA when available (``config.device="auto"``), with float16 autocast and
-  :class:`torch.amp.GradScaler` when ``config.amp``; under ``torchrun`` every process
+* **Devices and precision.** CUDA when available (``config.device="auto"``). With
+  ``config.amp``: float16 autocast and :class:`torch.amp.GradScaler` on CUDA, bfloat16
+  autocast on a CPU that has it; ``config.channels_last`` stores weights and batches
+  channels-last (:mod:`rpnn.training.precision`; the mode is recorded and a resume must
+  use the same one); under ``torchrun`` every process
   trains a :class:`~torch.nn.parallel.DistributedDataParallel` replica on its
   :class:`~torch.utils.data.DistributedSampler` share (``nccl`` on CUDA, ``gloo`` on
   CPU, see :mod:`rpnn.training.distributed`); validation is split over the ranks and
@@ -53,6 +56,7 @@ from rpnn.training import distributed as D
 from rpnn.training import rundir
 from rpnn.training.config import TrainConfig
 from rpnn.training.logs import TrainingLog
+from rpnn.training.precision import Mode, check_resume, resolve_mode
 from rpnn.training.resume import load_training_state, save_training_state
 
 log = logging.getLogger(__name__)
@@ -96,7 +100,7 @@ def _backend_flags(device: torch.device):
 
 
 @torch.no_grad()
-def validate(model, loader, device, *, amp: bool = False) -> tuple[float, int]:
+def validate(model, loader, device, *, mode: Mode | None = None) -> tuple[float, int]:
     """Sum and count of per-sample Dice (threshold 0.5 on the sigmoid) over ``loader``.
 
     Parameters
@@ -106,8 +110,8 @@ def validate(model, loader, device, *, amp: bool = False) -> tuple[float, int]:
     loader : iterable of dict
         Batches with ``"input"`` (B, 3, H, W) and ``"label"`` (B, 1, H, W).
     device : torch.device
-    amp : bool
-        float16 autocast (CUDA).
+    mode : Mode, optional
+        Precision and memory format of the forward pass (default float32, contiguous).
 
     Returns
     -------
@@ -116,13 +120,14 @@ def validate(model, loader, device, *, amp: bool = False) -> tuple[float, int]:
     """
     from rpnn.training.metrics import dice
 
+    mode = mode or Mode(device.type)
     was_training = model.training
     model.eval()
     total, count = 0.0, 0
     try:
         for batch in loader:
-            x = batch["input"].to(device, non_blocking=True)
-            with torch.autocast(device_type=device.type, dtype=torch.float16, enabled=amp):
+            x = mode.batch(batch["input"].to(device, non_blocking=True))
+            with mode.autocast():
                 logits = model(x).logits
             pred = (logits.float() > 0).cpu().numpy()  # sigmoid(z) > 0.5  <=>  z > 0
             label = batch["label"].numpy() > 0.5
@@ -137,14 +142,14 @@ def validate(model, loader, device, *, amp: bool = False) -> tuple[float, int]:
 # ---------------------------------------------------------------------- training
 
 
-def _loss_step(model, batch, device, loss_cfg, use_amp):
+def _loss_step(model, batch, device, loss_cfg, mode: Mode):
     """Forward + loss of one batch (module-level so tests can interrupt a run here)."""
     from rpnn.models.base import SegOutput
     from rpnn.training.losses import total_loss
 
-    x = batch["input"].to(device, non_blocking=True)
+    x = mode.batch(batch["input"].to(device, non_blocking=True))
     y = batch["label"].to(device, non_blocking=True)
-    with torch.autocast(device_type=device.type, dtype=torch.float16, enabled=use_amp):
+    with mode.autocast():
         out = model(x)
     out = SegOutput(
         out.logits.float(),
@@ -226,7 +231,7 @@ def _agree(dist: D.DistInfo, fn):
     return result
 
 
-def _prepare(data_dir: Path, config: TrainConfig, out: Path, resume: bool) -> tuple:
+def _prepare(data_dir: Path, config: TrainConfig, out: Path, resume: bool, mode: Mode) -> tuple:
     """Loss preset, datasets and the freshly initialised model; whether to resume.
 
     Returns ``(loss_cfg, cemp, train_ds, val_ds, model, do_resume)``. The weights are
@@ -265,6 +270,8 @@ def _prepare(data_dir: Path, config: TrainConfig, out: Path, resume: bool) -> tu
     torch.manual_seed(config.seed)
     model = build_model(config.model)
     do_resume = rundir.check_run(out, config, cemp.manifest["dataset_sha256"], resume)
+    if do_resume:
+        check_resume(rundir.read_run(out)[0], mode, out)
     return loss_cfg, cemp, train_ds, val_ds, model, do_resume
 
 
@@ -290,7 +297,7 @@ class _Run:
         self.dist = dist
         self.main = dist.is_main
         self.device = dist.device
-        self.use_amp = bool(config.amp and self.device.type == "cuda")
+        self.mode = resolve_mode(config.amp, config.channels_last, self.device)
         # Loop state: saved in last.state.* after every epoch and restored on resume.
         self.start_epoch, self.global_iter, self.elapsed = 0, 0, 0.0
         self.best: dict = {"epoch": None, "val_dice": None}
@@ -331,21 +338,21 @@ class _Run:
 
         config, dist = self.config, self.dist
         self.loss_cfg, self.cemp, self.train_ds, self.val_ds, model, do_resume = _agree(
-            dist, lambda: _prepare(self.data_dir, config, self.out, resume)
+            dist, lambda: _prepare(self.data_dir, config, self.out, resume, self.mode)
         )
         self.data_sha = self.cemp.manifest["dataset_sha256"]
         self.n_params = count_parameters(model)
         if dist.distributed and self.device.type == "cuda":
             model = torch.nn.SyncBatchNorm.convert_sync_batchnorm(model)  # same state_dict keys
         model.to(self.device)
-        self.model = model
+        self.model = self.mode.model(model)
         self.optimizer = torch.optim.Adam(
             model.parameters(), lr=config.lr, weight_decay=config.weight_decay
         )
         self.scheduler = torch.optim.lr_scheduler.CosineAnnealingWarmRestarts(
             self.optimizer, T_0=config.t_0, T_mult=config.t_mult, eta_min=config.eta_min
         )
-        self.scaler = torch.amp.GradScaler("cuda", enabled=self.use_amp)
+        self.scaler = torch.amp.GradScaler("cuda", enabled=self.mode.scaler)
         if do_resume:
             self._restore()
         return do_resume
@@ -481,8 +488,8 @@ class _Run:
         """
         config, optimizer, scaler = self.config, self.optimizer, self.scaler
         optimizer.zero_grad(set_to_none=True)
-        loss, terms = _loss_step(self.net, batch, self.device, self.loss_cfg, self.use_amp)
-        bad = not math.isfinite(terms["total"]) and not self.use_amp
+        loss, terms = _loss_step(self.net, batch, self.device, self.loss_cfg, self.mode)
+        bad = not math.isfinite(terms["total"]) and not self.mode.scaler
         if self.dist.distributed:
             bad = D.any_rank(self.dist, bad)
         if bad:
@@ -518,7 +525,7 @@ class _Run:
         if not ((epoch + 1) % config.val_every == 0 or epoch + 1 == config.epochs):
             return None
         D.broadcast_buffers(self.dist, self.model)  # every rank scores rank 0's model
-        s, c = validate(self.model, self.val_loader, self.device, amp=self.use_amp)
+        s, c = validate(self.model, self.val_loader, self.device, mode=self.mode)
         s, c = D.all_reduce_sum(self.dist, [s, float(c)])
         return s / c
 
@@ -568,6 +575,7 @@ class _Run:
             epoch=epoch,
             metrics=metrics,
             best=self.best,
+            mode=self.mode,
         )
 
     def _write_epoch_files(self, entry: dict, is_best: bool, state: bool = True) -> None:

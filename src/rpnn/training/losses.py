@@ -287,15 +287,28 @@ def deep_supervision_loss(
     if len(side_logits) == 0:
         raise ValueError("deep supervision needs at least one side output")
     total = None
+    label = target
     for beta, s in zip(deep_supervision_weights(len(side_logits)), side_logits):
         _check_map(s, "side output")
         if s.shape[0] != target.shape[0]:
             raise ValueError(
                 f"side output batch {s.shape[0]} differs from the target's {target.shape[0]}"
             )
-        term = beta * base_loss(s, downsample_label(target, s.shape[-2:]))
+        label = _next_level(label, target, s.shape[-2:])
+        term = beta * base_loss(s, label)
         total = term if total is None else total + term
     return total
+
+
+def _next_level(previous: Tensor, target: Tensor, size: Sequence[int]) -> Tensor:
+    """``Π^l(target)`` at ``size``, from the previous (finer) level when ``size`` halves
+    it exactly (the max over a 2 x 2 block of block maxima is the max over the block, so
+    the pyramid equals pooling the full label, at a fraction of the cost)."""
+    h, w = int(size[0]), int(size[1])
+    ph, pw = previous.shape[-2:]
+    if (ph, pw) == (2 * h, 2 * w):
+        return F.max_pool2d(previous, 2)
+    return downsample_label(target, (h, w))
 
 
 def patch_labels(target: Tensor, size: Sequence[int]) -> Tensor:
@@ -464,18 +477,25 @@ def loss_preset(name: str | LossConfig) -> LossConfig:
 def _pixel_terms(
     logits: Tensor, target: Tensor, terms: Sequence[str], config: LossConfig
 ) -> dict[str, Tensor]:
+    """The pixel terms of one level, sharing work: one sigmoid, and one purity
+    convolution of label and prediction stacked on the batch axis serves both the wBCE
+    weights (detached) and the purity loss (Eq. 5, 7)."""
     prob = torch.sigmoid(logits)
+    diff = None
+    if "wbce" in terms or "purity" in terms:
+        psi_target, psi_prob = purity(torch.cat([target, prob])).split(target.shape[0])
+        diff = psi_target - psi_prob
     out: dict[str, Tensor] = {}
     for t in terms:
         if t == "wbce":
-            w = purity_weights(target, prob, config.sigma_smoothing)
+            w = diff.detach().abs() + config.sigma_smoothing
             out[t] = weighted_bce(logits, target, w)
         elif t == "bce":
             out[t] = bce(logits, target)
         elif t == "dice":
             out[t] = dice_loss(prob, target, config.dice_eps)
         elif t == "purity":
-            out[t] = purity_loss(prob, target)
+            out[t] = diff.abs().mean() / _KP_SUM
         else:  # pragma: no cover - guarded by LossConfig
             raise ConfigError(f"unknown loss term {t!r}")
     return out

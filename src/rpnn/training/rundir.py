@@ -146,7 +146,9 @@ def _rpnn_version() -> str:
     return __version__
 
 
-def run_record(config, *, data_dir, cemp, shape, dist, n_params, epoch, metrics, best) -> dict:
+def run_record(
+    config, *, data_dir, cemp, shape, dist, n_params, epoch, metrics, best, mode
+) -> dict:
     """The run description after epoch ``epoch``: ``config.json`` and the weights metadata.
 
     Parameters
@@ -165,6 +167,8 @@ def run_record(config, *, data_dir, cemp, shape, dist, n_params, epoch, metrics,
         The epoch's history entry without ``epoch`` and ``iter``.
     best : dict
         ``{"epoch", "val_dice"}`` of the best epoch so far.
+    mode : rpnn.training.precision.Mode
+        The run's precision and memory format (recorded, checked on resume).
     """
     counts = cemp.manifest["counts"]["per_split"]
     return {
@@ -183,6 +187,7 @@ def run_record(config, *, data_dir, cemp, shape, dist, n_params, epoch, metrics,
         "parameters": n_params,
         "world_size": dist.world_size,
         "device": dist.device.type,
+        **mode.record(),
         "epoch": epoch,
         "epochs": config.epochs,
         "metrics": metrics,

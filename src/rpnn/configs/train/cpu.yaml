@@ -31,7 +31,8 @@ eta_min: 1.0e-6
 seed: 0
 num_workers: 0      # data loading costs ~0.7 ms per map at 128 px: no workers needed
 in_memory: true     # 16 000 maps ~ 260 MB
-amp: true           # only used on CUDA
+amp: true           # float16 on CUDA; bfloat16 on a CPU with AVX-512 BF16 or AMX, else float32
+channels_last: true # channels-last weights and batches (faster convolutions)
 grad_clip: null
 log_every: 50
 val_every: 1

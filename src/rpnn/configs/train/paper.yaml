@@ -28,6 +28,7 @@ seed: 0
 num_workers: 4
 in_memory: true
 amp: true           # float16 autocast + GradScaler on CUDA
+channels_last: true # channels-last weights and batches (faster convolutions)
 grad_clip: null
 log_every: 50
 val_every: 1

@@ -1,0 +1,283 @@
+"""Training throughput on a CPU: precision, memory format, the hybrid loss, end to end.
+
+    .venv/bin/python benchmarks/bench_training.py step --data /work/data/cemp2k
+    .venv/bin/python benchmarks/bench_training.py train --data /work/data/cemp2k \\
+        --baseline-src /path/to/old/checkout/src --epochs 2
+
+``step``: one optimiser step (forward, loss, backward, Adam) of each model of the
+registry at the ``cpu`` preset (width 16, 128 px, batch 8, its default loss) in four
+modes, interleaved round by round so machine load hits every variant alike: float32
+contiguous (what training did before), float32 channels-last, bfloat16 autocast, and
+bfloat16 channels-last (the new ``cpu`` default). Reported: median ms per map, maps/s,
+the speed-up over float32 contiguous, achieved GFLOP/s (forward + backward FLOPs counted
+once with :class:`torch.utils.flop_counter.FlopCounterMode`), and the hybrid loss's share
+of the step.
+
+``train``: whole ``rpnn train`` runs on the same data and schedule (the ``cpu`` preset
+with ``--epochs``): the code before this change (``--baseline-src``, one epoch: its
+speed), this code in float32 contiguous (``--no-amp --no-channels-last``) and this code
+with the preset's defaults (bfloat16 channels-last on a CPU that has bf16). Reported:
+training maps/s per epoch (validation included, as a user sees it), the share of wall
+time outside ``forward/backward/optimizer`` steps, and the validation Dice of the float32
+and fast runs after the identical schedule.
+
+Results: ``benchmarks/results/bench_training.json`` (``step`` and ``train`` sections).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import subprocess
+import sys
+import tempfile
+import time
+from datetime import date
+from pathlib import Path
+
+import numpy as np
+import torch
+
+OUT = Path("benchmarks/results/bench_training.json")
+MODES = {
+    "f32": (False, "contiguous"),
+    "f32-cl": (False, "channels_last"),
+    "bf16": (True, "contiguous"),
+    "bf16-cl": (True, "channels_last"),
+}
+
+
+def _meta() -> dict:
+    return {
+        "date": date.today().isoformat(),
+        "machine": f"{platform.machine()}, {os.cpu_count()} cores",
+        "torch": torch.__version__,
+        "threads": torch.get_num_threads(),
+        "cpu_bf16": _bf16(),
+    }
+
+
+def _bf16() -> bool:
+    from rpnn.training.precision import cpu_supports_bf16
+
+    return cpu_supports_bf16()
+
+
+def _save(section: str, payload: dict) -> None:
+    data = json.loads(OUT.read_text()) if OUT.exists() else {}
+    data[section] = {"meta": _meta(), **payload}
+    OUT.write_text(json.dumps(data, indent=1) + "\n")
+
+
+# ------------------------------------------------------------------------------ step
+
+
+def _batch(data: str, batch: int):
+    from rpnn.data.torch_dataset import RegionDataset
+
+    ds = RegionDataset(data, split="train", resolution=128, in_memory=True)
+    return torch.utils.data.default_collate([ds[i] for i in range(batch)])
+
+
+def _flops(model, batch, loss) -> float:
+    from torch.utils.flop_counter import FlopCounterMode
+
+    from rpnn.training.loop import _loss_step
+    from rpnn.training.precision import Mode
+
+    with FlopCounterMode(display=False) as counter:
+        value, _ = _loss_step(model, batch, torch.device("cpu"), loss, Mode("cpu"))
+        value.backward()
+    model.zero_grad(set_to_none=True)
+    return float(counter.get_total_flops())
+
+
+def _loss_time(model, batch, loss, mode) -> float:
+    """Seconds of the loss alone (forward + backward) on this model's detached output."""
+    from rpnn.models.base import SegOutput
+    from rpnn.training.losses import total_loss
+
+    with torch.no_grad(), mode.autocast():
+        out = model(mode.batch(batch["input"]))
+
+    def leaf(t):
+        return None if t is None else t.float().detach().requires_grad_()
+
+    out = SegOutput(leaf(out.logits), tuple(leaf(s) for s in out.side), leaf(out.patch_logits))
+    t0 = time.perf_counter()
+    value, _ = total_loss(out, batch["label"], loss)
+    value.backward()
+    return time.perf_counter() - t0
+
+
+def run_step(args) -> None:
+    from rpnn.models import ModelConfig, build_model
+    from rpnn.training.config import default_loss
+    from rpnn.training.loop import _loss_step
+    from rpnn.training.losses import loss_preset
+    from rpnn.training.precision import Mode
+
+    torch.set_num_threads(args.threads)
+    torch.use_deterministic_algorithms(True, warn_only=True)  # as the training loop on CPU
+    batch = _batch(args.data, args.batch)
+    rows = []
+    for name in args.models.split(","):
+        loss = loss_preset(default_loss(name))
+        nets, modes = {}, {}
+        for variant, (amp, fmt) in MODES.items():
+            torch.manual_seed(0)
+            model = build_model(ModelConfig(name, width=16))
+            modes[variant] = mode = Mode("cpu", "bf16" if amp else "f32", fmt)
+            nets[variant] = (mode.model(model), torch.optim.Adam(model.parameters(), 1e-3))
+        flops = _flops(build_model(ModelConfig(name, width=16)), batch, loss)
+        times = {v: [] for v in MODES}
+        loss_times = {v: [] for v in MODES}
+        for r in range(args.rounds + 2):
+            for variant in MODES:
+                model, opt = nets[variant]
+                t0 = time.perf_counter()
+                opt.zero_grad(set_to_none=True)
+                value, _ = _loss_step(model, batch, torch.device("cpu"), loss, modes[variant])
+                value.backward()
+                opt.step()
+                dt = time.perf_counter() - t0
+                lt = _loss_time(model, batch, loss, modes[variant])
+                if r >= 2:  # warm-up rounds
+                    times[variant].append(dt)
+                    loss_times[variant].append(lt)
+        base = float(np.median(times["f32"]))
+        for variant in MODES:
+            med = float(np.median(times[variant]))
+            row = {
+                "model": name,
+                "variant": variant,
+                "ms_per_map": 1e3 * med / args.batch,
+                "maps_per_s": args.batch / med,
+                "speedup_vs_f32": base / med,
+                "gflop_per_map": flops / args.batch / 1e9,
+                "gflop_per_s": flops / med / 1e9,
+                "loss_share": float(np.median(loss_times[variant])) / med,
+            }
+            rows.append(row)
+            print(
+                f"{name:5s} {variant:8s} {row['ms_per_map']:6.1f} ms/map  "
+                f"x{row['speedup_vs_f32']:.2f}  {row['gflop_per_s']:5.0f} GFLOP/s  "
+                f"loss {100 * row['loss_share']:4.1f} %",
+                flush=True,
+            )
+    _save("step", {"batch": args.batch, "rounds": args.rounds, "rows": rows})
+
+
+# ------------------------------------------------------------------------------ train
+
+
+def _child(args) -> None:
+    """Run one training in this process, timing the optimisation steps."""
+    from rpnn.commands.train import build_config
+    from rpnn.training import loop, train
+
+    step_time = [0.0]
+    real_step = loop._Run._step
+
+    def timed(self, epoch, i, batch):
+        t0 = time.perf_counter()
+        try:
+            return real_step(self, epoch, i, batch)
+        finally:
+            step_time[0] += time.perf_counter() - t0
+
+    loop._Run._step = timed
+    ns = argparse.Namespace(
+        preset="cpu", model="rpnn", width=None, variant=None, loss=None, resolution=None,
+        encoding=None, epochs=args.epochs, batch=None, lr=None, workers=None, seed=None,
+        device="cpu", no_amp=args.f32, no_channels_last=args.f32,
+    )  # fmt: skip
+    result = train(args.data, build_config(ns), args.out, progress=False)
+    result["step_time_s"] = step_time[0]
+    Path(args.result).write_text(json.dumps(result))
+
+
+def _epoch_times(history: list[dict]) -> list[float]:
+    ends = [h["time_s"] for h in history]
+    return [b - a for a, b in zip([0.0, *ends[:-1]], ends)]
+
+
+def _run(cmd: list[str], env: dict) -> None:
+    out = subprocess.run(cmd, env=env, capture_output=True, text=True)
+    if out.returncode:
+        sys.exit(f"{' '.join(cmd)} failed:\n{out.stderr[-2000:]}")
+
+
+def run_train(args) -> None:
+    from rpnn.data.reader import CempDataset
+
+    n_train = len(CempDataset(args.data).split_indices("train"))
+    runs = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        if args.baseline_src:
+            env = {**os.environ, "PYTHONPATH": args.baseline_src}
+            out = Path(tmp) / "before"
+            cmd = [sys.executable, "-m", "rpnn.cli", "train", "--data", args.data,
+                   "--model", "rpnn", "--out", str(out), "--epochs", "1", "--device", "cpu",
+                   "--no-progress"]  # fmt: skip
+            _run(cmd, env)
+            rec = json.loads((out / "config.json").read_text())
+            times = [rec["metrics"]["time_s"]]
+            runs["before"] = {"epoch_s": times, "maps_per_s": n_train / times[0]}
+            print("before", runs["before"], flush=True)
+        here = str(Path(__file__).resolve().parents[1] / "src")
+        for name, f32 in (("f32", True), ("fast", False)):
+            out, res = Path(tmp) / name, Path(tmp) / f"{name}.json"
+            cmd = [sys.executable, __file__, "_child", "--data", args.data, "--out", str(out),
+                   "--epochs", str(args.epochs), "--result", str(res)]  # fmt: skip
+            if f32:
+                cmd.append("--f32")
+            _run(cmd, {**os.environ, "PYTHONPATH": here})
+            r = json.loads(res.read_text())
+            times = _epoch_times(r["history"])
+            runs[name] = {
+                "epoch_s": times,
+                "maps_per_s": n_train / float(np.median(times)),
+                "outside_step_share": 1.0 - r["step_time_s"] / sum(times),
+                "val_dice": r["val_dice"],
+                "best_val_dice": r["best_val_dice"],
+            }
+            print(name, runs[name], flush=True)
+    base = runs.get("before", runs["f32"])["maps_per_s"]
+    for r in runs.values():
+        r["speedup_vs_before"] = r["maps_per_s"] / base
+    _save(
+        "train",
+        {"data": args.data, "train_maps": n_train, "epochs": args.epochs, "runs": runs},
+    )
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    s = sub.add_parser("step")
+    s.add_argument("--data", required=True)
+    s.add_argument("--models", default="rpnn,unet,need,mpt")
+    s.add_argument("--batch", type=int, default=8)
+    s.add_argument("--rounds", type=int, default=8)
+    s.add_argument("--threads", type=int, default=2)
+    s.set_defaults(func=run_step)
+    t = sub.add_parser("train")
+    t.add_argument("--data", required=True)
+    t.add_argument("--epochs", type=int, default=2)
+    t.add_argument("--baseline-src", help="src/ of a checkout before this change")
+    t.set_defaults(func=run_train)
+    c = sub.add_parser("_child")
+    for a in ("--data", "--out", "--result"):
+        c.add_argument(a, required=True)
+    c.add_argument("--epochs", type=int, required=True)
+    c.add_argument("--f32", action="store_true")
+    c.set_defaults(func=_child)
+    args = ap.parse_args()
+    args.func(args)
+
+
+if __name__ == "__main__":
+    main()
