@@ -2,27 +2,31 @@
 
     .venv/bin/python benchmarks/bench_training.py step --data /work/data/cemp2k
     .venv/bin/python benchmarks/bench_training.py train --data /work/data/cemp2k \\
-        --baseline-src /path/to/old/checkout/src --epochs 2
+        --baseline-src /path/to/old/checkout/src --rounds 2
+    .venv/bin/python benchmarks/bench_training.py accuracy --data /work/data/cemp1k --epochs 8
 
 ``step``: one optimiser step (forward, loss, backward, Adam) of each model of the
 registry at the ``cpu`` preset (width 16, 128 px, batch 8, its default loss) in four
 modes, interleaved round by round so machine load hits every variant alike: float32
-contiguous (what training did before), float32 channels-last, bfloat16 autocast, and
-bfloat16 channels-last (the new ``cpu`` default). Reported: median ms per map, maps/s,
-the speed-up over float32 contiguous, achieved GFLOP/s (forward + backward FLOPs counted
-once with :class:`torch.utils.flop_counter.FlopCounterMode`), and the hybrid loss's share
-of the step.
+contiguous (how training ran before, here with the new loss), float32 channels-last,
+bfloat16 autocast, and bfloat16 channels-last (the new ``cpu`` default). Reported:
+median ms per map, maps/s, the speed-up over float32 contiguous, achieved GFLOP/s
+(forward + backward FLOPs counted once with
+:class:`torch.utils.flop_counter.FlopCounterMode`), and the hybrid loss's share of the
+step.
 
-``train``: whole ``rpnn train`` runs on the same data and schedule (the ``cpu`` preset
-with ``--epochs``): the code before this change (``--baseline-src``, one epoch: its
-speed), this code in float32 contiguous (``--no-amp --no-channels-last``) and this code
-with the preset's defaults (bfloat16 channels-last on a CPU that has bf16). Reported:
-training maps/s per epoch (validation included, as a user sees it), the share of wall
-time outside ``forward/backward/optimizer`` steps, and the validation Dice of the float32
-and fast runs after the identical schedule.
+``train``: one-epoch ``rpnn train`` runs (``cpu`` preset) on the same data, interleaved
+round by round: the code before this change (``--baseline-src``), this code in float32
+contiguous (``--no-amp --no-channels-last``) and this code with the preset's defaults
+(bfloat16 channels-last on a CPU that has bf16). Reported: training maps/s (validation
+included, as a user sees it), the speed-up over the code before (median over rounds of
+the round's ratio), and the share of wall time outside the optimisation steps (data
+loading, validation, logging, checkpoints).
 
-Results: ``benchmarks/results/bench_training.json`` (``step`` and ``train`` sections).
-"""
+``accuracy``: this code in float32 and in the fast mode, the same ``--epochs`` schedule
+on the same data and seed: validation Dice of each and their difference in points.
+
+Results: ``benchmarks/results/bench_training.json`` (``step`` and ``train`` sections)."""
 
 from __future__ import annotations
 
@@ -199,59 +203,83 @@ def _child(args) -> None:
     Path(args.result).write_text(json.dumps(result))
 
 
-def _epoch_times(history: list[dict]) -> list[float]:
-    ends = [h["time_s"] for h in history]
-    return [b - a for a, b in zip([0.0, *ends[:-1]], ends)]
-
-
 def _run(cmd: list[str], env: dict) -> None:
     out = subprocess.run(cmd, env=env, capture_output=True, text=True)
     if out.returncode:
         sys.exit(f"{' '.join(cmd)} failed:\n{out.stderr[-2000:]}")
 
 
+def _before(args, tmp: Path, tag: str) -> float:
+    """Seconds of one epoch of ``rpnn train`` with the code before this change."""
+    out = tmp / f"before-{tag}"
+    cmd = [sys.executable, "-m", "rpnn.cli", "train", "--data", args.data, "--model", "rpnn",
+           "--out", str(out), "--epochs", "1", "--device", "cpu", "--no-progress"]  # fmt: skip
+    _run(cmd, {**os.environ, "PYTHONPATH": args.baseline_src})
+    return float(json.loads((out / "config.json").read_text())["metrics"]["time_s"])
+
+
+def _now(args, tmp: Path, tag: str, f32: bool, epochs: int) -> dict:
+    """One ``rpnn train`` of this code (fast defaults, or ``--f32``): its result."""
+    out, res = tmp / f"{tag}-run", tmp / f"{tag}.json"
+    cmd = [sys.executable, __file__, "_child", "--data", args.data, "--out", str(out),
+           "--epochs", str(epochs), "--result", str(res)]  # fmt: skip
+    if f32:
+        cmd.append("--f32")
+    _run(cmd, {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[1] / "src")})
+    return json.loads(res.read_text())
+
+
 def run_train(args) -> None:
+    """Epoch wall time, interleaved: before / f32 / fast, one epoch each, ``--rounds``."""
     from rpnn.data.reader import CempDataset
 
     n_train = len(CempDataset(args.data).split_indices("train"))
+    epoch_s: dict[str, list[float]] = {"before": [], "f32": [], "fast": []}
+    outside: dict[str, list[float]] = {"f32": [], "fast": []}
+    with tempfile.TemporaryDirectory() as tmp:
+        for r in range(args.rounds):
+            epoch_s["before"].append(_before(args, Path(tmp), str(r)))
+            for name in ("f32", "fast"):
+                res = _now(args, Path(tmp), f"{name}-{r}", name == "f32", 1)
+                t = res["history"][0]["time_s"]
+                epoch_s[name].append(t)
+                outside[name].append(1.0 - res["step_time_s"] / t)
+            print({k: [round(x, 1) for x in v] for k, v in epoch_s.items()}, flush=True)
+    # Paired by round: a busy stretch of the shared machine slows one round, not one variant.
+    runs = {
+        name: {
+            "epoch_s": times,
+            "maps_per_s": n_train / float(np.median(times)),
+            "speedup_vs_before": float(
+                np.median([b / t for b, t in zip(epoch_s["before"], times, strict=True)])
+            ),
+            **({"outside_step_share": float(np.median(outside[name]))} if name in outside else {}),
+        }
+        for name, times in epoch_s.items()
+    }
+    _save("train", {"data": args.data, "train_maps": n_train, "rounds": args.rounds, "runs": runs})
+    for name, r in runs.items():
+        print(name, {k: v for k, v in r.items() if k != "epoch_s"})
+
+
+def run_accuracy(args) -> None:
+    """Validation Dice of this code in f32 and in the fast mode after one schedule."""
     runs = {}
     with tempfile.TemporaryDirectory() as tmp:
-        if args.baseline_src:
-            env = {**os.environ, "PYTHONPATH": args.baseline_src}
-            out = Path(tmp) / "before"
-            cmd = [sys.executable, "-m", "rpnn.cli", "train", "--data", args.data,
-                   "--model", "rpnn", "--out", str(out), "--epochs", "1", "--device", "cpu",
-                   "--no-progress"]  # fmt: skip
-            _run(cmd, env)
-            rec = json.loads((out / "config.json").read_text())
-            times = [rec["metrics"]["time_s"]]
-            runs["before"] = {"epoch_s": times, "maps_per_s": n_train / times[0]}
-            print("before", runs["before"], flush=True)
-        here = str(Path(__file__).resolve().parents[1] / "src")
-        for name, f32 in (("f32", True), ("fast", False)):
-            out, res = Path(tmp) / name, Path(tmp) / f"{name}.json"
-            cmd = [sys.executable, __file__, "_child", "--data", args.data, "--out", str(out),
-                   "--epochs", str(args.epochs), "--result", str(res)]  # fmt: skip
-            if f32:
-                cmd.append("--f32")
-            _run(cmd, {**os.environ, "PYTHONPATH": here})
-            r = json.loads(res.read_text())
-            times = _epoch_times(r["history"])
+        for name in ("f32", "fast"):
+            res = _now(args, Path(tmp), name, name == "f32", args.epochs)
             runs[name] = {
-                "epoch_s": times,
-                "maps_per_s": n_train / float(np.median(times)),
-                "outside_step_share": 1.0 - r["step_time_s"] / sum(times),
-                "val_dice": r["val_dice"],
-                "best_val_dice": r["best_val_dice"],
+                "val_dice": res["val_dice"],
+                "best_val_dice": res["best_val_dice"],
+                "history": [
+                    {k: h[k] for k in ("epoch", "train_loss", "val_dice", "time_s")}
+                    for h in res["history"]
+                ],
             }
-            print(name, runs[name], flush=True)
-    base = runs.get("before", runs["f32"])["maps_per_s"]
-    for r in runs.values():
-        r["speedup_vs_before"] = r["maps_per_s"] / base
-    _save(
-        "train",
-        {"data": args.data, "train_maps": n_train, "epochs": args.epochs, "runs": runs},
-    )
+            print(name, runs[name]["val_dice"], flush=True)
+    diff = 100 * (runs["fast"]["val_dice"] - runs["f32"]["val_dice"])
+    _save("accuracy", {"data": args.data, "epochs": args.epochs, "runs": runs, "diff_points": diff})
+    print(f"fast - f32 validation Dice: {diff:+.2f} points")
 
 
 def main() -> None:
@@ -266,9 +294,13 @@ def main() -> None:
     s.set_defaults(func=run_step)
     t = sub.add_parser("train")
     t.add_argument("--data", required=True)
-    t.add_argument("--epochs", type=int, default=2)
-    t.add_argument("--baseline-src", help="src/ of a checkout before this change")
+    t.add_argument("--rounds", type=int, default=2)
+    t.add_argument("--baseline-src", required=True, help="src/ of a checkout before this change")
     t.set_defaults(func=run_train)
+    a = sub.add_parser("accuracy")
+    a.add_argument("--data", required=True)
+    a.add_argument("--epochs", type=int, default=8)
+    a.set_defaults(func=run_accuracy)
     c = sub.add_parser("_child")
     for a in ("--data", "--out", "--result"):
         c.add_argument(a, required=True)
