@@ -492,6 +492,9 @@ def check_contract(res: PlanResult, name: str, c: Case, term: Termination, c_sta
     assert np.all(np.diff(tc) <= 0) and np.all(np.diff(ts) >= 0)
     assert ts[0] == res.first_solution_samples and ts[-1] <= res.samples
     assert tc[-1] == pytest.approx(res.cost, rel=0, abs=1e-9)
+    tt = res.trace_time_s  # planning time of each trace point
+    assert len(tt) == len(ts) and np.all(np.diff(tt) >= 0)
+    assert 0 <= tt[0] <= res.first_solution_time_s and tt[-1] <= res.time_s
     if math.isnan(target):
         assert res.success
     else:
@@ -588,6 +591,7 @@ def test_to_dict_has_the_cli_keys(name):
     trace = res.to_dict(with_trace=True)["trace"]
     assert trace["cost"] == res.trace_cost.tolist()
     assert trace["samples"] == res.trace_samples.tolist()
+    assert trace["time_s"] == res.trace_time_s.tolist()
 
 
 @pytest.mark.parametrize("name", [n for n in PLANNERS if "region" in n])

@@ -472,6 +472,7 @@ class OmplPlanner:
             cost = path_length(path)
         trace_samples = np.asarray(tracker.trace_samples, dtype=np.int64)
         trace_cost = np.asarray(tracker.trace_cost, dtype=np.float64)
+        trace_time = np.asarray(tracker.trace_time, dtype=np.float64)
         if len(trace_cost) and np.isfinite(cost) and abs(trace_cost[-1] - cost) <= 1e-9:
             trace_cost[-1] = cost  # OMPL's summed cost vs ours, to the last bit
         extras = {
@@ -498,6 +499,7 @@ class OmplPlanner:
             seed=seed,
             trace_samples=trace_samples,
             trace_cost=trace_cost,
+            trace_time_s=trace_time,
             tree=tree,
             extras=extras,
         )
@@ -552,6 +554,7 @@ class _Tracker:
         self.first_time: float | None = None
         self.trace_samples: list[int] = []
         self.trace_cost: list[float] = []
+        self.trace_time: list[float] = []
         self.reached = False
 
     def samples(self) -> int:
@@ -599,6 +602,7 @@ class _Tracker:
             self.first_time = now
         self.trace_samples.append(n)
         self.trace_cost.append(full)
+        self.trace_time.append(now)
         if full <= self.stop_cost:
             self.reached = True
 

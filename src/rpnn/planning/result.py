@@ -38,6 +38,10 @@ class PlanResult:
         Seed the run was started from (CLI/config layer), if known.
     trace_samples, trace_cost : ndarray of shape (T,)
         Best cost after each improvement, and the sample count at which it happened.
+    trace_time_s : ndarray of shape (T,) or (0,)
+        Planning time of each trace point (seconds since the planner started; our RRT*
+        stamps the points of one sample batch with the batch's end). Empty when the
+        planner does not time its trace.
     tree : ndarray of shape (E, 2, 2), float64 or None
         Tree edges ``[[x0, y0], [x1, y1]]`` for plots, when requested.
     extras : dict
@@ -61,6 +65,7 @@ class PlanResult:
     seed: int | None = None
     trace_samples: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
     trace_cost: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    trace_time_s: np.ndarray = field(default_factory=lambda: np.zeros(0))
     tree: np.ndarray | None = None
     extras: dict = field(default_factory=dict)
     region: np.ndarray | None = None
@@ -90,5 +95,6 @@ class PlanResult:
             d["trace"] = {
                 "samples": self.trace_samples.tolist(),
                 "cost": self.trace_cost.tolist(),
+                "time_s": self.trace_time_s.tolist(),
             }
         return d

@@ -16,6 +16,7 @@ small vectorised batches, so an informed sampler sees a new best cost within at 
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from dataclasses import dataclass, field
@@ -149,19 +150,24 @@ class RRTStar:
             occ, start[0], start[1], goal[0], goal[1], cfg.step, cfg.goal_radius, stop_at, *arrays
         )
         first_time = 0.0 if tree.first_solution is not None else None
+        trace_time = [0.0] * int(tree.ints[_tree.TRACE_LEN])
         while not done and tree.samples < term.max_samples:
             n = min(cfg.batch, term.max_samples - tree.samples)
             pts = draw(rng, n, tree.best_cost)
             _tree.extend(
                 occ, pts, goal[0], goal[1], cfg.step, gamma, cfg.goal_radius, stop_at, *arrays
             )
+            # the batch's trace points get its end time (the kernel keeps no clock)
+            new_points = int(tree.ints[_tree.TRACE_LEN]) - len(trace_time)
+            trace_time += [time.perf_counter() - t0] * new_points
             if first_time is None and tree.first_solution is not None:
                 first_time = time.perf_counter() - t0
             done = tree.best_cost <= stop_at
             if term.time_limit_s is not None and time.perf_counter() - t0 > term.time_limit_s:
                 break
         elapsed = time.perf_counter() - t0
-        return self._result(problem, tree, target, elapsed, first_time, record_tree, seed)
+        result = self._result(problem, tree, target, elapsed, first_time, record_tree, seed)
+        return dataclasses.replace(result, trace_time_s=np.asarray(trace_time, dtype=np.float64))
 
     def _result(self, problem, tree, target, elapsed, first_time, record_tree, seed):
         best = tree.best_goal
