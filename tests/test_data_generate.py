@@ -59,6 +59,40 @@ def test_same_seed_same_bytes_whatever_workers(dataset_dir, tmp_path):
     ).read_bytes()
 
 
+def test_shards_as_dask_tasks_give_the_same_bytes(dataset_dir, tmp_path):
+    from rpnn.executors import ExecutorSpec, open_executor
+
+    with open_executor(ExecutorSpec("dask", workers=2, processes=False)) as executor:
+        generate_dataset(tmp_path / "dask", CONFIG, executor=executor, progress=False)
+    from rpnn.data.layout import shard_name
+
+    for f in ("manifest.json", *(shard_name(j) for j in range(3))):
+        assert (tmp_path / "dask" / f).read_bytes() == (dataset_dir / f).read_bytes(), f
+
+
+def test_cli_generate_on_dask(tmp_path, capsys):
+    code = main(
+        [
+            "generate",
+            "--out",
+            str(tmp_path / "d"),
+            "--count",
+            "4",
+            "--size",
+            "32",
+            "--shard-size",
+            "2",
+            "--executor",
+            "dask",
+            "--workers",
+            "1",
+            "--no-progress",
+        ]
+    )
+    assert code == 0 and "dataset complete" in capsys.readouterr().out
+    assert CempDataset(tmp_path / "d", verify=True).manifest["counts"]["total"] == 4
+
+
 def test_interrupted_run_resumes_to_identical_dataset(dataset_dir, tmp_path, monkeypatch):
     out = tmp_path / "resumed"
     real = gen_mod._write_shard

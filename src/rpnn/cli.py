@@ -24,6 +24,7 @@ COMMANDS: dict[str, str] = {
     "evaluate": "rpnn.commands.evaluate",
     "predict": "rpnn.commands.predict",
     "reproduce": "rpnn.commands.reproduce",
+    "bench": "rpnn.commands.bench",
     "demo": "rpnn.commands.demo",
 }
 
@@ -51,6 +52,7 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
+    args.argv = list(sys.argv[1:] if argv is None else argv)  # for reports' provenance
     logging.basicConfig(
         level=logging.INFO if args.verbose else logging.WARNING,
         format="%(levelname)s %(name)s: %(message)s",

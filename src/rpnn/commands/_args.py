@@ -51,3 +51,53 @@ def shard_spec(text: str) -> tuple[int, int]:
     if not 0 <= i < k:
         raise argparse.ArgumentTypeError(f"--shard I/K needs 0 <= I < K, got {text!r}")
     return i, k
+
+
+def map_size(text: str) -> tuple[int, int]:
+    """Parse ``"N"`` or ``"HxW"`` (sides >= 32) for ``--size``."""
+    try:
+        parts = [int(p) for p in text.lower().split("x")]
+    except ValueError:
+        parts = []
+    if len(parts) == 1:
+        parts *= 2
+    if len(parts) != 2 or min(parts) < 32:
+        raise argparse.ArgumentTypeError(f"--size takes N or HxW with sides >= 32, got {text!r}")
+    return parts[0], parts[1]
+
+
+def add_executor_args(p: argparse.ArgumentParser, *, workers: bool = True) -> None:
+    """``--executor``, ``--scheduler`` (and ``--workers``) of :mod:`rpnn.executors`."""
+    from rpnn.executors import EXECUTORS
+
+    p.add_argument(
+        "--executor",
+        choices=EXECUTORS,
+        default="local",
+        help="where the tasks run: local (this process) or dask (a dask.distributed "
+        "cluster; pip install 'rpnn[dask]')",
+    )
+    p.add_argument(
+        "--scheduler",
+        metavar="ADDR",
+        help="Dask scheduler address, e.g. tcp://host:8786 (--executor dask)",
+    )
+    if workers:
+        p.add_argument(
+            "--workers",
+            type=positive_int,
+            help="workers of a local Dask cluster (--executor dask; default: one per CPU)",
+        )
+
+
+def executor_spec(args: argparse.Namespace):
+    """The :class:`rpnn.executors.ExecutorSpec` of ``--executor``, ``--scheduler`` and, with
+    ``dask``, ``--workers`` (the workers of a local cluster)."""
+    from rpnn.errors import ConfigError
+    from rpnn.executors import ExecutorSpec
+
+    if args.executor == "local":
+        if args.scheduler is not None:
+            raise ConfigError("--scheduler is for --executor dask")
+        return ExecutorSpec()
+    return ExecutorSpec("dask", args.scheduler, getattr(args, "workers", None))

@@ -4,19 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from rpnn.commands._args import positive_int, shard_spec
-
-
-def _size(text: str) -> tuple[int, int]:
-    try:
-        parts = [int(p) for p in text.lower().split("x")]
-    except ValueError:
-        parts = []
-    if len(parts) == 1:
-        parts *= 2
-    if len(parts) != 2 or min(parts) < 32:
-        raise argparse.ArgumentTypeError(f"--size takes N or HxW with sides >= 32, got {text!r}")
-    return parts[0], parts[1]
+from rpnn.commands._args import add_executor_args, executor_spec, map_size, positive_int, shard_spec
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -27,19 +15,24 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         help="generate a CEMP dataset (maps, exact optimal paths, region labels)",
         description=(
             "Generate a deterministic CEMP dataset. Same options -> byte-identical files, "
-            "whatever --workers. Rerunning an interrupted command resumes it."
+            "whatever --workers or --executor. Rerunning an interrupted command resumes it. "
+            "With --executor dask the shards are tasks on a Dask cluster whose workers write "
+            "them into --out (a folder every worker shares)."
         ),
     )
     p.add_argument("--out", required=True, help="dataset directory")
     p.add_argument("--count", type=positive_int, required=True, help="number of samples")
-    p.add_argument("--size", type=_size, default=(256, 256), help="map side N or HxW (256)")
+    p.add_argument("--size", type=map_size, default=(256, 256), help="map side N or HxW (256)")
     p.add_argument(
         "--families",
         default=",".join(FAMILIES),
         help=f"comma-separated map families (default all: {','.join(FAMILIES)})",
     )
     p.add_argument("--seed", type=int, default=0, help="master seed (0)")
-    p.add_argument("--workers", type=positive_int, default=1, help="worker processes (1)")
+    p.add_argument(
+        "--workers", type=positive_int,
+        help="worker processes (1), or with --executor dask the workers of a local cluster",
+    )  # fmt: skip
     p.add_argument(
         "--shard",
         type=shard_spec,
@@ -49,6 +42,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("--shard-size", type=positive_int, default=500, help="samples per shard file")
     p.add_argument("--region-radius", type=float, help="label radius in cells (3%% of side)")
+    add_executor_args(p, workers=False)
     p.add_argument("--no-progress", action="store_true", help="hide the progress bar")
     p.set_defaults(func=run)
 
@@ -56,6 +50,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     from rpnn.data.generate import generate_dataset
     from rpnn.data.layout import GenerationConfig
+    from rpnn.executors import open_executor
 
     config = GenerationConfig(
         count=args.count,
@@ -65,9 +60,12 @@ def run(args: argparse.Namespace) -> int:
         shard_size=args.shard_size,
         region_radius=args.region_radius,
     )
-    path = generate_dataset(
-        args.out, config, workers=args.workers, part=args.shard, progress=not args.no_progress
-    )
+    with open_executor(executor_spec(args)) as executor:
+        path = generate_dataset(
+            args.out, config, workers=args.workers or 1, part=args.shard,
+            progress=not args.no_progress,
+            executor=executor if args.executor == "dask" else None,
+        )  # fmt: skip
     if args.shard[1] == 1:
         print(f"dataset complete: {path}")
     else:

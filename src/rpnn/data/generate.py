@@ -5,7 +5,10 @@ Sample ``i`` depends only on ``(seed, i)`` and the generation parameters: its fa
 ``SeedSequence([seed, i])``. Samples are grouped into shards of ``shard_size``
 consecutive indices, so the bytes written do not depend on how many worker processes
 made them, nor on which machines made which shards (``--shard I/K`` gives part ``I`` the
-shards ``j`` with ``j % K == I``).
+shards ``j`` with ``j % K == I``), nor on the executor: given one (:mod:`rpnn.executors`,
+e.g. a Dask cluster), every shard is a task whose worker writes the shard file into the
+dataset directory (a folder all workers share); a shard written twice (a retried task)
+is written whole both times, with the same bytes.
 """
 
 from __future__ import annotations
@@ -15,6 +18,7 @@ import logging
 import multiprocessing as mp
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 from tqdm.auto import tqdm
@@ -32,6 +36,9 @@ from rpnn.errors import ConfigError, DatasetError, InvalidMapError
 from rpnn.fileio import atomic_write_bytes, atomic_write_json
 from rpnn.maps.families import generate_map, sample_problem
 from rpnn.oracle import region_mask, shortest_path
+
+if TYPE_CHECKING:
+    from rpnn.executors import Executor
 
 log = logging.getLogger(__name__)
 
@@ -147,6 +154,7 @@ def generate_dataset(
     workers: int = 1,
     part: tuple[int, int] = (0, 1),
     progress: bool = True,
+    executor: Executor | None = None,
 ) -> Path:
     """Generate (or resume) a dataset, or one part of it.
 
@@ -163,6 +171,9 @@ def generate_dataset(
         File names are those of :mod:`rpnn.data.layout`.
     progress : bool
         Show a progress bar.
+    executor : Executor, optional
+        Run the shards as its tasks (:mod:`rpnn.executors`) instead of ``workers``
+        local processes.
 
     Returns
     -------
@@ -187,7 +198,10 @@ def generate_dataset(
     with tqdm(
         total=total, initial=done_samples, unit="map", disable=not progress, desc="generate"
     ) as bar:
-        if workers == 1 or len(jobs) <= 1:
+        if executor is not None:
+            for _, shard_id in executor.imap(_write_shard, [(job,) for job in jobs]):
+                bar.update(len(config.shard_range(shard_id)))
+        elif workers == 1 or len(jobs) <= 1:
             for job in jobs:
                 bar.update(len(config.shard_range(_write_shard(job))))
         else:

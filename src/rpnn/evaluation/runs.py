@@ -17,7 +17,14 @@ from rpnn.planning import Termination
 __all__ = ["PARTS", "plan_record", "run_seed"]
 
 #: Part codes used in the spawn key.
-PARTS: dict[str, int] = {"scenarios": 0, "split": 1, "bias": 2, "figure": 3}
+PARTS: dict[str, int] = {
+    "scenarios": 0,
+    "split": 1,
+    "bias": 2,
+    "figure": 3,
+    "bench": 4,
+    "bench_maps": 5,
+}
 
 
 def run_seed(seed: int, part: str, unit: int, run: int) -> int:
@@ -35,8 +42,12 @@ def run_seed(seed: int, part: str, unit: int, run: int) -> int:
 
 
 def plan_record(planner, problem, c_star: float, seed: int, termination: Termination,
-                *, record_tree: bool = False) -> tuple[dict, object]:  # fmt: skip
+                *, record_tree: bool = False, stop_at_target: bool = True,
+                ) -> tuple[dict, object]:  # fmt: skip
     """Run ``planner`` once; the record's planning fields and the :class:`PlanResult`.
+
+    With ``stop_at_target=False`` the planner is not told ``c*`` and runs to its budget
+    (anytime runs); ``success`` still means reaching ``(1 + epsilon) c*``.
 
     Returns
     -------
@@ -47,14 +58,15 @@ def plan_record(planner, problem, c_star: float, seed: int, termination: Termina
     result : PlanResult
     """
     res = planner.solve(
-        problem, np.random.default_rng(seed), c_star=c_star, termination=termination,
-        record_tree=record_tree, seed=seed,
+        problem, np.random.default_rng(seed), c_star=c_star if stop_at_target else None,
+        termination=termination, record_tree=record_tree, seed=seed,
     )  # fmt: skip
     inference = float(res.extras.get("inference_time_s", 0.0))
     total = float(res.extras.get("total_time_s", inference + res.time_s))
     solved = math.isfinite(res.cost)
+    success = res.success if stop_at_target else res.cost <= termination.target(c_star)
     return {
-        "success": bool(res.success),
+        "success": bool(success),
         "cost": float(res.cost) if solved else None,
         "c_star": float(c_star),
         "cost_ratio": float(res.cost / c_star) if solved else None,

@@ -1,0 +1,518 @@
+"""A bench as OMPL benchmark logs and as a Planner Arena database.
+
+The log format is OMPL's (``doc/markdown/benchmark.md``, "The benchmark logfile format"):
+a preamble (library version, experiment name and properties, host, date, setup, CPU,
+seed, limits, run count, total time, enums, planner count), then per planner its name,
+common properties (its settings), typed run properties and one line per run, and typed
+progress properties with one line per run. OMPL's ``ompl_benchmark_statistics.py``
+reads such files into the SQLite database that Planner Arena (plannerarena.org) loads;
+:func:`write_arena_db` writes that database directly, with the same tables
+(``experiments``, ``plannerConfigs``, ``enums``, ``runs``, ``progress``), columns, rows
+and views, so the optional ``ompl`` package is not needed.
+
+The mapping
+    An OMPL experiment is one problem solved by several planners several times, so each
+    bench problem is one experiment (one log file). Its name is the problem's map group:
+    Planner Arena lists experiments by name as its "motion planning problems" and treats
+    the experiment properties (``problem_index``, ``map_width``, ``map_height``,
+    ``c_star``, ``epsilon``, ``max_samples``) as problem parameters it can aggregate over
+    or show separately.
+Run properties
+    ``time`` is the *total* time (a neural planner's inference plus planning), which is
+    what Planner Arena compares; ``planning time`` and ``inference time`` are apart.
+    ``solved`` means a path was found, ``success`` that it reached ``(1 + epsilon) c*``;
+    ``status`` uses OMPL's ``PlannerStatus`` values (exact solution, or timeout when the
+    budget ran out without a path); ``solution length`` is the cost, ``graph states`` the
+    tree's vertices and ``iterations`` the samples; the anytime fields (first solution
+    time, iterations and length; ``time to 1 pct`` ... the first total time within 1 %,
+    3 %, 10 % of ``c*``) are blank where never reached.
+Progress properties
+    ``best cost`` and ``best cost ratio`` (``/ c*``) sampled at ``PROGRESS_POINTS``
+    regular times over the experiment's time budget (or its longest run) and at the end of
+    each run, as OMPL samples its planners' progress at regular intervals; blank before the
+    first solution. Planner Arena's progress plot cuts its time axis at whole seconds, so
+    runs shorter than a second show there only with ``--budget-time`` of a second or more.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+import socket
+import sqlite3
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from rpnn.evaluation.bench.anytime import best_cost_at
+from rpnn.evaluation.bench.summary import order_records
+from rpnn.fileio import atomic_output, atomic_write_text
+
+__all__ = [
+    "PROGRESS_POINTS",
+    "Experiment",
+    "PlannerBlock",
+    "experiments",
+    "log_text",
+    "write_arena_db",
+    "write_ompl_logs",
+]
+
+#: Regular progress samples per experiment.
+PROGRESS_POINTS = 50
+#: OMPL's ``PlannerStatus`` values, in its order (an enum shared by name in the database).
+STATUS = (
+    "Unknown status",
+    "Invalid start",
+    "Invalid goal",
+    "Unrecognized goal type",
+    "Timeout",
+    "Approximate solution",
+    "Exact solution",
+    "Crash",
+    "Abort",
+    "Infeasible",
+)
+_TIMEOUT, _EXACT = STATUS.index("Timeout"), STATUS.index("Exact solution")
+#: The 12 fixed columns of the experiments table; experiment properties follow them.
+_EXPERIMENT_COLUMNS = (
+    ("id", "INTEGER PRIMARY KEY AUTOINCREMENT"),
+    ("name", "VARCHAR(512)"),
+    ("totaltime", "REAL"),
+    ("timelimit", "REAL"),
+    ("memorylimit", "REAL"),
+    ("runcount", "INTEGER"),
+    ("version", "VARCHAR(128)"),
+    ("hostname", "VARCHAR(1024)"),
+    ("cpuinfo", "TEXT"),
+    ("date", "DATETIME"),
+    ("seed", "VARCHAR(24)"),
+    ("setup", "TEXT"),
+)
+
+
+@dataclass(frozen=True)
+class PlannerBlock:
+    """One planner's part of an experiment; values are the log's strings."""
+
+    name: str
+    settings: tuple[str, ...]
+    properties: tuple[tuple[str, str], ...]
+    runs: tuple[tuple[str, ...], ...]
+    progress_properties: tuple[tuple[str, str], ...]
+    progress: tuple[tuple[tuple[str, ...], ...], ...]
+
+
+@dataclass(frozen=True)
+class Experiment:
+    """One OMPL experiment (one problem)."""
+
+    name: str
+    properties: tuple[tuple[str, str, str], ...]
+    version: tuple[str, str]
+    hostname: str
+    date: str
+    setup: tuple[str, ...]
+    cpuinfo: tuple[str, ...]
+    seed: str
+    time_limit: float
+    memory_limit: float
+    runs_per_planner: int
+    total_time: float
+    enums: tuple[tuple[str, tuple[str, ...]], ...]
+    planners: tuple[PlannerBlock, ...]
+
+
+# ------------------------------------------------------------------------ values
+
+
+def _num(v) -> str:
+    """A log value: ``""`` for missing, ``inf``/``nan`` as such, bools as 0/1."""
+    if v is None:
+        return ""
+    if isinstance(v, bool):
+        return "1" if v else "0"
+    if isinstance(v, (int, np.integer)):
+        return str(int(v))
+    v = float(v)
+    return repr(v) if math.isfinite(v) else ("nan" if math.isnan(v) else "inf")
+
+
+def _pct(ratio: float) -> str:
+    return f"{round((ratio - 1) * 100):d}"
+
+
+def _run_properties(state: dict) -> list[tuple[str, str, callable]]:
+    props = [
+        ("time", "REAL", lambda r: r["total_time_s"]),
+        ("planning time", "REAL", lambda r: r["plan_time_s"]),
+        ("inference time", "REAL", lambda r: r["inference_time_s"]),
+        ("solved", "BOOLEAN", lambda r: r["cost"] is not None),
+        ("approximate solution", "BOOLEAN", lambda r: False),
+        ("status", "ENUM", lambda r: _EXACT if r["cost"] is not None else _TIMEOUT),
+        ("solution length", "REAL", lambda r: math.inf if r["cost"] is None else r["cost"]),
+        ("success", "BOOLEAN", lambda r: r["success"]),
+        ("cost ratio", "REAL", lambda r: r["cost_ratio"]),
+        ("graph states", "INTEGER", lambda r: r["vertices"]),
+        ("iterations", "INTEGER", lambda r: r["samples"]),
+        ("first solution time", "REAL", lambda r: r["first_solution_time_s"]),
+        ("first solution iterations", "INTEGER", lambda r: r["first_solution_samples"]),
+        ("first solution length", "REAL", lambda r: r["first_solution_cost"]),
+    ]
+    for ratio in state["ratios"]:
+        k = f"{ratio:g}"
+        props.append((f"time to {_pct(ratio)} pct", "REAL", lambda r, k=k: r["time_to"][k]))
+    props.append(("run index", "INTEGER", lambda r: r["run"]))
+    return props
+
+
+def _progress(records: Sequence[dict], budget: float | None) -> list[tuple[tuple[str, ...], ...]]:
+    longest = max((r["total_time_s"] for r in records), default=0.0)
+    span = budget if budget is not None else longest
+    grid = span * np.arange(1, PROGRESS_POINTS + 1) / PROGRESS_POINTS if span > 0 else []
+    out = []
+    for r in records:
+        trace = r.get("trace") or {}
+        if trace.get("time_s") is None:
+            out.append(())
+            continue
+        end = r["total_time_s"]
+        at = sorted({float(t) for t in grid if t < end} | {float(end)})
+        costs = best_cost_at(trace["time_s"], trace["cost"], at)
+        out.append(tuple((_num(t), _num(c), _num(c / r["c_star"])) for t, c in zip(at, costs)))
+    return out
+
+
+# -------------------------------------------------------------------- experiments
+
+
+def _settings(planner: str, state: dict) -> tuple[str, ...]:
+    from rpnn.planners import is_neural
+
+    claim = state["claim"]
+    rrt = claim["rrt"]
+    lines = [f"{k} = {_num(v) if not isinstance(v, dict) else v}" for k, v in rrt.items()]
+    if "region" in planner or is_neural(planner):  # the planners that sample a region
+        lines.append(f"bias = {_num(claim['bias'])}")
+    lines += [
+        f"max_samples = {claim['sample_budget']}",
+        f"epsilon = {_num(claim['epsilon'])}",
+        f"anytime = {_num(claim['anytime'])}",
+    ]
+    return tuple(lines)
+
+
+def _experiment(
+    i: int, problem: dict, records: list[dict], state: dict, prov: dict, version: str
+) -> Experiment:
+    claim = state["claim"]
+    h, w = problem["shape"]
+    budget = claim.get("time_limit_s")
+    stop = (
+        "runs to its budget (anytime)"
+        if claim["anytime"]
+        else f"stops at cost <= {1 + claim['epsilon']:g} c*"
+    )
+    setup = (
+        f"rpnn bench problem {problem['id']} from {problem['source']}",
+        f"map {problem['map']} ({w} x {h} cells), map group {problem['group']}",
+        f"start {tuple(problem['start'])}, goal {tuple(problem['goal'])} (x, y in cells)",
+        f"c* = {problem['c_star']!r} (exact, rpnn.oracle)",
+        f"each planner {stop} or after {claim['sample_budget']} samples"
+        + (f" or {budget:g} s" if budget is not None else ""),
+    )
+    m = prov.get("machine", {})
+    cpu = (
+        f"{m.get('processor')}, {m.get('cpu_count')} CPUs",
+        f"{m.get('platform')}",
+        f"Python {m.get('python')}, torch {m.get('torch')}",
+    )
+    planners = []
+    props = _run_properties(state)
+    for name in state["planners"]:
+        recs = [r for r in records if r["planner"] == name]
+        if not recs:
+            continue
+        planners.append(
+            PlannerBlock(
+                name=name,
+                settings=_settings(name, state),
+                properties=tuple((n, t) for n, t, _ in props),
+                runs=tuple(tuple(_num(get(r)) for _, _, get in props) for r in recs),
+                progress_properties=(
+                    ("time", "REAL"),
+                    ("best cost", "REAL"),
+                    ("best cost ratio", "REAL"),
+                ),
+                progress=tuple(_progress(recs, budget)),
+            )
+        )
+    return Experiment(
+        name=re.sub(r"\s+", "_", problem["group"]) or "problem",
+        properties=(
+            ("problem_index", "INTEGER", str(i)),
+            ("map_width", "INTEGER", str(w)),
+            ("map_height", "INTEGER", str(h)),
+            ("c_star", "REAL", _num(problem["c_star"])),
+            ("epsilon", "REAL", _num(claim["epsilon"])),
+            ("max_samples", "INTEGER", str(claim["sample_budget"])),
+        ),
+        version=("rpnn", version),
+        hostname=socket.gethostname() or "localhost",
+        date=prov.get("date", "unknown"),
+        setup=setup,
+        cpuinfo=cpu,
+        seed=str(claim["seed"]),
+        time_limit=float(budget) if budget is not None else 0.0,
+        memory_limit=0.0,
+        runs_per_planner=max((len(p.runs) for p in planners), default=0),
+        total_time=float(sum(r["total_time_s"] for r in records)),
+        enums=(("status", STATUS),),
+        planners=tuple(planners),
+    )
+
+
+def experiments(state: dict, records: Sequence[dict], prov: dict) -> list[Experiment]:
+    """One :class:`Experiment` per problem of the bench that has records, in bench order.
+
+    Parameters
+    ----------
+    state : dict
+        ``bench.json``.
+    records : sequence of dict
+    prov : dict
+        The provenance (date, machine).
+    """
+    from rpnn.version import __version__
+
+    records = order_records(records, state)
+    out = []
+    for i, problem in enumerate(state["problems"]):
+        recs = [r for r in records if r["problem"] == problem["id"]]
+        if recs:
+            out.append(_experiment(i, problem, recs, state, prov, __version__))
+    return out
+
+
+# --------------------------------------------------------------------------- the log
+
+
+def _block(lines: Sequence[str]) -> list[str]:
+    return ["<<<|", *lines, "|>>>"]
+
+
+def log_text(e: Experiment) -> str:
+    """The OMPL benchmark log of one experiment."""
+    out = [
+        f"{e.version[0]} version {e.version[1]}",
+        f"Experiment {e.name}",
+        f"{len(e.properties)} experiment properties",
+    ]
+    out += [f"{n} {t} = {v}" for n, t, v in e.properties]
+    out += [f"Running on {e.hostname}", f"Starting at {e.date}"]
+    out += _block(e.setup) + _block(e.cpuinfo)
+    out += [
+        f"{e.seed} is the random seed",
+        f"{e.time_limit!r} seconds per run",
+        f"{e.memory_limit!r} MB per run",
+        f"{e.runs_per_planner} runs per planner",
+        f"{e.total_time!r} seconds spent to collect the data",
+        f"{len(e.enums)} enum type",
+    ]
+    out += ["|".join([name, *values]) for name, values in e.enums]
+    out.append(f"{len(e.planners)} planners")
+    for p in e.planners:
+        out += [p.name, f"{len(p.settings)} common properties", *p.settings]
+        out.append(f"{len(p.properties)} properties for each run")
+        out += [f"{n} {t}" for n, t in p.properties]
+        out.append(f"{len(p.runs)} runs")
+        out += ["".join(f"{v}; " for v in run) for run in p.runs]
+        out.append(f"{len(p.progress_properties)} progress properties for each run")
+        out += [f"{n} {t}" for n, t in p.progress_properties]
+        out.append(f"{len(p.progress)} runs")
+        out += [
+            ";".join("".join(f"{v}," for v in point) for point in run) + (";" if run else "")
+            for run in p.progress
+        ]
+        out.append(".")
+    return "\n".join(out) + "\n"
+
+
+def _file_name(i: int, problem_id: str) -> str:
+    slug = re.sub(r"[^A-Za-z0-9_.-]+", "_", problem_id).strip("_")[:80]
+    return f"{i:05d}-{slug}.log"
+
+
+def write_ompl_logs(
+    folder: str | Path, state: dict, records: Sequence[dict], prov: dict
+) -> list[Path]:
+    """One OMPL log per problem in ``folder`` (``NNNNN-<problem>.log``, in bench order)."""
+    folder = Path(folder)
+    paths = []
+    ids = {p["id"]: i for i, p in enumerate(state["problems"])}
+    for e, pid in zip(experiments(state, records, prov), _ids_with_records(state, records)):
+        paths.append(atomic_write_text(folder / _file_name(ids[pid], pid), log_text(e)))
+    return paths
+
+
+def _ids_with_records(state: dict, records: Sequence[dict]) -> list[str]:
+    have = {r["problem"] for r in records}
+    return [p["id"] for p in state["problems"] if p["id"] in have]
+
+
+# ---------------------------------------------------------------------- the database
+
+
+def _value(v: str) -> str | None:
+    """What OMPL's log reader stores for a log value (blank, nan and inf: NULL)."""
+    return None if v in ("", "nan", "inf") else v
+
+
+def _add_columns(cur, table: str, columns: Sequence[tuple[str, str]]) -> None:
+    have = {row[1] for row in cur.execute(f"PRAGMA table_info({table})")}
+    for name, kind in columns:
+        if name not in have:
+            cur.execute(f"ALTER TABLE {table} ADD {name} {kind}")
+            have.add(name)
+
+
+def _create_tables(cur) -> None:
+    cols = ", ".join(f"{n} {t}" for n, t in _EXPERIMENT_COLUMNS)
+    cur.execute(f"CREATE TABLE IF NOT EXISTS experiments ({cols})")
+    cur.execute(
+        "CREATE TABLE IF NOT EXISTS plannerConfigs (id INTEGER PRIMARY KEY "
+        "AUTOINCREMENT, name VARCHAR(512) NOT NULL, settings TEXT)"
+    )
+    cur.execute(
+        "CREATE TABLE IF NOT EXISTS enums (name VARCHAR(512), value INTEGER, "
+        "description TEXT, PRIMARY KEY (name, value))"
+    )
+    cur.execute(
+        "CREATE TABLE IF NOT EXISTS runs (id INTEGER PRIMARY KEY AUTOINCREMENT, "
+        "experimentid INTEGER, plannerid INTEGER, "
+        "FOREIGN KEY (experimentid) REFERENCES experiments(id) ON DELETE CASCADE, "
+        "FOREIGN KEY (plannerid) REFERENCES plannerConfigs(id) ON DELETE CASCADE)"
+    )
+    cur.execute(
+        "CREATE TABLE IF NOT EXISTS progress (runid INTEGER, time REAL, "
+        "PRIMARY KEY (runid, time), "
+        "FOREIGN KEY (runid) REFERENCES runs(id) ON DELETE CASCADE)"
+    )
+
+
+def _column(name: str) -> str:
+    return name.replace(" ", "_")
+
+
+def _insert_experiment(cur, e: Experiment) -> None:
+    _add_columns(cur, "experiments", sorted((n, t) for n, t, _ in e.properties))
+    cols = [
+        "name",
+        "totaltime",
+        "timelimit",
+        "memorylimit",
+        "runcount",
+        "version",
+        "hostname",
+        "cpuinfo",
+        "date",
+        "seed",
+        "setup",
+    ] + [n for n, _, _ in e.properties]
+    vals = [
+        e.name,
+        e.total_time,
+        e.time_limit,
+        e.memory_limit,
+        e.runs_per_planner,
+        " ".join(e.version),
+        e.hostname,
+        "".join(f"{s}\n" for s in e.cpuinfo),
+        e.date,
+        e.seed,
+        "".join(f"{s}\n" for s in e.setup),
+    ] + [v for _, _, v in e.properties]
+    cur.execute(
+        f"INSERT INTO experiments ({','.join(cols)}) VALUES ({','.join('?' * len(cols))})", vals
+    )
+    exp_id = cur.lastrowid
+    for name, values in e.enums:
+        if cur.execute("SELECT 1 FROM enums WHERE name = ?", (name,)).fetchone() is None:
+            cur.executemany(
+                "INSERT INTO enums VALUES (?, ?, ?)", [(name, j, d) for j, d in enumerate(values)]
+            )
+    for p in e.planners:
+        _insert_planner(cur, exp_id, p)
+
+
+def _insert_planner(cur, exp_id: int, p: PlannerBlock) -> None:
+    settings = "".join(f"{s}\n;" for s in p.settings)
+    row = cur.execute(
+        "SELECT id FROM plannerConfigs WHERE name = ? AND settings = ?", (p.name, settings)
+    ).fetchone()
+    if row is None:
+        cur.execute("INSERT INTO plannerConfigs VALUES (?, ?, ?)", (None, p.name, settings))
+        planner_id = cur.lastrowid
+    else:
+        planner_id = row[0]
+    _add_columns(cur, "runs", [(_column(n), t) for n, t in p.properties])
+    cols = ["experimentid", "plannerid"] + [_column(n) for n, _ in p.properties]
+    insert = f"INSERT INTO runs ({','.join(cols)}) VALUES ({','.join('?' * len(cols))})"
+    run_ids = []
+    for run in p.runs:
+        cur.execute(insert, [exp_id, planner_id, *(_value(v) for v in run)])
+        run_ids.append(cur.lastrowid)
+    _add_columns(cur, "progress", [(_column(n), t) for n, t in p.progress_properties])
+    cols = ["runid"] + [_column(n) for n, _ in p.progress_properties]
+    insert = f"INSERT INTO progress ({','.join(cols)}) VALUES ({','.join('?' * len(cols))})"
+    for run_id, points in zip(run_ids, p.progress):
+        cur.executemany(insert, [[run_id, *(_value(v) for v in pt)] for pt in points])
+
+
+def _create_views(cur) -> None:
+    """The two views OMPL's statistics script adds: best configuration per planner name,
+    over all experiments and per experiment (highest solved share, then lowest mean time).
+    """
+    runs = (
+        "SELECT plannerid, plannerConfigs.name AS plannerName, experimentid, solved, "
+        "time AS total_time FROM plannerConfigs INNER JOIN experiments INNER JOIN runs "
+        "ON plannerConfigs.id = runs.plannerid AND experiments.id = runs.experimentid"
+    )
+    for view, by in (
+        ("bestPlannerConfigsPerExperiment", ", experimentid"),
+        ("bestPlannerConfigs", ""),
+    ):
+        sel = ", experimentid" if by else ""
+        means = (
+            f"SELECT plannerid, plannerName{sel}, AVG(solved) AS avg_solved, "
+            f"AVG(total_time) AS avg_total_time FROM ({runs}) GROUP BY plannerid{by}"
+        )
+        best = (
+            f"SELECT plannerid{sel}, MIN(avg_solved) AS avg_solved, avg_total_time "
+            f"FROM ({means}) GROUP BY plannerName{by} "
+            "ORDER BY avg_solved DESC, avg_total_time ASC"
+        )
+        cur.execute(f"DROP VIEW IF EXISTS {view}")
+        cur.execute(f"CREATE VIEW IF NOT EXISTS {view} AS {best}")
+
+
+def write_arena_db(path: str | Path, state: dict, records: Sequence[dict], prov: dict) -> Path:
+    """The Planner Arena database of the bench, written atomically (replacing ``path``).
+
+    It holds what OMPL's ``ompl_benchmark_statistics.py`` makes of :func:`write_ompl_logs`'
+    files: the same tables, columns, rows and views.
+    """
+    with atomic_output(path, suffix=".db") as tmp:
+        con = sqlite3.connect(tmp)
+        try:
+            cur = con.cursor()
+            _create_tables(cur)
+            for e in experiments(state, records, prov):
+                _insert_experiment(cur, e)
+            _create_views(cur)
+            con.commit()
+        finally:
+            con.close()
+    return Path(path)
