@@ -16,6 +16,8 @@ One concern per module:
 * :mod:`~rpnn.evaluation.figures` -- PNG figures drawn from stored records/arrays only.
 * :mod:`~rpnn.evaluation.experiments` -- one module per experiment (``table1`` ...
   ``fig8``), each with ``collect`` (records), ``summarise`` and ``write_report``.
+* :mod:`~rpnn.evaluation.bench` -- ``rpnn bench``: any planners on any map set, with
+  anytime figures, OMPL benchmark logs and the Planner Arena database.
 """
 
 from rpnn.evaluation.config import EXPERIMENTS, ExperimentConfig, load_config
