@@ -40,7 +40,7 @@ import math
 import re
 import socket
 import sqlite3
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -144,7 +144,7 @@ def _pct(ratio: float) -> str:
     return f"{round((ratio - 1) * 100):d}"
 
 
-def _run_properties(state: dict) -> list[tuple[str, str, callable]]:
+def _run_properties(state: dict) -> list[tuple[str, str, Callable[[dict], object]]]:
     props = [
         ("time", "REAL", lambda r: r["total_time_s"]),
         ("planning time", "REAL", lambda r: r["plan_time_s"]),
