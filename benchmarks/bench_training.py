@@ -3,7 +3,7 @@
     .venv/bin/python benchmarks/bench_training.py step --data /work/data/cemp2k
     .venv/bin/python benchmarks/bench_training.py train --data /work/data/cemp2k \\
         --baseline-src /path/to/old/checkout/src --rounds 2
-    .venv/bin/python benchmarks/bench_training.py accuracy --data /work/data/cemp1k --epochs 8
+    .venv/bin/python benchmarks/bench_training.py accuracy --data /work/data/cemp1k --epochs 6
 
 ``step``: one optimiser step (forward, loss, backward, Adam) of each model of the
 registry at the ``cpu`` preset (width 16, 128 px, batch 8, its default loss) in four
@@ -299,7 +299,7 @@ def main() -> None:
     t.set_defaults(func=run_train)
     a = sub.add_parser("accuracy")
     a.add_argument("--data", required=True)
-    a.add_argument("--epochs", type=int, default=8)
+    a.add_argument("--epochs", type=int, default=6)
     a.set_defaults(func=run_accuracy)
     c = sub.add_parser("_child")
     for a in ("--data", "--out", "--result"):
