@@ -108,6 +108,16 @@ def test_area_resample_matches_reference(out_shape):
     assert abs(out.mean() - v.mean()) < 1e-5  # area averaging preserves the mean
 
 
+@pytest.mark.parametrize("factor", [(2, 2), (3, 1), (4, 4), (8, 8), (4, 16), (12, 12)])
+def test_area_resample_integer_blocks_are_exact_counts(factor):
+    """Every bool block-mean path gives the block's count times 1 / (fy fx), exactly."""
+    fy, fx = factor
+    v = np.random.default_rng(1).random((48 * fy, 24 * fx)) < 0.4
+    counts = v.reshape(48, fy, 24, fx).sum(axis=(1, 3))
+    expected = counts.astype(np.uint8) * np.float32(1.0 / (fy * fx))
+    np.testing.assert_array_equal(area_resample(v, (48, 24)), expected)
+
+
 def test_area_resample_checkerboard_is_grey():
     checker = (np.add.outer(np.arange(64), np.arange(64)) % 2).astype(bool)
     np.testing.assert_allclose(area_resample(checker, (32, 32)), 0.5)
