@@ -37,3 +37,7 @@ class ConfigError(RpnnError):
 
 class CheckpointError(RpnnError):
     """A checkpoint or run directory is missing, corrupt, or does not fit the model."""
+
+
+class BackendError(RpnnError):
+    """An inference backend is not installed, or cannot run a model or a precision here."""

@@ -4,7 +4,10 @@
 output upsampled, thresholded) and scores each sample with
 :func:`rpnn.training.metrics.evaluate_sample`; :func:`evaluate_split` summarises those rows
 over a dataset split with :func:`rpnn.training.metrics.summarise`, and
-:func:`evaluate_checkpoint` does so for a checkpoint file (``rpnn evaluate``).
+:func:`evaluate_checkpoint` does so for a checkpoint file (``rpnn evaluate``) on any
+inference backend. :func:`compare_backends` measures how far each backend and precision
+is from the torch float32 reference (mask agreement, Dice): the accuracy rule of
+:mod:`rpnn.inference.precision`.
 """
 
 from __future__ import annotations
@@ -13,7 +16,14 @@ from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-__all__ = ["RegionEvaluation", "evaluate_checkpoint", "evaluate_split", "iter_region_metrics"]
+__all__ = [
+    "BackendAgreement",
+    "RegionEvaluation",
+    "compare_backends",
+    "evaluate_checkpoint",
+    "evaluate_split",
+    "iter_region_metrics",
+]
 
 
 def iter_region_metrics(ds, predictor, indices: Sequence[int], *, batch: int = 16,
@@ -108,6 +118,8 @@ class RegionEvaluation:
         The network's input side in pixels.
     metrics : dict
         :func:`evaluate_split`'s summary.
+    runtime : dict
+        ``backend``, ``precision`` and ``threads`` the network ran with.
     """
 
     split: str
@@ -115,17 +127,23 @@ class RegionEvaluation:
     model: dict
     resolution: int
     metrics: dict
+    runtime: dict
 
     def to_dict(self) -> dict:
-        """The metrics, then ``split``, ``checkpoint`` and ``model`` (``rpnn evaluate --json``)."""
+        """The metrics, then ``split``, ``checkpoint``, ``model`` and ``inference`` (the
+        runtime: ``backend``, ``precision``, ``threads``) (``rpnn evaluate --json``)."""
         return {**self.metrics, "split": self.split, "checkpoint": self.checkpoint,
-                "model": self.model}  # fmt: skip
+                "model": self.model, "inference": dict(self.runtime)}  # fmt: skip
 
 
 def evaluate_checkpoint(data, checkpoint: str | Path, split: str = "test", *, batch: int = 16,
                         limit: int | None = None, threshold: float = 0.5,
-                        progress: bool = True) -> RegionEvaluation:  # fmt: skip
+                        progress: bool = True, backend: str = "auto", precision: str = "auto",
+                        threads: int | None = None) -> RegionEvaluation:  # fmt: skip
     """Load a checkpoint and evaluate it over a split (:func:`evaluate_split`).
+
+    ``backend``, ``precision`` and ``threads`` choose how the network runs
+    (:func:`rpnn.inference.backends.open_runner`).
 
     Raises
     ------
@@ -133,12 +151,118 @@ def evaluate_checkpoint(data, checkpoint: str | Path, split: str = "test", *, ba
         The checkpoint is missing or unreadable.
     rpnn.errors.DatasetError
         ``data`` is not a finished dataset, or ``split`` is unknown.
+    rpnn.errors.BackendError
+        An explicit backend or precision that cannot run here.
     """
     from rpnn.inference import RegionPredictor
 
-    predictor = RegionPredictor.load(checkpoint)
+    predictor = RegionPredictor.load(checkpoint, backend=backend, precision=precision,
+                                     threads=threads)  # fmt: skip
     metrics = evaluate_split(data, predictor, split, batch=batch, limit=limit,
                              threshold=threshold, progress=progress)  # fmt: skip
     return RegionEvaluation(split=split, checkpoint=str(checkpoint),
                             model=predictor.info["model"], resolution=predictor.resolution,
-                            metrics=metrics)  # fmt: skip
+                            metrics=metrics, runtime=predictor.runtime())  # fmt: skip
+
+
+@dataclass(frozen=True)
+class BackendAgreement:
+    """How one backend and precision compares with torch float32 over a split.
+
+    Attributes
+    ----------
+    backend, precision : str
+        What ran (after ``auto`` was resolved).
+    count : int
+        Maps compared.
+    mask_agreement : float
+        Share of all pixels whose thresholded mask equals the reference's.
+    min_map_agreement : float
+        The lowest per-map share.
+    dice, dice_reference : float
+        Mean test Dice against the ground truth, of this run and of torch float32.
+    passes : bool
+        :func:`rpnn.inference.precision.meets_rule` of the two numbers above.
+    """
+
+    backend: str
+    precision: str
+    count: int
+    mask_agreement: float
+    min_map_agreement: float
+    dice: float
+    dice_reference: float
+    passes: bool
+
+    @property
+    def dice_delta(self) -> float:
+        """``dice - dice_reference`` (a fraction; 0.002 = 0.2 points)."""
+        return self.dice - self.dice_reference
+
+
+def compare_backends(data, checkpoint: str | Path, runs: Sequence[tuple[str, str]],
+                     split: str = "test", *, batch: int = 16, limit: int | None = None,
+                     threshold: float = 0.5, threads: int | None = None,
+                     progress: bool = True) -> list[BackendAgreement]:  # fmt: skip
+    """Mask agreement and Dice of each ``(backend, precision)`` against torch float32.
+
+    Parameters
+    ----------
+    data : path or rpnn.data.CempDataset
+    checkpoint : str or path
+    runs : sequence of (str, str)
+        E.g. ``[("openvino", "bf16"), ("onnxruntime", "f32")]``.
+    split, batch, limit, threshold, progress
+        As in :func:`evaluate_split`.
+    threads : int, optional
+        Threads of every backend.
+
+    Returns
+    -------
+    list of BackendAgreement
+        One per run, in order.
+
+    Raises
+    ------
+    rpnn.errors.BackendError
+        A run whose backend or precision cannot run here.
+    """
+    import numpy as np
+    from tqdm.auto import tqdm
+
+    from rpnn.data.reader import CempDataset
+    from rpnn.inference import RegionPredictor
+    from rpnn.inference.precision import meets_rule
+    from rpnn.training.metrics import dice
+
+    ds = data if isinstance(data, CempDataset) else CempDataset(data)
+    indices = ds.split_indices(split)[:limit]
+    load = RegionPredictor.load
+    reference = load(checkpoint, backend="torch", precision="f32", threads=threads)
+    preds = [load(checkpoint, backend=b, precision=p, threads=threads) for b, p in runs]
+    same = np.zeros((len(preds), len(indices)))  # pixels equal to the reference, per map
+    pixels = np.zeros(len(indices))
+    dices = np.zeros((len(preds) + 1, len(indices)))  # the last row: the reference
+    with tqdm(total=len(indices), unit="map", disable=not progress, desc="compare") as bar:
+        for lo in range(0, len(indices), batch):
+            samples = [ds[int(i)] for i in indices[lo : lo + batch]]
+            problems = [s.problem() for s in samples]
+            ref = reference.probabilities(problems) >= threshold
+            cols = slice(lo, lo + len(samples))
+            pixels[cols] = ref[0].size
+            dices[-1, cols] = [dice(m, s.region) for m, s in zip(ref, samples)]
+            for k, pred in enumerate(preds):
+                masks = pred.probabilities(problems) >= threshold
+                same[k, cols] = (masks == ref).sum(axis=(1, 2))
+                dices[k, cols] = [dice(m, s.region) for m, s in zip(masks, samples)]
+            bar.update(len(samples))
+    out = []
+    for k, pred in enumerate(preds):
+        agreement = float(same[k].sum() / pixels.sum())
+        d, d_ref = float(dices[k].mean()), float(dices[-1].mean())
+        out.append(BackendAgreement(
+            backend=pred.backend, precision=pred.precision, count=len(indices),
+            mask_agreement=agreement, min_map_agreement=float((same[k] / pixels).min()),
+            dice=d, dice_reference=d_ref, passes=meets_rule(agreement, d - d_ref),
+        ))  # fmt: skip
+    return out

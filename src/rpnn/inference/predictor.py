@@ -2,9 +2,12 @@
 
 The network runs at its training resolution (e.g. 128 px for 256-cell maps; other map
 shapes keep their aspect ratio, each side rounded to a multiple of
-:data:`rpnn.maps.encoding.NET_MULTIPLE` so every model accepts it); its probability map
-is upsampled bilinearly to the map and thresholded at 0.5 (docs/architecture.md).
-Model loading, inference and planning are timed separately by the callers.
+:data:`rpnn.maps.encoding.NET_MULTIPLE` so every model accepts it) on a backend
+(:mod:`rpnn.inference.backends`: torch, ONNX Runtime or OpenVINO); its probability map is
+upsampled bilinearly to the map and thresholded at 0.5 (docs/architecture.md). Encoding
+and this post-processing are the same numpy/torch code for every backend, so backends
+differ only in the logits. Model loading (and compiling for an input shape) is
+``load_time_s``; the callers time inference and planning separately.
 """
 
 from __future__ import annotations
@@ -18,19 +21,21 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
+from rpnn.inference.backends import Runner, open_runner
+from rpnn.inference.cpu import requested_threads
 from rpnn.maps.encoding import encode_input, net_input_shape
 from rpnn.maps.grid import PlanningProblem
-from rpnn.models.checkpoint import load_model
+from rpnn.models.checkpoint import BEST, load_model
 
 
 @dataclass(eq=False)
 class RegionPredictor:
-    """A trained region model with what it needs to encode its input.
+    """A trained region model on a backend, with what it needs to encode its input.
 
     Parameters
     ----------
-    model : torch.nn.Module
-        Returns a :class:`rpnn.models.SegOutput`.
+    runner : Runner
+        The network on its backend (:func:`rpnn.inference.backends.open_runner`).
     resolution : int, (int, int) or None
         Network input size (``None`` = map size), as in training.
     encoding : str
@@ -38,29 +43,78 @@ class RegionPredictor:
     info : dict
         The checkpoint's run description.
     load_time_s : float
-        Time it took to load the checkpoint.
+        Time spent loading the checkpoint and making input shapes ready (compiling).
     """
 
-    model: torch.nn.Module
+    runner: Runner
     resolution: object = None
     encoding: str = "rgb"
     info: dict = field(default_factory=dict)
     load_time_s: float = 0.0
 
     @classmethod
-    def load(cls, checkpoint: str | Path, *, device: str = "cpu") -> RegionPredictor:
-        """Load a ``.safetensors`` checkpoint or a run directory (its ``best``)."""
+    def load(cls, checkpoint: str | Path, *, device: str = "cpu", backend: str = "auto",
+             precision: str = "auto", threads: int | None = None) -> RegionPredictor:  # fmt: skip
+        """Load a ``.safetensors`` checkpoint or a run directory (its ``best``).
+
+        Parameters
+        ----------
+        checkpoint : str or path
+        device : str
+            ``"cpu"``, or a torch device (torch backend only).
+        backend, precision, threads
+            As in :func:`rpnn.inference.backends.open_runner` (``"auto"``: the fastest
+            installed backend, reduced precision only where verified).
+
+        Raises
+        ------
+        CheckpointError
+            Missing or corrupt checkpoint.
+        BackendError
+            An explicit backend or precision that cannot run here.
+        """
         t0 = time.perf_counter()
         model, info = load_model(checkpoint, device=device)
+        path = Path(checkpoint) / BEST if Path(checkpoint).is_dir() else Path(checkpoint)
+        runner = open_runner(model, info, path, backend=backend, precision=precision,
+                             threads=threads, device=device)  # fmt: skip
         return cls(
-            model=model,
+            runner=runner,
             resolution=info.get("resolution"),
             encoding=info.get("encoding", "rgb"),
             info=info,
             load_time_s=time.perf_counter() - t0,
         )
 
-    @torch.inference_mode()
+    @property
+    def backend(self) -> str:
+        """The backend that runs the network (``"torch"``, ``"onnxruntime"``, ``"openvino"``)."""
+        return self.runner.backend
+
+    @property
+    def precision(self) -> str:
+        """``"f32"`` or the reduced precision it runs in (``"bf16"``)."""
+        return self.runner.precision
+
+    @property
+    def threads(self) -> int:
+        return self.runner.threads
+
+    def runtime(self) -> dict:
+        """``backend``, ``precision`` and ``threads`` (for JSON output and reports)."""
+        return {"backend": self.backend, "precision": self.precision, "threads": self.threads}
+
+    def input_shape(self, map_shape: tuple[int, int], batch: int = 1) -> tuple[int, ...]:
+        """The network input ``(B, C, H', W')`` for ``batch`` maps of ``map_shape``."""
+        channels = int(self.info.get("model", {}).get("in_channels", 3))
+        return (batch, channels, *net_input_shape(map_shape, self.resolution))
+
+    def prepare(self, map_shape: tuple[int, int], batch: int = 1) -> None:
+        """Make the backend ready for ``batch`` maps of ``map_shape`` (compile, warm up);
+        the time is added to :attr:`load_time_s`. Predicting calls it too; call it first
+        to keep that one-off time out of a timed prediction."""
+        self.load_time_s += self.runner.prepare(self.input_shape(map_shape, batch))
+
     def probabilities(self, problems: list[PlanningProblem]) -> np.ndarray:
         """Region probability of each problem at map resolution.
 
@@ -74,6 +128,7 @@ class RegionPredictor:
         if len(shapes) != 1:
             raise ValueError(f"problems in one batch must share a map shape, got {shapes}")
         (map_shape,) = shapes
+        self.prepare(map_shape, len(problems))
         net_shape = net_input_shape(map_shape, self.resolution)
         x = np.stack(
             [
@@ -81,22 +136,31 @@ class RegionPredictor:
                 for p in problems
             ]
         )
-        device = next(self.model.parameters()).device
-        logits = self.model(torch.from_numpy(x).to(device)).logits
-        prob = torch.sigmoid(logits.float())
-        if tuple(prob.shape[-2:]) != tuple(map_shape):
-            prob = F.interpolate(prob, size=map_shape, mode="bilinear", align_corners=False)
-        return prob[:, 0].cpu().numpy()
+        return _to_map(self.runner.run(x), map_shape)
 
     def predict(self, problem: PlanningProblem, threshold: float = 0.5) -> np.ndarray:
         """Region mask of one problem, ndarray of shape (H, W), bool."""
         return self.probabilities([problem])[0] >= threshold
 
 
+@torch.inference_mode()
+def _to_map(logits: np.ndarray, map_shape: tuple[int, int]) -> np.ndarray:
+    """Probabilities ``(B, H, W)`` float32 from logits ``(B, 1, H', W')``: sigmoid, then
+    bilinear upsampling to the map (half-pixel centres)."""
+    prob = torch.sigmoid(torch.from_numpy(logits))
+    if tuple(prob.shape[-2:]) != tuple(map_shape):
+        prob = F.interpolate(prob, size=map_shape, mode="bilinear", align_corners=False)
+    return prob[:, 0].numpy()
+
+
 def predict_region(
     problem: PlanningProblem,
     model: RegionPredictor | str | Path | None = None,
     threshold: float = 0.5,
+    *,
+    backend: str = "auto",
+    precision: str = "auto",
+    threads: int | None = None,
 ) -> np.ndarray:
     """Predict the promising region of ``problem``.
 
@@ -109,6 +173,9 @@ def predict_region(
         the bundled RPNN.
     threshold : float
         Probability at or above which a cell is in the region.
+    backend, precision, threads
+        How a checkpoint runs (ignored for a loaded predictor): see
+        :func:`rpnn.inference.backends.open_runner`.
 
     Returns
     -------
@@ -118,29 +185,38 @@ def predict_region(
     ------
     CheckpointError
         If the checkpoint is missing or corrupt, or the named model is not bundled.
+    BackendError
+        If an explicit backend or precision cannot run here.
     """
     if not isinstance(model, RegionPredictor):
-        model = load_predictor(model)
+        model = load_predictor(model, backend=backend, precision=precision, threads=threads)
     return model.predict(problem, threshold)
 
 
-def load_predictor(checkpoint: str | Path | None = None, model: str = "rpnn") -> RegionPredictor:
-    """A loaded predictor for ``checkpoint`` (as in :func:`resolve_checkpoint`), cached per
-    file and modification time in this process, so repeated calls do not reload.
+def load_predictor(checkpoint: str | Path | None = None, model: str = "rpnn", *,
+                   backend: str = "auto", precision: str = "auto",
+                   threads: int | None = None) -> RegionPredictor:  # fmt: skip
+    """A loaded predictor for ``checkpoint`` (as in :func:`resolve_checkpoint`) on a backend
+    (as in :func:`rpnn.inference.backends.open_runner`), cached per file, modification
+    time, backend, precision and thread count in this process, so repeated calls do not
+    reload.
 
     Raises
     ------
     CheckpointError
         If the checkpoint is missing or corrupt (errors are not cached).
+    BackendError
+        If an explicit backend or precision cannot run here.
     """
     path = resolve_checkpoint(checkpoint, model).resolve()
     stamp = path.stat().st_mtime_ns if path.exists() else -1
-    return _cached_predictor(str(path), stamp)
+    return _cached_predictor(str(path), stamp, backend, precision, requested_threads(threads))
 
 
 @lru_cache(maxsize=8)
-def _cached_predictor(path: str, mtime_ns: int) -> RegionPredictor:
-    return RegionPredictor.load(path)
+def _cached_predictor(path: str, mtime_ns: int, backend: str, precision: str,
+                      threads: int | None) -> RegionPredictor:  # fmt: skip
+    return RegionPredictor.load(path, backend=backend, precision=precision, threads=threads)
 
 
 #: Forget every cached predictor (e.g. after replacing a checkpoint in place in a test).

@@ -5,6 +5,12 @@ self-describing ``.safetensors`` checkpoint in this directory; ``provenance.json
 how each one was made (commands, commit, dataset hash, training time, test metrics) and
 holds its SHA-256. Adding a model is one line here, its file, and its provenance entry.
 
+Beside each checkpoint ships the ONNX *graph* of its architecture (``<name>-cpu.onnx``,
+weights left out: they are bound from the ``.safetensors`` when a model loads, see
+:mod:`rpnn.inference.export`); its entry ``onnx`` in ``provenance.json`` gives its file,
+SHA-256 and graph key, and the entry ``precision`` the reduced-precision runs verified on
+the CEMP test split (:mod:`rpnn.inference.precision`).
+
 Examples
 --------
 >>> sorted(BUNDLED)
@@ -27,7 +33,7 @@ from pathlib import Path
 
 from rpnn.errors import CheckpointError
 
-__all__ = ["BUNDLED", "bundled_checkpoint", "provenance"]
+__all__ = ["BUNDLED", "bundled_checkpoint", "provenance", "shipped_graph"]
 
 _DIR = Path(__file__).resolve().parent
 
@@ -99,3 +105,23 @@ def provenance(model: str = "rpnn") -> dict:
     """
     _check_model(model)
     return dict(_provenance_table()[model])
+
+
+def shipped_graph(graph_key: str) -> Path | None:
+    """The shipped ONNX graph with key ``graph_key``, or ``None`` if none ships.
+
+    Parameters
+    ----------
+    graph_key : str
+        :func:`rpnn.inference.export.graph_key` of an architecture.
+
+    Returns
+    -------
+    pathlib.Path or None
+        A ``.onnx`` file in this directory (the graph of a bundled model's architecture).
+    """
+    for record in _provenance_table().values():
+        onnx = record.get("onnx") or {}
+        if onnx.get("graph_key") == graph_key and (_DIR / onnx["file"]).is_file():
+            return _DIR / onnx["file"]
+    return None

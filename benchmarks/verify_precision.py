@@ -1,0 +1,103 @@
+"""Accuracy of every backend and precision against torch float32, per bundled model.
+
+    rpnn generate --out /work/data/cemp --count 16000 --workers 2      # seed 0: the
+    .venv/bin/python benchmarks/verify_precision.py --data /work/data/cemp --write-provenance
+
+On the CEMP test split (the dataset the bundled models were trained on), every run of
+``--runs`` predicts each map; the mask agreement with torch float32 and the test Dice are
+compared with the accuracy rule of :mod:`rpnn.inference.precision` (>= 99.5 % of pixels,
+Dice within 0.2 points). ``--write-provenance`` records each run under the model's
+``precision`` entry in ``src/rpnn/weights/provenance.json`` (``verified`` = the rule
+held), which is what ``precision="auto"`` reads. Prints a markdown table for
+BENCHMARKS.md.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+from datetime import date
+from pathlib import Path
+
+from rpnn.data.reader import CempDataset
+from rpnn.evaluation.regions import compare_backends
+from rpnn.fileio import atomic_write_json
+from rpnn.inference.precision import MAX_DICE_DELTA_POINTS, MIN_MASK_AGREEMENT, record_key
+from rpnn.weights import BUNDLED, bundled_checkpoint, provenance
+
+PROVENANCE = Path(__file__).resolve().parents[1] / "src" / "rpnn" / "weights" / "provenance.json"
+
+
+def _versions() -> dict:
+    import onnxruntime
+    import openvino
+    import torch
+
+    return {"torch": torch.__version__, "onnxruntime": onnxruntime.__version__,
+            "openvino": openvino.__version__}  # fmt: skip
+
+
+def _cpu() -> str:
+    for line in Path("/proc/cpuinfo").read_text().splitlines():
+        if line.startswith("model name"):
+            return line.split(":", 1)[1].strip()
+    return platform.processor() or platform.machine()
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--data", required=True, help="the CEMP dataset (seed 0)")
+    ap.add_argument("--models", default=",".join(BUNDLED))
+    ap.add_argument("--runs", default="onnxruntime:f32,openvino:f32,openvino:bf16")
+    ap.add_argument("--split", default="test")
+    ap.add_argument("--limit", type=int)
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--write-provenance", action="store_true")
+    args = ap.parse_args()
+    runs = [tuple(r.split(":")) for r in args.runs.split(",")]
+    ds = CempDataset(args.data)
+    versions = _versions()
+    table = json.loads(PROVENANCE.read_text())
+    rule = (f">= {100 * MIN_MASK_AGREEMENT:g} % of pixels agree with torch f32 and the test "
+            f"Dice moves by <= {MAX_DICE_DELTA_POINTS:g} points")  # fmt: skip
+    print("| model | backend | precision | maps | mask agreement | lowest map | Dice (torch f32) "
+          "| Dice | Δ Dice (points) | rule |")  # fmt: skip
+    print("|---|---|---|---:|---:|---:|---:|---:|---:|---|")
+    for name in args.models.split(","):
+        prov = provenance(name)
+        if ds.manifest.get("dataset_sha256") != prov["dataset_sha256"]:
+            raise SystemExit(f"{args.data} is not the dataset {name} was trained on")
+        results = compare_backends(ds, bundled_checkpoint(name), runs, args.split,
+                                   limit=args.limit, threads=args.threads)  # fmt: skip
+        records = {}
+        for r in results:
+            print(f"| {name} | {r.backend} | {r.precision} | {r.count} | "
+                  f"{100 * r.mask_agreement:.3f} % | {100 * r.min_map_agreement:.2f} % | "
+                  f"{100 * r.dice_reference:.2f} | {100 * r.dice:.2f} | "
+                  f"{100 * r.dice_delta:+.3f} | {'holds' if r.passes else 'fails'} |",
+                  flush=True)  # fmt: skip
+            records[record_key(r.backend, r.precision)] = {
+                "verified": r.passes,
+                "rule": rule,
+                "mask_agreement": round(r.mask_agreement, 6),
+                "min_map_agreement": round(r.min_map_agreement, 6),
+                "dice": round(r.dice, 6),
+                "dice_torch_f32": round(r.dice_reference, 6),
+                "dice_delta_points": round(100 * r.dice_delta, 4),
+                "split": args.split,
+                "count": r.count,
+                "dataset_sha256": prov["dataset_sha256"],
+                "graph_sha256": prov.get("onnx", {}).get("sha256"),
+                "runtime": f"{r.backend} {versions[r.backend]}",
+                "cpu": _cpu(),
+                "date": date.today().isoformat(),
+                "command": "python benchmarks/verify_precision.py --data DATA --write-provenance",
+            }
+        table[name]["precision"] = records
+    if args.write_provenance:
+        atomic_write_json(PROVENANCE, table, indent=1, sort_keys=False)
+
+
+if __name__ == "__main__":
+    main()

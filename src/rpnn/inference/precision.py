@@ -1,0 +1,93 @@
+"""When a model may run in reduced precision: the accuracy rule and its verified records.
+
+Inference runs in float32 (``"f32"``) unless a reduced precision keeps the result. The
+rule (:func:`meets_rule`), checked on the CEMP test split against the torch float32
+reference: the thresholded masks agree on at least :data:`MIN_MASK_AGREEMENT` of the
+pixels, and the test Dice moves by at most :data:`MAX_DICE_DELTA_POINTS` points. A run
+that met it is recorded in the bundled model's provenance (``precision`` entry, key
+``"<backend>-<precision>"``, e.g. ``"openvino-bf16"``; see
+``benchmarks/verify_precision.py``); :func:`verified_record` finds that record for a
+checkpoint file by its SHA-256, so a retrained or modified checkpoint runs float32 until
+it is verified itself.
+
+Examples
+--------
+>>> meets_rule(0.9996, -0.0003), meets_rule(0.990, 0.0), meets_rule(0.999, 0.003)
+(True, False, False)
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+from pathlib import Path
+
+from rpnn.fileio import sha256_file
+
+__all__ = [
+    "MAX_DICE_DELTA_POINTS",
+    "MIN_MASK_AGREEMENT",
+    "PRECISIONS",
+    "REDUCED",
+    "meets_rule",
+    "record_key",
+    "verified_record",
+]
+
+#: What ``precision=`` accepts: ``auto`` (reduced only where verified), or one precision.
+PRECISIONS: tuple[str, ...] = ("auto", "f32", "bf16")
+#: The reduced precisions (each backend runs a subset of them).
+REDUCED: tuple[str, ...] = ("bf16",)
+#: Share of the test split's pixels whose mask must equal the float32 reference's.
+MIN_MASK_AGREEMENT = 0.995
+#: Largest allowed change of the test Dice, in points (percent).
+MAX_DICE_DELTA_POINTS = 0.2
+
+
+def meets_rule(mask_agreement: float, dice_delta: float) -> bool:
+    """Whether a run keeps the result (``dice_delta`` as a fraction: 0.002 = 0.2 points)."""
+    return mask_agreement >= MIN_MASK_AGREEMENT and abs(100.0 * dice_delta) <= (
+        MAX_DICE_DELTA_POINTS + 1e-9
+    )
+
+
+def record_key(backend: str, precision: str) -> str:
+    """The provenance key of a backend's precision, e.g. ``"openvino-bf16"``."""
+    return f"{backend}-{precision}"
+
+
+@lru_cache(maxsize=32)
+def _digest(path: str, mtime_ns: int, size: int) -> str:
+    return sha256_file(path)
+
+
+def verified_record(checkpoint: str | Path, backend: str, precision: str) -> dict | None:
+    """The record that verified ``precision`` on ``backend`` for this checkpoint file.
+
+    Parameters
+    ----------
+    checkpoint : str or path
+        A ``.safetensors`` file.
+    backend, precision : str
+        E.g. ``"openvino"``, ``"bf16"``.
+
+    Returns
+    -------
+    dict or None
+        The bundled model's ``precision[record_key(backend, precision)]`` entry when the
+        file is that bundled checkpoint (same SHA-256) and the entry says ``verified``;
+        otherwise ``None``.
+    """
+    from rpnn.weights import BUNDLED, provenance
+
+    path = Path(checkpoint)
+    if not path.is_file():
+        return None
+    stat = path.stat()
+    digest = _digest(str(path.resolve()), stat.st_mtime_ns, stat.st_size)
+    for model in BUNDLED:
+        record = provenance(model)
+        if record.get("sha256") != digest:
+            continue
+        entry = (record.get("precision") or {}).get(record_key(backend, precision))
+        return dict(entry) if entry and entry.get("verified") else None
+    return None
