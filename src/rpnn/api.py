@@ -41,6 +41,9 @@ def plan(
     checkpoint: str | Path | RegionPredictor | None = None,
     rrt: RRTStarConfig | None = None,
     record_tree: bool = False,
+    backend: str = "auto",
+    precision: str = "auto",
+    threads: int | None = None,
 ) -> PlanResult:
     """Plan a path for ``problem`` with a planner of :data:`rpnn.planners.PLANNERS`.
 
@@ -76,6 +79,14 @@ def plan(
         Step, rewire factor, goal radius (defaults: :class:`~rpnn.planning.RRTStarConfig`).
     record_tree : bool
         Keep the tree's edges in ``result.tree`` (for plots).
+    backend : str
+        Inference backend of a neural planner: ``"auto"`` (the fastest installed),
+        ``"torch"``, ``"onnxruntime"`` or ``"openvino"`` (ignored for a loaded predictor).
+    precision : str
+        ``"auto"`` (float32 unless a reduced precision was verified for the model and
+        this CPU runs it), ``"f32"`` or ``"bf16"``.
+    threads : int, optional
+        Inference threads (default: ``$RPNN_THREADS``, else the physical cores).
 
     Returns
     -------
@@ -83,7 +94,7 @@ def plan(
         ``path_xy`` (ndarray of shape (N, 2), cell units), ``cost``, ``success``,
         ``samples``, ``time_s`` (planning only), ...; a neural planner adds ``region``
         (ndarray of shape (H, W), bool) and ``extras`` with ``inference_time_s``,
-        ``total_time_s``, ``load_time_s``, ``region_cells``.
+        ``total_time_s``, ``load_time_s``, ``region_cells``, ``backend``, ``precision``.
 
     Raises
     ------
@@ -92,6 +103,9 @@ def plan(
         region, a checkpoint for a planner that uses no model.
     CheckpointError
         Missing or corrupt checkpoint, or no bundled one for the planner's model.
+    BackendError
+        An explicit backend that is not installed (the message names the extra) or a
+        precision this CPU or backend cannot run.
     UnreachableGoalError
         If the goal cannot be reached from the start.
 
@@ -118,7 +132,7 @@ def plan(
         rrt=rrt or RRTStarConfig(),
     )
     if checkpoint is None or isinstance(checkpoint, (str, Path)):
-        guidance = Guidance(checkpoint=checkpoint)
+        guidance = Guidance(checkpoint, backend=backend, precision=precision, threads=threads)
     else:
         guidance = Guidance(predictor=checkpoint)
     termination = Termination(epsilon, max_samples, time_limit)

@@ -23,6 +23,7 @@ COMMANDS: dict[str, str] = {
     "train": "rpnn.commands.train",
     "evaluate": "rpnn.commands.evaluate",
     "predict": "rpnn.commands.predict",
+    "export": "rpnn.commands.export",
     "reproduce": "rpnn.commands.reproduce",
     "demo": "rpnn.commands.demo",
 }

@@ -51,3 +51,33 @@ def shard_spec(text: str) -> tuple[int, int]:
     if not 0 <= i < k:
         raise argparse.ArgumentTypeError(f"--shard I/K needs 0 <= I < K, got {text!r}")
     return i, k
+
+
+def add_inference_args(p: argparse.ArgumentParser) -> None:
+    """``--backend``, ``--precision`` and ``--threads``: how a model's network runs.
+
+    The choices are spelled out here (not imported) so building the parser loads no
+    inference runtime; :func:`rpnn.inference.backends.check_choice` holds the same names.
+    """
+    p.add_argument(
+        "--backend",
+        default="auto",
+        choices=["auto", "torch", "onnxruntime", "openvino"],
+        help="inference backend: auto (default) picks the fastest installed one",
+    )
+    p.add_argument(
+        "--precision",
+        default="auto",
+        choices=["auto", "f32", "bf16"],
+        help="auto (default): f32 unless bf16 was verified for the model and the CPU has it",
+    )
+    p.add_argument(
+        "--threads",
+        type=positive_int,
+        help="inference threads (default: $RPNN_THREADS, else the physical cores)",
+    )
+
+
+def inference_kwargs(args: argparse.Namespace) -> dict:
+    """``backend``, ``precision`` and ``threads`` from :func:`add_inference_args` options."""
+    return {"backend": args.backend, "precision": args.precision, "threads": args.threads}

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import argparse
 
-from rpnn.commands._args import positive_int
+from rpnn.commands._args import add_inference_args, inference_kwargs, positive_int
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -19,6 +19,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--seed", type=int, default=2024, help="seed of the unseen problems (2024)")
     p.add_argument("--runs", type=positive_int, default=5, help="runs per planner and map (5)")
     p.add_argument("--checkpoint", help="region model (default: the bundled RPNN)")
+    add_inference_args(p)
     p.set_defaults(func=run)
 
 
@@ -27,7 +28,7 @@ def run(args: argparse.Namespace) -> int:
 
     result = run_demo(
         args.out, seed=args.seed, runs=args.runs, checkpoint=args.checkpoint,
-        command=f"rpnn demo --out {args.out}",
+        command=f"rpnn demo --out {args.out}", **inference_kwargs(args),
         on_family=lambda i, n, family: print(f"[{i}/{n}] {family} ...", flush=True),
     )  # fmt: skip
     for r in result.families:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 
-from rpnn.commands._args import positive_int
+from rpnn.commands._args import add_inference_args, inference_kwargs, positive_int
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -23,6 +23,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--batch", type=positive_int, default=16, help="samples per forward pass")
     p.add_argument("--limit", type=positive_int, help="evaluate only the first N samples")
     p.add_argument("--threshold", type=float, default=0.5)
+    add_inference_args(p)
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(func=run)
@@ -33,7 +34,7 @@ def run(args: argparse.Namespace) -> int:
 
     result = evaluate_checkpoint(
         args.data, args.checkpoint, args.split, batch=args.batch, limit=args.limit,
-        threshold=args.threshold, progress=not args.no_progress,
+        threshold=args.threshold, progress=not args.no_progress, **inference_kwargs(args),
     )  # fmt: skip
     if args.json:
         print(json.dumps(result.to_dict()))
@@ -41,7 +42,7 @@ def run(args: argparse.Namespace) -> int:
     summary = result.metrics
     print(
         f"{args.split}: {summary['count']} samples, model {result.model['name']} "
-        f"at {result.resolution} px"
+        f"at {result.resolution} px ({result.runtime['backend']}, {result.runtime['precision']})"
     )
     print(f"Dice            {100 * summary['dice_mean']:.2f} ± {100 * summary['dice_std']:.2f} %")
     for key in ("iou", "precision", "recall", "path_coverage", "connectivity"):

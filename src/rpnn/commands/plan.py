@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 
-from rpnn.commands._args import point, positive_int
+from rpnn.commands._args import add_inference_args, inference_kwargs, point, positive_int
 
 
 def _c_star(text: str) -> str | float | None:
@@ -84,6 +84,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         default=defaults.goal_radius,
         help=f"goal region radius in cells ({defaults.goal_radius:g})",
     )
+    add_inference_args(p)
     p.add_argument("--seed", type=int, default=0, help="seed (0)")
     p.add_argument("--json", action="store_true", help="print the result as one JSON object")
     p.add_argument("--plot", help="write a PNG: map, region, tree, path")
@@ -107,7 +108,7 @@ def run(args: argparse.Namespace) -> int:
         max_samples=args.max_samples, time_limit=args.time_limit, seed=args.seed,
         bias=args.bias, region=region, checkpoint=args.checkpoint,
         rrt=RRTStarConfig(step=args.step, goal_radius=args.goal_radius),
-        record_tree=bool(args.plot),
+        record_tree=bool(args.plot), **inference_kwargs(args),
     )  # fmt: skip
     if args.plot:
         from rpnn.viz import save_problem_figure
@@ -141,8 +142,9 @@ def _print_summary(result, c_star: float | None) -> None:
         )
     if "inference_time_s" in result.extras:
         x = result.extras
+        ran = f" ({x['backend']}, {x['precision']})" if x.get("backend") else ""
         print(
-            f"{x['model']} region: {x['region_cells']} cells; inference "
+            f"{x['model']} region: {x['region_cells']} cells; inference{ran} "
             f"{1e3 * x['inference_time_s']:.1f} ms + planning {1e3 * result.time_s:.1f} ms "
             f"= total {1e3 * x['total_time_s']:.1f} ms (model load {1e3 * x['load_time_s']:.0f} ms)"
         )

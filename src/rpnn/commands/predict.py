@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 
-from rpnn.commands._args import point
+from rpnn.commands._args import add_inference_args, inference_kwargs, point
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -30,7 +30,11 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--out", required=True, help="region mask PNG (white = region)")
     p.add_argument("--overlay", help="also write a picture of the map with the region")
     p.add_argument("--threshold", type=float, default=0.5)
-    p.add_argument("--json", action="store_true", help="print timings and region size as JSON")
+    add_inference_args(p)
+    p.add_argument(
+        "--json", action="store_true",
+        help="print timings, region size, backend and precision as JSON",
+    )  # fmt: skip
     p.set_defaults(func=run)
 
 
@@ -44,7 +48,10 @@ def run(args: argparse.Namespace) -> int:
         args.map, start_xy=args.start, goal_xy=args.goal, scen_path=args.scen,
         scen_index=args.index,
     )  # fmt: skip
-    predictor = RegionPredictor.load(resolve_checkpoint(args.checkpoint, args.model))
+    predictor = RegionPredictor.load(
+        resolve_checkpoint(args.checkpoint, args.model), **inference_kwargs(args)
+    )
+    predictor.prepare(problem.map.shape)  # compiling for the shape is load time
     t0 = time.perf_counter()
     mask = predictor.predict(problem, args.threshold)
     inference = time.perf_counter() - t0
@@ -58,12 +65,14 @@ def run(args: argparse.Namespace) -> int:
         "region_cells": int(mask.sum()),
         "load_time_s": predictor.load_time_s,
         "inference_time_s": inference,
+        **predictor.runtime(),
     }
     if args.json:
         print(json.dumps(record))
     else:
         print(
-            f"wrote {args.out}: {record['region_cells']} region cells; "
-            f"inference {1e3 * inference:.1f} ms (load {1e3 * predictor.load_time_s:.0f} ms)"
+            f"wrote {args.out}: {record['region_cells']} region cells; inference "
+            f"({predictor.backend}, {predictor.precision}, {predictor.threads} threads) "
+            f"{1e3 * inference:.1f} ms (load {1e3 * predictor.load_time_s:.0f} ms)"
         )
     return 0

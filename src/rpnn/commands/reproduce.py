@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import logging
 
+from rpnn.commands._args import add_inference_args, inference_kwargs
 from rpnn.evaluation.config import EXPERIMENTS, SCALES
 
 log = logging.getLogger(__name__)
@@ -34,6 +35,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "--report-only", action="store_true",
         help="rebuild summary, report and figures from the existing records",
     )  # fmt: skip
+    add_inference_args(p)
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(func=run)
 
@@ -44,6 +46,9 @@ def _command(args: argparse.Namespace, experiment: str) -> str:
         cmd += f" --config {args.config}"
     if args.out:
         cmd += f" --out {args.out}"
+    for flag, value in inference_kwargs(args).items():
+        if value not in (None, "auto"):
+            cmd += f" --{flag} {value}"
     return cmd + (" --report-only" if args.report_only else "")
 
 
@@ -60,7 +65,7 @@ def run(args: argparse.Namespace) -> int:
         out = args.out or default_out(name, cfg.scale)
         report = reproduce(
             cfg, out, command=_command(args, name), report_only=args.report_only,
-            progress=not args.no_progress,
+            progress=not args.no_progress, **inference_kwargs(args),
         )  # fmt: skip
         print(f"{name}: {report}")
     return 0

@@ -73,7 +73,8 @@ class DemoResult:
 
 def run_demo(out: str | Path, *, seed: int = 2024, runs: int = 5,
              checkpoint: str | Path | None = None, command: str = "rpnn demo",
-             on_family: Callable[[int, int, str], None] | None = None) -> DemoResult:  # fmt: skip
+             on_family: Callable[[int, int, str], None] | None = None, backend: str = "auto",
+             precision: str = "auto", threads: int | None = None) -> DemoResult:  # fmt: skip
     """Plan the demo problems with both planners; write ``out/report.md`` and the figures.
 
     Parameters
@@ -90,6 +91,9 @@ def run_demo(out: str | Path, *, seed: int = 2024, runs: int = 5,
         The command line, quoted in the report.
     on_family : callable, optional
         ``on_family(i, n, family)`` before the ``i``-th of ``n`` families is planned.
+    backend, precision, threads
+        How the region model runs (:func:`rpnn.inference.backends.open_runner`; named in
+        the report).
 
     Returns
     -------
@@ -99,6 +103,8 @@ def run_demo(out: str | Path, *, seed: int = 2024, runs: int = 5,
     ------
     rpnn.errors.CheckpointError
         ``checkpoint`` is missing or unreadable.
+    rpnn.errors.BackendError
+        An explicit backend or precision that cannot run here.
     """
     from rpnn.inference import RegionPredictor
     from rpnn.weights import bundled_checkpoint
@@ -107,7 +113,8 @@ def run_demo(out: str | Path, *, seed: int = 2024, runs: int = 5,
     out.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
     checkpoint = checkpoint or bundled_checkpoint("rpnn")
-    predictor = RegionPredictor.load(checkpoint)
+    predictor = RegionPredictor.load(checkpoint, backend=backend, precision=precision,
+                                     threads=threads)  # fmt: skip
     problems = _problems(seed)
     _plan_family(*problems[0], predictor, 1, seed)  # warm-up: JIT and first inference
     rows = []
@@ -192,8 +199,10 @@ def _report(rows, *, seed, runs, predictor, checkpoint, command, seconds: float)
         )
 
     ours = [x for r in rows for x in r.results["rpnn-rrt-star"]]
+    theirs = [x for r in rows for x in r.results["rrt-star"]]
     inference = float(np.median([x.extras.get("inference_time_s", 0.0) for x in ours]))
     planning = float(np.median([x.time_s for x in ours]))
+    pooled = [float(np.median([_total(x) for x in runs_])) for runs_ in (theirs, ours)]
     lines = [
         "# rpnn demo: RPNN-RRT* against RRT*",
         "",
@@ -202,8 +211,9 @@ def _report(rows, *, seed, runs, predictor, checkpoint, command, seconds: float)
         f"Region model: `{Path(checkpoint).name}` "
         f"({predictor.info.get('model', {}).get('name', '?')}, "
         f"{predictor.info.get('resolution', '?')} px, loaded in "
-        f"{1e3 * predictor.load_time_s:.0f} ms). RPNN-RRT* times include the network's "
-        "inference. Medians over the runs.",
+        f"{1e3 * predictor.load_time_s:.0f} ms), run by {predictor.backend} in "
+        f"{predictor.precision} with {predictor.threads} threads. RPNN-RRT* times include the "
+        "network's inference. Medians over the runs.",
         "",
         "| family | c* | RRT* vertices | RRT* time (ms) | RRT* success | "
         "RPNN-RRT* vertices | inference (ms) | RPNN-RRT* total (ms) | RPNN-RRT* success |",
@@ -221,6 +231,8 @@ def _report(rows, *, seed, runs, predictor, checkpoint, command, seconds: float)
         "",
         f"Per family, RPNN-RRT* / RRT* (median over families): vertices × {ratio('vertices'):.2f}, "
         f"total time × {ratio('total'):.2f} (the paper reports about × 0.1 for time). "
+        f"Pooled over all runs, the median total time is {1e3 * pooled[0]:.1f} ms for RRT* and "
+        f"{1e3 * pooled[1]:.1f} ms for RPNN-RRT* (× {pooled[1] / pooled[0]:.2f}). "
         f"RPNN-RRT*'s time splits into a median {1e3 * inference:.1f} ms of network inference "
         f"and {1e3 * planning:.1f} ms of planning"
         + (

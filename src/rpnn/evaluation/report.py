@@ -119,9 +119,14 @@ def provenance_section(prov: dict, checkpoints: dict | None = None) -> str:
             desc = f"{model.get('name', '?')} width {model.get('width', '?')}"
             if model.get("variant", "default") != "default":
                 desc += f" variant {model['variant']}"
+            ran = (
+                f"; inference {c['backend']} {c['precision']}, {c['threads']} threads"
+                if c.get("backend")
+                else ""
+            )
             lines.append(
                 f"  - {name}: `{c['path']}` sha256 `{c['sha256'][:16]}…` ({desc}, "
-                f"{c.get('resolution', '?')} px, loss {c.get('loss', '?')})"
+                f"{c.get('resolution', '?')} px, loss {c.get('loss', '?')}{ran})"
             )
     lines += ["", "Config:", "", "```yaml", yaml.safe_dump(prov["config"], sort_keys=False)]
     lines += ["```", ""]

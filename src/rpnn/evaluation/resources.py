@@ -177,11 +177,15 @@ def _display_path(path: Path) -> str:
     return str(path)
 
 
-def checkpoint_provenance(path: Path, info: dict | None = None) -> dict:
-    """``path``, ``sha256``, model and training description of a checkpoint."""
+def checkpoint_provenance(path: Path, info: dict | None = None,
+                          runtime: dict | None = None) -> dict:  # fmt: skip
+    """``path``, ``sha256``, model and training description of a checkpoint, and the
+    ``runtime`` (``backend``, ``precision``, ``threads``) it runs with, when given."""
     d = {"path": _display_path(path), "sha256": sha256_file(path)}
     if info:
         for k in ("model", "loss", "resolution", "epoch", "dataset_sha256", "train"):
             if k in info:
                 d[k] = info[k]
+    if runtime:
+        d.update(runtime)
     return d

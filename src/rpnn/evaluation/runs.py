@@ -43,7 +43,8 @@ def plan_record(planner, problem, c_star: float, seed: int, termination: Termina
     record : dict
         ``success, cost (None without a path), c_star, cost_ratio, vertices, samples,
         plan_time_s, inference_time_s (0 for non-neural planners), total_time_s,
-        first_solution_samples, region_cells (None for non-neural)``.
+        first_solution_samples, region_cells, backend, precision`` (the last three
+        ``None`` for non-neural planners).
     result : PlanResult
     """
     res = planner.solve(
@@ -65,4 +66,6 @@ def plan_record(planner, problem, c_star: float, seed: int, termination: Termina
         "total_time_s": total,
         "first_solution_samples": res.first_solution_samples,
         "region_cells": res.extras.get("region_cells"),
+        "backend": res.extras.get("backend"),
+        "precision": res.extras.get("precision"),
     }, res

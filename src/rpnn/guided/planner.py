@@ -25,8 +25,9 @@ given to a neural planner replaces the prediction (no model is loaded,
 Timing (docs/architecture.md): ``PlanResult.time_s`` is planning alone; ``extras`` adds
 ``inference_time_s`` (region prediction, from encoding the input to the thresholded mask
 at map resolution), ``total_time_s`` (their sum), ``load_time_s`` (the one-off model
-load, the same on every result of one predictor), ``region_cells`` (free cells in the
-region) and ``model``.
+load and compile, the same on every result of one predictor once it has seen the map
+shape), ``region_cells`` (free cells in the region), ``model``, and ``backend`` and
+``precision`` (how the network ran, :mod:`rpnn.inference.backends`).
 """
 
 from __future__ import annotations
@@ -73,11 +74,20 @@ class Guidance:
         the planner's model (:mod:`rpnn.weights`).
     predictor : RegionPredictor, optional
         A loaded predictor, shared across many planners and runs so the model loads
-        once; takes precedence over ``checkpoint``.
+        once; takes precedence over ``checkpoint`` (and the three fields below).
+    backend, precision : str
+        Inference backend and precision for a loaded checkpoint (``"auto"``: the fastest
+        installed backend, reduced precision only where verified; see
+        :func:`rpnn.inference.backends.open_runner`).
+    threads : int, optional
+        Inference threads (default: ``$RPNN_THREADS``, else the physical cores).
     """
 
     checkpoint: str | Path | None = None
     predictor: RegionPredictor | None = None
+    backend: str = "auto"
+    precision: str = "auto"
+    threads: int | None = None
 
 
 @dataclass(frozen=True)
@@ -181,7 +191,9 @@ class NeuralPlanner:
             return self.guidance.predictor
         from rpnn.inference import load_predictor  # torch loads on the first prediction
 
-        return load_predictor(self.guidance.checkpoint, self.model)
+        g = self.guidance
+        return load_predictor(g.checkpoint, self.model, backend=g.backend,
+                              precision=g.precision, threads=g.threads)  # fmt: skip
 
     def predict(self, problem: PlanningProblem) -> tuple[np.ndarray, float]:
         """Predict the region of ``problem`` with the model (ignores ``spec.region``).
@@ -191,9 +203,10 @@ class NeuralPlanner:
         mask : ndarray of shape (H, W), bool
             At map resolution.
         seconds : float
-            Inference wall-clock time (model load excluded).
+            Inference wall-clock time (model load and compile excluded).
         """
         predictor = self.load()
+        predictor.prepare(problem.map.shape)  # one-off per map shape: load time
         t0 = time.perf_counter()
         mask = predictor.predict(problem)
         return mask, time.perf_counter() - t0
@@ -216,14 +229,18 @@ class NeuralPlanner:
         -------
         PlanResult
             ``time_s`` is planning only; ``extras`` has ``inference_time_s``,
-            ``total_time_s``, ``load_time_s``, ``region_cells`` and ``model``;
-            ``region`` is the mask sampled from.
+            ``total_time_s``, ``load_time_s``, ``region_cells``, ``model``, ``backend`` and
+            ``precision`` (``None`` both for a given region); ``region`` is the mask
+            sampled from.
         """
+        runtime = {"backend": None, "precision": None}
         if self.spec.region is not None:
             region, inference, load = np.asarray(self.spec.region, dtype=bool), 0.0, 0.0
         else:
             region, inference = self.predict(problem)
-            load = float(self.load().load_time_s)
+            predictor = self.load()
+            load = float(predictor.load_time_s)
+            runtime = {"backend": predictor.backend, "precision": predictor.precision}
         sampler, cells = self._sampler(problem, region)
         rrt = RRTStar(sampler, self.spec.rrt, name=self.name)
         res = rrt.solve(
@@ -237,6 +254,7 @@ class NeuralPlanner:
             "load_time_s": load,
             "region_cells": cells,
             "model": self.model,
+            **runtime,
         }
         return dataclasses.replace(res, extras=extras, region=region)
 

@@ -35,7 +35,8 @@ def default_out(experiment: str, scale: str) -> Path:
 
 
 def reproduce(config: ExperimentConfig, out: str | Path, *, command: str,
-              report_only: bool = False, progress: bool = True) -> Path:  # fmt: skip
+              report_only: bool = False, progress: bool = True, backend: str = "auto",
+              precision: str = "auto", threads: int | None = None) -> Path:  # fmt: skip
     """Run (or resume) one experiment and write its summary, report and figures.
 
     Parameters
@@ -49,6 +50,9 @@ def reproduce(config: ExperimentConfig, out: str | Path, *, command: str,
         Rebuild ``summary.json``, ``report.md`` and the figures from ``records.jsonl``
         without running anything.
     progress : bool
+    backend, precision, threads
+        How the models' networks run (:func:`rpnn.inference.backends.open_runner`); the
+        choice is recorded with each checkpoint in ``resources.json`` and the report.
 
     Returns
     -------
@@ -56,7 +60,8 @@ def reproduce(config: ExperimentConfig, out: str | Path, *, command: str,
         ``report.md``.
     """
     mod = module(config.experiment)
-    ctx = Context(config=config, out=Path(out), command=command, progress=progress)
+    ctx = Context(config=config, out=Path(out), command=command, progress=progress,
+                  backend=backend, precision=precision, threads=threads)  # fmt: skip
     # An experiment drawn from another's records (fig8 from table4) names their file.
     source = getattr(mod, "records_path", lambda c: c.records_path)
     if report_only:

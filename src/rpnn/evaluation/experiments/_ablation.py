@@ -23,8 +23,6 @@ summarise = _regions.summarise
 
 
 def collect(ctx: Context) -> None:
-    from rpnn.inference import RegionPredictor
-
     cfg = ctx.config
     ds = ensure_dataset(cfg.dataset, progress=ctx.progress)
     prov, skipped = {}, {}
@@ -37,8 +35,8 @@ def collect(ctx: Context) -> None:
         except ModelUnavailable as exc:
             skipped[row.name] = str(exc)
             continue
-        pred = RegionPredictor.load(path)
-        prov[row.name] = checkpoint_provenance(path, pred.info)
+        pred = ctx.load_predictor(path)
+        prov[row.name] = checkpoint_provenance(path, pred.info, pred.runtime())
         ctx.save_resources({"checkpoints": prov, "skipped": skipped})
         _regions.collect_method(ctx, ds, row.name, pred, "rpnn")
     ctx.save_resources({"checkpoints": prov, "skipped": skipped, "dataset": str(ds.root)})

@@ -36,12 +36,28 @@ class Context:
         The command line that made it (for the report).
     progress : bool
         Show progress bars.
+    backend, precision : str
+        Inference backend and precision of the models (``"auto"``: see
+        :func:`rpnn.inference.backends.open_runner`).
+    threads : int or None
+        Inference threads (``None``: ``$RPNN_THREADS``, else the physical cores).
     """
 
     config: ExperimentConfig
     out: Path
     command: str
     progress: bool = True
+    backend: str = "auto"
+    precision: str = "auto"
+    threads: int | None = None
+
+    def load_predictor(self, path: Path):
+        """The :class:`~rpnn.inference.RegionPredictor` of a checkpoint on this context's
+        backend."""
+        from rpnn.inference import RegionPredictor
+
+        return RegionPredictor.load(path, backend=self.backend, precision=self.precision,
+                                    threads=self.threads)  # fmt: skip
 
     @property
     def records_path(self) -> Path:
@@ -81,12 +97,10 @@ def load_predictors(ctx: Context, models, dataset=None) -> tuple[dict, dict, dic
     predictors : dict
         ``model -> RegionPredictor``.
     provenance : dict
-        ``model -> checkpoint_provenance``.
+        ``model -> checkpoint_provenance`` (with the backend and precision it runs on).
     missing : dict
         ``model -> reason`` for models without a checkpoint (their methods are skipped).
     """
-    from rpnn.inference import RegionPredictor
-
     predictors, prov, missing = {}, {}, {}
     for m in models:
         src = ctx.config.models.get(m)
@@ -97,8 +111,8 @@ def load_predictors(ctx: Context, models, dataset=None) -> tuple[dict, dict, dic
             log.warning("skipping the %s methods: %s", m, exc)
             missing[m] = str(exc)
             continue
-        predictors[m] = RegionPredictor.load(path)
-        prov[m] = checkpoint_provenance(path, predictors[m].info)
+        predictors[m] = ctx.load_predictor(path)
+        prov[m] = checkpoint_provenance(path, predictors[m].info, predictors[m].runtime())
     return predictors, prov, missing
 
 

@@ -10,8 +10,9 @@ Parts (field ``part`` of every record)
 Record
     ``experiment, scale, part, scenario, family, sample_index, planner, bias, run, seed,
     success, cost, c_star, cost_ratio, vertices, samples, plan_time_s, inference_time_s,
-    total_time_s, first_solution_samples, region_cells``. ``c*`` is the oracle's exact
-    cost; the stop rule is ``cost <= (1 + epsilon) c*`` or ``max_samples`` samples.
+    total_time_s, first_solution_samples, region_cells, backend, precision``. ``c*`` is
+    the oracle's exact cost; the stop rule is ``cost <= (1 + epsilon) c*`` or
+    ``max_samples`` samples.
 """
 
 from __future__ import annotations
