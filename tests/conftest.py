@@ -1,4 +1,5 @@
-"""Fixtures shared by the test files: one torch thread, tiny datasets, a tiny trained run.
+"""Fixtures shared by the test files: one inference thread, a private cache of exported
+ONNX graphs, tiny datasets, a tiny trained run.
 
 Everything here is session-scoped and built on first use, so a file that needs a dataset
 or a trained model pays for it once per test session, whichever file asks first.
@@ -39,14 +40,27 @@ TINY_TRAIN = TrainConfig(
 
 @pytest.fixture(autouse=True, scope="session")
 def one_thread():
-    """One torch thread: tiny models gain nothing from threads, and OpenMP spinning on a
+    """One torch thread and one thread for every inference backend (``RPNN_THREADS``, seen
+    by subprocesses too): tiny models gain nothing from threads, and OpenMP spinning on a
     busy 2-core machine hurts."""
     import torch
 
     before = torch.get_num_threads()
     torch.set_num_threads(1)
-    yield
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv("RPNN_THREADS", "1")
+        yield
     torch.set_num_threads(before)
+
+
+@pytest.fixture(autouse=True, scope="session")
+def graph_cache(tmp_path_factory):
+    """A session-private ``RPNN_CACHE_DIR``: graphs exported for the tiny test models never
+    land in the user's cache (each architecture is exported once per session)."""
+    with pytest.MonkeyPatch.context() as mp:
+        path = tmp_path_factory.mktemp("rpnn-cache")
+        mp.setenv("RPNN_CACHE_DIR", str(path))
+        yield path
 
 
 @pytest.fixture(scope="session")

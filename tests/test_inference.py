@@ -52,8 +52,8 @@ def test_evaluate_and_predict_cli(run, tmp_path, capsys):
                  "--no-progress"]) == 0  # fmt: skip
     rec = json.loads(capsys.readouterr().out)
     keys = {"dice_mean", "dice_std", "iou", "precision", "recall", "path_coverage",
-            "connectivity", "count"}  # fmt: skip
-    assert keys <= set(rec)
+            "connectivity", "count", "inference"}  # fmt: skip
+    assert keys <= set(rec) and rec["inference"]["backend"] in ("openvino", "onnxruntime", "torch")
     assert main(["evaluate", "--data", str(data), "--checkpoint", str(out), "--no-progress"]) == 0
     assert "Dice" in capsys.readouterr().out
     s = CempDataset(data)[1]

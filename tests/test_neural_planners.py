@@ -204,6 +204,10 @@ class _EmptyPredictor:
     """Duck-typed predictor whose region is empty."""
 
     load_time_s = 0.25
+    backend, precision = "stub", "f32"
+
+    def prepare(self, map_shape, batch=1):
+        pass
 
     def predict(self, problem, threshold=0.5):
         return np.zeros(problem.map.shape, dtype=bool)
