@@ -97,6 +97,27 @@ def test_every_backend_predicts_any_map_shape(model):
             assert np.mean(mask == masks["torch"]) >= 0.999, (backend, shape)
 
 
+@pytest.mark.parametrize(
+    ("net", "out"),
+    [((128, 128), (256, 256)), ((64, 112), (100, 173)), ((128, 32), (100, 30)),
+     ((16, 16), (16, 16)), ((16, 16), (5, 9))],
+)  # fmt: skip
+def test_post_processing_is_torchs_sigmoid_and_bilinear(net, out):
+    import torch
+    import torch.nn.functional as F
+
+    from rpnn.inference.predictor import _to_map
+
+    logits = (np.random.default_rng(0).normal(size=(2, 1, *net)) * 4).astype(np.float32)
+    logits[0, 0, 0, :4] = [-200, -89, 89, 200]  # saturated: no overflow warning, exact 0/1
+    prob = torch.sigmoid(torch.from_numpy(logits))
+    if net != out:
+        prob = F.interpolate(prob, size=out, mode="bilinear", align_corners=False)
+    got = _to_map(logits, out)
+    assert got.shape == (2, *out) and got.dtype == np.float32
+    np.testing.assert_allclose(got, prob[:, 0].numpy(), atol=1e-6)
+
+
 # ===================================================================== auto, fallbacks
 
 

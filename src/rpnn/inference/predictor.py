@@ -6,7 +6,8 @@ shapes keep their aspect ratio, each side rounded to a multiple of
 (:mod:`rpnn.inference.backends`: torch, ONNX Runtime or OpenVINO); its probability map is
 upsampled bilinearly to the map and thresholded at 0.5 (docs/architecture.md). Encoding
 and this post-processing are the same numpy/torch code for every backend, so backends
-differ only in the logits. Model loading (and compiling for an input shape) is
+differ only in the logits (:func:`_to_map` reproduces torch's bilinear interpolation in
+numpy). Model loading (and compiling for an input shape) is
 ``load_time_s``; the callers time inference and planning separately.
 """
 
@@ -18,8 +19,6 @@ from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
-import torch
-import torch.nn.functional as F
 
 from rpnn.inference.backends import Runner, open_runner
 from rpnn.inference.cpu import requested_threads
@@ -143,14 +142,48 @@ class RegionPredictor:
         return self.probabilities([problem])[0] >= threshold
 
 
-@torch.inference_mode()
+@lru_cache(maxsize=32)
+def _bilinear_taps(n_in: int, n_out: int) -> tuple[np.ndarray, ...]:
+    """Source indices and weights of 1-D bilinear resampling with half-pixel centres (as
+    ``torch.nn.functional.interpolate(mode="bilinear", align_corners=False)``, float32)."""
+    scale = np.float32(n_in) / np.float32(n_out)
+    src = np.maximum((np.arange(n_out, dtype=np.float32) + np.float32(0.5)) * scale - 0.5, 0)
+    src = src.astype(np.float32)
+    i0 = np.minimum(src.astype(np.int64), n_in - 1)
+    i1 = np.minimum(i0 + 1, n_in - 1)
+    w1 = (src - i0).astype(np.float32)
+    return i0, i1, np.float32(1) - w1, w1
+
+
+def _resize(x: np.ndarray, n_out: int, axis: int) -> np.ndarray:
+    i0, i1, w0, w1 = _bilinear_taps(x.shape[axis], n_out)
+    shape = [1] * x.ndim
+    shape[axis] = n_out
+    out = np.take(x, i0, axis=axis)
+    out *= w0.reshape(shape)
+    far = np.take(x, i1, axis=axis)
+    far *= w1.reshape(shape)
+    out += far
+    return out
+
+
 def _to_map(logits: np.ndarray, map_shape: tuple[int, int]) -> np.ndarray:
     """Probabilities ``(B, H, W)`` float32 from logits ``(B, 1, H', W')``: sigmoid, then
-    bilinear upsampling to the map (half-pixel centres)."""
-    prob = torch.sigmoid(torch.from_numpy(logits))
-    if tuple(prob.shape[-2:]) != tuple(map_shape):
-        prob = F.interpolate(prob, size=map_shape, mode="bilinear", align_corners=False)
-    return prob[:, 0].numpy()
+    bilinear resampling to the map (half-pixel centres), columns first as torch does.
+
+    numpy on one thread, on purpose: after a backend's own thread pool has run, torch's
+    OpenMP pool waits for cores that pool still holds (measured 4.5 ms instead of 0.15 ms
+    on 2 cores; BENCHMARKS.md).
+    """
+    with np.errstate(over="ignore"):  # exp(89) = inf: probability 0, as it should be
+        prob = np.exp(-logits[:, 0])
+    prob += 1
+    np.reciprocal(prob, out=prob)
+    if prob.shape[2] != map_shape[1]:
+        prob = _resize(prob, map_shape[1], axis=2)
+    if prob.shape[1] != map_shape[0]:
+        prob = _resize(prob, map_shape[0], axis=1)
+    return prob
 
 
 def predict_region(
