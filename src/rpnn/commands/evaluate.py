@@ -18,7 +18,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         ),
     )
     p.add_argument("--data", required=True, help="dataset directory")
-    p.add_argument("--checkpoint", required=True, help=".safetensors file or run directory")
+    p.add_argument(
+        "--checkpoint", required=True,
+        help=".safetensors file, run directory or bundled model name (rpnn, unet, need, mpt)",
+    )  # fmt: skip
     p.add_argument("--split", default="test", choices=["train", "val", "test"])
     p.add_argument("--batch", type=positive_int, default=16, help="samples per forward pass")
     p.add_argument("--limit", type=positive_int, help="evaluate only the first N samples")

@@ -140,7 +140,8 @@ def evaluate_checkpoint(data, checkpoint: str | Path, split: str = "test", *, ba
                         limit: int | None = None, threshold: float = 0.5,
                         progress: bool = True, backend: str = "auto", precision: str = "auto",
                         threads: int | None = None) -> RegionEvaluation:  # fmt: skip
-    """Load a checkpoint and evaluate it over a split (:func:`evaluate_split`).
+    """Load a checkpoint (a file, a run directory or a bundled model's name) and evaluate
+    it over a split (:func:`evaluate_split`).
 
     ``backend``, ``precision`` and ``threads`` choose how the network runs
     (:func:`rpnn.inference.backends.open_runner`).
@@ -154,10 +155,10 @@ def evaluate_checkpoint(data, checkpoint: str | Path, split: str = "test", *, ba
     rpnn.errors.BackendError
         An explicit backend or precision that cannot run here.
     """
-    from rpnn.inference import RegionPredictor
+    from rpnn.inference import RegionPredictor, resolve_checkpoint
 
-    predictor = RegionPredictor.load(checkpoint, backend=backend, precision=precision,
-                                     threads=threads)  # fmt: skip
+    predictor = RegionPredictor.load(resolve_checkpoint(checkpoint), backend=backend,
+                                     precision=precision, threads=threads)  # fmt: skip
     metrics = evaluate_split(data, predictor, split, batch=batch, limit=limit,
                              threshold=threshold, progress=progress)  # fmt: skip
     return RegionEvaluation(split=split, checkpoint=str(checkpoint),

@@ -5,9 +5,9 @@ shapes keep their aspect ratio, each side rounded to a multiple of
 :data:`rpnn.maps.encoding.NET_MULTIPLE` so every model accepts it) on a backend
 (:mod:`rpnn.inference.backends`: torch, ONNX Runtime or OpenVINO); its probability map is
 upsampled bilinearly to the map and thresholded at 0.5 (docs/architecture.md). Encoding
-and this post-processing are the same numpy/torch code for every backend, so backends
-differ only in the logits (:func:`_to_map` reproduces torch's bilinear interpolation in
-numpy). Model loading (and compiling for an input shape) is
+and this post-processing are the same numpy code for every backend, so backends differ
+only in the logits (:func:`_to_map` is torch's bilinear interpolation, in numpy). Model
+loading, and compiling for an input shape (:meth:`RegionPredictor.prepare`), is
 ``load_time_s``; the callers time inference and planning separately.
 """
 
