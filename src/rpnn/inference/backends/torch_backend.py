@@ -1,4 +1,5 @@
-"""The reference backend: the torch network itself, float32, eager.
+"""The reference backend: the torch network itself, float32, eager, channels-last (the
+faster convolution layout on CPU and CUDA, as in training).
 
 It runs wherever torch runs (also on CUDA); :func:`torch.set_num_threads` is
 process-wide, so loading it with a thread count sets torch's for the whole process.
@@ -29,7 +30,7 @@ class TorchRunner(Runner):
         if threads is not None and threads != torch.get_num_threads():
             torch.set_num_threads(threads)
         super().__init__("f32", torch.get_num_threads())
-        self.model = model.eval()
+        self.model = model.eval().to(memory_format=torch.channels_last)
         self.device = next(iter(model.parameters()), torch.empty(0)).device
 
     def _compile(self, shape: tuple[int, ...]) -> torch.nn.Module:
@@ -37,7 +38,8 @@ class TorchRunner(Runner):
 
     @torch.inference_mode()
     def _run(self, model: torch.nn.Module, x: np.ndarray) -> np.ndarray:
-        logits = model(torch.from_numpy(x).to(self.device)).logits
+        x = torch.from_numpy(x).to(self.device).contiguous(memory_format=torch.channels_last)
+        logits = model(x).logits
         return logits.float().cpu().numpy()
 
 
