@@ -23,8 +23,10 @@ from rpnn.maps import GridMap, PlanningProblem  # noqa: E402
 from rpnn.maps.families import generate_map, sample_problem  # noqa: E402
 from rpnn.planners import make_planner  # noqa: E402
 from rpnn.planning import (  # noqa: E402
+    KNearestRule,
     PlannerSpec,
     PlanResult,
+    RadiusRule,
     RRTStarConfig,
     Termination,
     gamma_star,
@@ -257,6 +259,19 @@ def test_parameters_follow_the_spec():
     lengths = np.hypot(*(res.tree[:, 1] - res.tree[:, 0]).T)
     assert lengths.max() <= 5.0 + 1e-9  # range = step
     assert np.hypot(*(res.path_xy[-1] - res.path_xy[-2])) <= 4.0 + 1e-9  # goal radius
+
+
+def test_neighbour_rule_follows_the_config():
+    problem, c_star, _ = case("wall-gap")
+    for rule, k_nearest in ((KNearestRule(), True), (RadiusRule(), False)):
+        spec = PlannerSpec(rrt=RRTStarConfig(neighbours=rule))
+        for name, want in (("ompl-rrt-star", k_nearest), ("ompl-bit-star", False)):
+            res = OmplPlanner(name, spec).solve(
+                problem, np.random.default_rng(0), c_star=c_star, termination=TERM
+            )
+            assert res.extras["ompl_k_nearest"] is want
+            if want:  # OMPL's k_rrt = f e (1 + 1/d) is ours for the same factor
+                assert res.extras["ompl_rewire_factor"] == spec.rrt.rewire_factor
 
 
 def test_registry_builds_the_adapters():

@@ -36,8 +36,10 @@ from rpnn.maps.families import FAMILIES, generate_map, sample_problem
 from rpnn.planners import PLANNERS, make_planner
 from rpnn.planning import (
     InformedSampler,
+    KNearestRule,
     PlannerSpec,
     PlanResult,
+    RadiusRule,
     RegionInformedSampler,
     RegionSampler,
     RRTStar,
@@ -105,29 +107,49 @@ def small_case(name: str) -> SmallCase:
 
 SMALL_MAPS = ["blocks", "wall-gap", "pinch"]
 
-#: (step, rewire factor over gamma*, goal radius). With a few hundred vertices on these
-#: maps the radius min(gamma sqrt(log n / n), step) falls below the step for "default" and
-#: "short"; "wide" keeps r = step (many near vertices).
-PARAMS = {"default": (4.0, 0.5, 3.0), "short": (2.5, 0.15, 2.0), "wide": (5.0, 40.0, 4.0)}
+#: (step, radius-rule factor over gamma*, k-nearest constant k_rrt, goal radius). With a few
+#: hundred vertices on these maps the radius min(gamma sqrt(log n / n), step) falls below the
+#: step for "default" and "short"; "wide" keeps r = step (many near vertices). The k-nearest
+#: constants make k = ceil(k_rrt log n) cut the vertices within the step for "default" and
+#: "short" late in a run; early on (and mostly for "wide") the step cuts them.
+PARAMS = {
+    "default": (4.0, 0.5, 1.5, 3.0),
+    "short": (2.5, 0.15, 0.5, 2.0),
+    "wide": (5.0, 40.0, 12.0, 4.0),
+}
+RULES = ["radius", "k-nearest"]
 
 
-def _gamma(occ: np.ndarray, factor: float) -> float:
-    return factor * gamma_star(float((~occ).sum()))
+@dataclass(frozen=True)
+class Neighbours:
+    """A neighbour rule as the kernel takes it: name, kernel code and constant."""
+
+    name: str
+    coeff: float
+
+    @property
+    def code(self) -> int:
+        return _tree.RULE_KNEAREST if self.name == "k-nearest" else _tree.RULE_RADIUS
 
 
-def new_tree(
-    problem: PlanningProblem, capacity: int, step: float, goal_radius: float, target=-np.inf
-) -> _tree.Tree:
+def neighbours_for(occ: np.ndarray, params: str, rule: str) -> Neighbours:
+    _, factor, k_const, _ = PARAMS[params]
+    if rule == "k-nearest":
+        return Neighbours(rule, k_const)
+    return Neighbours(rule, factor * gamma_star(float((~occ).sum())))
+
+
+def new_tree(problem: PlanningProblem, capacity: int, goal_radius: float, target=-np.inf):
     """A tree holding the root, set up as :meth:`RRTStar.solve` does."""
-    tree = _tree.Tree(capacity, problem.map.shape, step)
+    tree = _tree.Tree(capacity)
     start, goal = problem.start, problem.goal
     occ = problem.map.occupancy
-    args = (occ, start[0], start[1], goal[0], goal[1], step, goal_radius, target)
+    args = (occ, start[0], start[1], goal[0], goal[1], goal_radius, target)
     _tree.add_root(*args, *tree.arrays())
     return tree
 
 
-def run_kernel(problem, tree, samples, step, gamma, goal_radius, target=-np.inf) -> int:
+def run_kernel(problem, tree, samples, step, nb: Neighbours, goal_radius, target=-np.inf) -> int:
     goal = problem.goal
     return int(
         _tree.extend(
@@ -136,12 +158,22 @@ def run_kernel(problem, tree, samples, step, gamma, goal_radius, target=-np.inf)
             goal[0],
             goal[1],
             step,
-            gamma,
+            nb.code,
+            nb.coeff,
             goal_radius,
             target,
             *tree.arrays(),
         )
     )
+
+
+def run_ref(case: SmallCase, samples, step, nb: Neighbours, goal_radius, target=-np.inf) -> dict:
+    problem = case.problem
+    occ = problem.map.occupancy
+    return rrt_star_slow.run_reference(
+        occ, problem.start, problem.goal, samples, step, nb.coeff, goal_radius, target,
+        case.rule, neighbours=nb.name,
+    )  # fmt: skip
 
 
 def sampler_for(source: str, case: SmallCase):
@@ -154,21 +186,21 @@ def sampler_for(source: str, case: SmallCase):
     }[source]
 
 
-def kernel_with_sampler(case, source, m, step, gamma, goal_radius, seed, batch=32):
+def kernel_with_sampler(case, source, m, step, nb, goal_radius, seed, batch=32):
     """Draw in batches with the kernel's current best cost, as ``solve`` does."""
     problem = case.problem
     draw = sampler_for(source, case).bind(problem).draw
     rng = np.random.default_rng(seed)
-    tree = new_tree(problem, m + 1, step, goal_radius)
+    tree = new_tree(problem, m + 1, goal_radius)
     drawn = []
     while tree.ints[5] < m:
         pts = draw(rng, min(batch, m - int(tree.ints[5])), float(tree.flts[0]))
         drawn.append(pts.copy())
-        run_kernel(problem, tree, pts, step, gamma, goal_radius)
+        run_kernel(problem, tree, pts, step, nb, goal_radius)
     return tree, np.concatenate(drawn)
 
 
-def adversarial_samples(case: SmallCase, step, gamma, goal_radius, seed) -> np.ndarray:
+def adversarial_samples(case: SmallCase, step, nb, goal_radius, seed) -> np.ndarray:
     """Uniform samples, then points that hit special cases of the iteration.
 
     Exactly at existing vertices and within ``EPS`` of them (skipped), midpoints of vertex
@@ -188,9 +220,7 @@ def adversarial_samples(case: SmallCase, step, gamma, goal_radius, seed) -> np.n
         return np.stack([cells[:, 1] + rng.random(k), cells[:, 0] + rng.random(k)], axis=1)
 
     base = uniform(120)
-    pre = rrt_star_slow.run_reference(
-        occ, problem.start, problem.goal, base, step, gamma, goal_radius, -np.inf, rule
-    )
+    pre = run_ref(case, base, step, nb, goal_radius)
     xy, parent = pre["xy"], pre["parent"]
     extra = [xy[::3], xy[1::7] + [5e-13, -2e-13]]  # at vertices, and within EPS of them
     child = np.arange(1, len(xy))
@@ -263,70 +293,146 @@ KERNEL_CASES = [
 ]
 
 
+@pytest.mark.parametrize("rule", RULES)
 @pytest.mark.parametrize("map_name", SMALL_MAPS)
 @pytest.mark.parametrize(("source", "params"), KERNEL_CASES)
-def test_kernel_matches_reference(map_name, source, params):
+def test_kernel_matches_reference(map_name, source, params, rule):
     case = small_case(map_name)
     problem = case.problem
     occ = problem.map.occupancy
-    step, factor, goal_radius = PARAMS[params]
-    gamma = _gamma(occ, factor)
+    step, _, _, goal_radius = PARAMS[params]
+    nb = neighbours_for(occ, params, rule)
     seed = 11 * SMALL_MAPS.index(map_name) + len(source)
     if source == "adversarial":
-        samples = adversarial_samples(case, step, gamma, goal_radius, seed)
-        tree = new_tree(problem, len(samples) + 1, step, goal_radius)
+        samples = adversarial_samples(case, step, nb, goal_radius, seed)
+        tree = new_tree(problem, len(samples) + 1, goal_radius)
         cuts = [0, 1, 8, 57, 120, 121, 200, len(samples)]  # uneven calls carry state over
         for a, b in zip(cuts[:-1], cuts[1:], strict=True):
-            assert run_kernel(problem, tree, samples[a:b], step, gamma, goal_radius) == b - a
+            assert run_kernel(problem, tree, samples[a:b], step, nb, goal_radius) == b - a
     else:
-        tree, samples = kernel_with_sampler(case, source, 300, step, gamma, goal_radius, seed)
-    ref = rrt_star_slow.run_reference(
-        occ, problem.start, problem.goal, samples, step, gamma, goal_radius, -np.inf, case.rule
-    )
+        tree, samples = kernel_with_sampler(case, source, 300, step, nb, goal_radius, seed)
+    ref = run_ref(case, samples, step, nb, goal_radius)
     assert_same_run(tree, ref, problem.goal)
-    n = len(ref["xy"]) + 1.0
-    radius = gamma * math.sqrt(math.log(n) / n)
-    assert (radius >= step) == (params == "wide")  # both sides of min(., step) are covered
+    st = ref["stats"]
+    if rule == "radius":
+        n = len(ref["xy"]) + 1.0
+        radius = nb.coeff * math.sqrt(math.log(n) / n)
+        assert (radius >= step) == (params == "wide")  # both sides of min(., step) are covered
+    else:  # both sides of "k nearest within step": k binds, the step binds
+        assert st["step_bound"] > 0 and (params == "wide" or st["k_bound"] > 0)
     # the comparison means something only if every branch ran
     assert math.isfinite(ref["best_cost"]) and len(ref["trace_cost"]) >= 1
-    st = ref["stats"]
     assert st["steered"] > 0 and st["blocked"] > 0 and st["other_parent"] > 0
     assert st["rewired"] > 0
     if source == "adversarial":
         assert st["at_vertex"] > 0 and st["nearest_ties"] > 0
 
 
+@pytest.mark.parametrize("rule", RULES)
 @pytest.mark.parametrize("map_name", SMALL_MAPS)
-def test_kernel_stops_at_target_like_reference(map_name):
+def test_kernel_stops_at_target_like_reference(map_name, rule):
     case = small_case(map_name)
     problem = case.problem
     occ = problem.map.occupancy
-    step, factor, goal_radius = PARAMS["default"]
-    gamma = _gamma(occ, factor)
+    step, _, _, goal_radius = PARAMS["default"]
+    nb = neighbours_for(occ, "default", rule)
     rng = np.random.default_rng(40 + SMALL_MAPS.index(map_name))
     samples = UniformSampler().bind(problem).draw(rng, 500, math.inf)
-    args = (occ, problem.start, problem.goal, samples, step, gamma, goal_radius)
-    full = rrt_star_slow.run_reference(*args, -np.inf, case.rule)
+    full = run_ref(case, samples, step, nb, goal_radius)
     trace = full["trace_cost"]
     assert len(trace) >= 2, "the run must improve at least once after its first solution"
     k = len(trace) // 2
     target = 0.5 * (trace[k - 1] + trace[k])  # reached at the k-th improvement
-    ref = rrt_star_slow.run_reference(*args, target, case.rule)
+    ref = run_ref(case, samples, step, nb, goal_radius, target)
     assert ref["consumed"] == full["trace_samples"][k] < len(samples)
     assert ref["best_cost"] <= target < ref["trace_cost"][-2]
-    tree = new_tree(problem, len(samples) + 1, step, goal_radius, target)
-    consumed = run_kernel(problem, tree, samples, step, gamma, goal_radius, target)
+    tree = new_tree(problem, len(samples) + 1, goal_radius, target)
+    consumed = run_kernel(problem, tree, samples, step, nb, goal_radius, target)
     assert consumed == ref["consumed"]
     assert_same_run(tree, ref, problem.goal)
     # a target equal to a reached cost stops there ("<=")
-    exact = rrt_star_slow.run_reference(*args, trace[k], case.rule)
+    exact = run_ref(case, samples, step, nb, goal_radius, trace[k])
     assert exact["consumed"] == full["trace_samples"][k]
-    tree = new_tree(problem, len(samples) + 1, step, goal_radius, trace[k])
-    assert (
-        run_kernel(problem, tree, samples, step, gamma, goal_radius, trace[k])
-        == (exact["consumed"])
-    )
+    tree = new_tree(problem, len(samples) + 1, goal_radius, trace[k])
+    assert run_kernel(problem, tree, samples, step, nb, goal_radius, trace[k]) == exact["consumed"]
     assert_same_run(tree, exact, problem.goal)
+
+
+def _indexed(points: np.ndarray) -> _tree.Tree:
+    tree = _tree.Tree(len(points))
+    (xy, parent, cost, first_child, next_sibling, nd_box, nd_int, nd_split, pt_next) = (
+        tree.arrays()[:9]
+    )
+    for x, y in points:
+        _tree.add_vertex(
+            x, y, -1, 0.0, xy, parent, cost, first_child, next_sibling, nd_box, nd_int,
+            nd_split, pt_next, tree.ints,
+        )  # fmt: skip
+    return tree
+
+
+def _index_points(rng) -> np.ndarray:
+    """A sparse field, a dense cluster (the piled-up samples of a wrong region) and a
+    lattice (exact distance ties), shuffled as samples arrive."""
+    sparse = rng.random((300, 2)) * [256.0, 192.0]
+    cluster = 100.0 + rng.random((1500, 2)) * 3.0
+    lattice = np.stack(np.meshgrid(np.arange(20.0, 40.0), np.arange(150.0, 170.0)), -1)
+    pts = np.concatenate([sparse, cluster, lattice.reshape(-1, 2)])
+    return pts[rng.permutation(len(pts))]
+
+
+def test_spatial_index_queries_match_brute_force():
+    """nearest, k-nearest within a cap and radius sets against brute force (ties by index)."""
+    rng = np.random.default_rng(8)
+    pts = _index_points(rng)
+    tree = _indexed(pts)
+    a = tree.arrays()
+    xy, nd_box, nd_int, nd_split, pt_next = a[0], a[5], a[6], a[7], a[8]
+    near, near_d2, q_stack, q_bound = tree.near, tree.near_d2, tree.q_stack, tree.q_bound
+    assert tree.ints[_tree.N_NODES] > 2 * len(pts) // _tree.LEAF_SIZE  # the index split
+    queries = np.concatenate([
+        rng.random((60, 2)) * [256.0, 192.0],
+        100.0 + rng.random((60, 2)) * 3.0,  # inside the cluster
+        np.array([[25.5, 155.5], [30.0, 160.5], [0.0, 0.0], [-50.0, 300.0]]),  # ties, outside
+    ])  # fmt: skip
+    index = np.arange(len(pts))
+    for qx, qy in queries:
+        d2 = (xy[:, 0] - qx) ** 2 + (xy[:, 1] - qy) ** 2
+        by_key = np.lexsort((index, d2))  # (squared distance, index)
+        assert (
+            _tree._nearest(qx, qy, xy, nd_box, nd_int, nd_split, pt_next, q_stack, q_bound)
+            == (by_key[0])
+        )
+        for kmax, cap in ((1, 20.0), (7, 20.0), (61, 20.0), (61, 1.0), (400, 6.0)):
+            k = _tree._k_nearest(
+                qx, qy, kmax, cap * cap, xy, nd_box, nd_int, nd_split, pt_next, near, near_d2,
+                q_stack, q_bound,
+            )  # fmt: skip
+            want = [v for v in by_key[:kmax] if d2[v] <= cap * cap]
+            assert sorted(near[:k].tolist()) == sorted(want)
+        for r in (0.5, 4.0, 30.0):
+            k = _tree._in_radius(
+                qx, qy, r * r, xy, nd_box, nd_int, nd_split, pt_next, near, q_stack, q_bound
+            )
+            assert sorted(near[:k].tolist()) == np.flatnonzero(d2 <= r * r).tolist()
+
+
+def test_near_set_is_bounded_under_any_density():
+    """k-nearest keeps ceil(k_rrt log n) neighbours in a dense cluster; the radius rule holds
+    every vertex of it (what made a wrong region slow)."""
+    rng = np.random.default_rng(9)
+    pts = _index_points(rng)
+    tree = _indexed(pts)
+    a = tree.arrays()
+    args = (*a[:1], *a[5:9], tree.near, tree.near_d2, tree.q_stack, tree.q_bound)
+    n = float(len(pts) + 1)
+    k_rrt = KNearestRule().kernel_args(1.5, 256.0 * 192.0)[1]
+    k_cluster = _tree._neighbours(101.5, 101.5, _tree.RULE_KNEAREST, k_rrt, 20.0, n, *args)
+    assert k_cluster == math.ceil(k_rrt * math.log(n))
+    assert np.all(np.diff(tree.near[:k_cluster]) > 0)  # ascending vertex index
+    gamma = RadiusRule().kernel_args(1.5, 256.0 * 192.0)[1]
+    k_radius = _tree._neighbours(101.5, 101.5, _tree.RULE_RADIUS, gamma, 20.0, n, *args)
+    assert k_radius >= 1500 > 20 * k_cluster
 
 
 @dataclass(frozen=True, eq=False)
@@ -349,14 +455,15 @@ class RecordingSampler:
         return Bound()
 
 
+@pytest.mark.parametrize("rule", [RadiusRule(), KNearestRule()])
 @pytest.mark.parametrize("map_name", SMALL_MAPS)
 @pytest.mark.parametrize("source", ["uniform", "informed", "region"])
-def test_solve_matches_reference_on_its_samples(map_name, source):
-    """RRTStar.solve wires the kernel as the reference says (root, gamma, target, stop)."""
+def test_solve_matches_reference_on_its_samples(map_name, source, rule):
+    """RRTStar.solve wires the kernel as the reference says (root, rule, target, stop)."""
     case = small_case(map_name)
     problem = case.problem
     occ = problem.map.occupancy
-    cfg = RRTStarConfig(step=4.0, rewire_factor=1.1, goal_radius=3.0, batch=16)
+    cfg = RRTStarConfig(step=4.0, rewire_factor=1.1, goal_radius=3.0, batch=16, neighbours=rule)
     rec = RecordingSampler(sampler_for(source, case))
     term = Termination(epsilon=0.1, max_samples=400)
     c_star = oracle.shortest_path(problem).cost
@@ -364,18 +471,11 @@ def test_solve_matches_reference_on_its_samples(map_name, source):
         problem, np.random.default_rng(7), c_star=c_star, termination=term
     )
     samples = np.concatenate(rec.log)
-    gamma = _gamma(occ, cfg.rewire_factor)
-    ref = rrt_star_slow.run_reference(
-        occ,
-        problem.start,
-        problem.goal,
-        samples,
-        cfg.step,
-        gamma,
-        cfg.goal_radius,
-        term.target(c_star),
-        case.rule,
-    )
+    if isinstance(rule, RadiusRule):
+        nb = Neighbours("radius", cfg.rewire_factor * gamma_star(float((~occ).sum())))
+    else:  # OMPL's constant
+        nb = Neighbours("k-nearest", cfg.rewire_factor * math.e * 1.5)
+    ref = run_ref(case, samples, cfg.step, nb, cfg.goal_radius, term.target(c_star))
     assert res.samples == ref["consumed"]
     assert res.vertices == len(ref["xy"])
     assert res.first_solution_samples == (

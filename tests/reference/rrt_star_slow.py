@@ -13,8 +13,11 @@ One RRT* iteration, per sample ``q`` (every sample counts, whatever happens to i
 2. ``steer``: move from ``nearest`` towards ``q`` by at most ``step``; call the result
    ``s`` and the length ``d`` (``d = step`` exactly when steering shortened the motion).
 3. If the segment ``nearest -> s`` is not free, skip.
-4. ``near``: the vertices within ``r = min(gamma sqrt(log n / n), step)`` of ``s``,
-   ``n = vertices + 1`` (squared distances against ``r * r``).
+4. ``near``, with ``n = vertices + 1``: under the radius rule the vertices within
+   ``r = min(coeff sqrt(log n / n), step)`` of ``s``; under the k-nearest rule the
+   ``k = ceil(coeff log n)`` vertices of smallest (squared distance, index) among those
+   within ``step`` (squared distances against ``r * r``, ``step * step``). Either set is
+   processed in increasing vertex index.
 5. ChooseParent: start from ``nearest`` at ``cost(nearest) + d``; a near vertex ``u``
    replaces the current choice when ``cost(u) + |u s|`` is lower by more than ``EPS`` and
    ``u -> s`` is free.
@@ -28,13 +31,10 @@ One RRT* iteration, per sample ``q`` (every sample counts, whatever happens to i
    vertex changes) only when it improves on the previous best by more than ``EPS``. Once
    the best cost is ``<= target`` the run stops (checked only after such a change).
 
-Ties. The kernel visits candidates in the order of its bucket index (buckets of side
-``step``); when costs or distances tie exactly (samples on grid lines, symmetric layouts)
-that order decides. The reference keeps brute force but breaks ties the same way:
-
-* nearest: smallest squared distance, then smallest bucket ring around ``q``'s bucket
-  (Chebyshev distance in buckets), then bucket row, bucket column, newest vertex first;
-* near set: ordered by bucket row, bucket column, newest vertex first.
+Ties. The kernel's answers do not depend on its spatial index: the nearest vertex is the
+one of smallest (squared distance, index), so an exact tie goes to the oldest vertex, and
+the k nearest are the ``k`` smallest such pairs. The reference finds the same by brute
+force over every vertex.
 
 Floating point operations (steer, ``hypot``, the radius) are written exactly as in the
 kernel so that every comparison sees the same numbers.
@@ -66,10 +66,12 @@ def run_reference(
     goal,
     samples,
     step: float,
-    gamma: float,
+    coeff: float,
     goal_radius: float,
     target: float,
     rule: ExactRule | None = None,
+    *,
+    neighbours: str = "radius",
 ) -> dict:
     """Run RRT* from ``start`` on ``samples`` in order.
 
@@ -81,12 +83,15 @@ def run_reference(
         Root of the tree and goal point ``(x, y)``.
     samples : array_like of shape (m, 2), float
         Points to process in order.
-    step, gamma, goal_radius : float
-        Steer length, rewire constant and goal region radius.
+    step, coeff, goal_radius : float
+        Steer length, the neighbour rule's constant (``gamma`` or ``k_rrt``) and goal region
+        radius.
     target : float
         Stop once the best cost is ``<= target`` (``-inf`` never stops early).
     rule : ExactRule, optional
         A prebuilt collision rule for ``occ``.
+    neighbours : {"radius", "k-nearest"}
+        The neighbour rule.
 
     Returns
     -------
@@ -97,8 +102,8 @@ def run_reference(
         (1-based index of the sample that produced the first solution, ``-1`` none),
         ``goal_nodes`` (list, in joining order), ``trace_samples`` / ``trace_cost`` (lists:
         sample index and best cost at each improvement), ``stats`` (counts of samples at a
-        vertex, steered, blocked, of new vertices whose parent is not the nearest, of rewires
-        and of exact ties for the nearest).
+        vertex, steered, blocked, of new vertices whose parent is not the nearest, of rewires,
+        of exact ties for the nearest, and of k-nearest sets cut at ``k`` / at ``step``).
     """
     rule = rule if rule is not None else ExactRule(occ)
     samples = np.asarray(samples, dtype=np.float64)
@@ -118,38 +123,32 @@ def run_reference(
     trace_cost: list[float] = []
     # What happened, to show that a sample sequence exercises every branch.
     stats = dict.fromkeys(
-        ("at_vertex", "steered", "blocked", "other_parent", "rewired", "nearest_ties"), 0
-    )
+        ("at_vertex", "steered", "blocked", "other_parent", "rewired", "nearest_ties",
+         "k_bound", "step_bound"), 0,
+    )  # fmt: skip
 
-    def bucket(x: float, y: float) -> tuple[int, int]:
-        return int(y // step), int(x // step)
+    def d2(v: int, px: float, py: float) -> float:
+        dx = xs[v] - px
+        dy = ys[v] - py
+        return dx * dx + dy * dy
 
     def nearest(px: float, py: float) -> int:
-        by, bx = bucket(px, py)
-
-        def key(v: int):
-            dx = xs[v] - px
-            dy = ys[v] - py
-            iy, ix = bucket(xs[v], ys[v])
-            ring = max(abs(iy - by), abs(ix - bx))
-            return (dx * dx + dy * dy, ring, iy, ix, -v)
-
-        keys = [key(v) for v in range(len(xs))]
-        best = min(range(len(xs)), key=keys.__getitem__)
-        if sum(k[0] == keys[best][0] for k in keys) > 1:
+        keys = [(d2(v, px, py), v) for v in range(len(xs))]
+        best = min(keys)
+        if sum(k[0] == best[0] for k in keys) > 1:
             stats["nearest_ties"] += 1
-        return best
+        return best[1]
 
-    def near(px: float, py: float, r: float) -> list[int]:
+    def near(px: float, py: float, n: float) -> list[int]:
+        if neighbours == "k-nearest":
+            k = int(np.ceil(coeff * np.log(n)))
+            r2 = step * step
+            within = sorted((d2(v, px, py), v) for v in range(len(xs)) if d2(v, px, py) <= r2)
+            stats["k_bound" if len(within) > k else "step_bound"] += 1
+            return sorted(v for _, v in within[:k])
+        r = min(coeff * math.sqrt(math.log(n) / n), step)
         r2 = r * r
-        found = []
-        for v in range(len(xs)):
-            dx = xs[v] - px
-            dy = ys[v] - py
-            if dx * dx + dy * dy <= r2:
-                found.append(v)
-        found.sort(key=lambda v: (*bucket(xs[v], ys[v]), -v))
-        return found
+        return [v for v in range(len(xs)) if d2(v, px, py) <= r2]
 
     def free(ax: float, ay: float, bx: float, by: float) -> bool:
         return rule.segment_is_free(ax, ay, bx, by)
@@ -197,9 +196,7 @@ def run_reference(
             continue
 
         # 4: near set.
-        n = len(xs) + 1.0
-        r = min(gamma * math.sqrt(math.log(n) / n), step)
-        near_set = near(sx, sy, r)
+        near_set = near(sx, sy, len(xs) + 1.0)
 
         # 5: ChooseParent.
         best_p = nn

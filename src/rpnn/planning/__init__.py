@@ -2,8 +2,9 @@
 samplers, and OMPL's planners side by side. No model, no torch: the neural planners,
 which predict their region first, live one layer up in :mod:`rpnn.guided`."""
 
+from rpnn.planning.neighbours import KNearestRule, RadiusRule, gamma_star
 from rpnn.planning.result import PlanResult
-from rpnn.planning.rrt_star import RRTStar, RRTStarConfig, gamma_star
+from rpnn.planning.rrt_star import RRTStar, RRTStarConfig
 from rpnn.planning.samplers import (
     DEFAULT_BIAS,
     InformedSampler,
@@ -17,9 +18,11 @@ from rpnn.planning.termination import Termination
 __all__ = [
     "DEFAULT_BIAS",
     "InformedSampler",
+    "KNearestRule",
     "Planner",
     "PlannerSpec",
     "PlanResult",
+    "RadiusRule",
     "RRTStar",
     "RRTStarConfig",
     "RegionInformedSampler",

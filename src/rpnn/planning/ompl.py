@@ -28,15 +28,19 @@ The region variant
     and a motion only when it stays inside the region, tested exactly by the same segment
     test (MPT checks the same with discretised states).
 The same parameters
-    ``range`` = ``spec.rrt.step``; goal bias 0 (our uniform sampler has none); radius-based
-    neighbours (``use_k_nearest`` off). OMPL's rewire radius is
+    ``range`` = ``spec.rrt.step``; goal bias 0 (our uniform sampler has none); neighbours
+    by ``spec.rrt.neighbours``. :class:`~rpnn.planning.KNearestRule`: OMPL's ``k_nearest``
+    with the same rewire factor, so the same ``k = ceil(f e (1 + 1/d) log n)`` (OMPL does not
+    cap the k nearest at ``range`` as ours does). :class:`~rpnn.planning.RadiusRule`
+    (``use_k_nearest`` off): OMPL's rewire radius is
     ``min(range, f (2 (1 + 1/d) mu(X) / zeta_d)^(1/d) (log n / n)^(1/d))`` over the whole
     space ``mu(X) = W H``, ours ``min(step, f gamma* (log n / n)^(1/2))`` with Karaman &
     Frazzoli's ``gamma* = 2 (1 + 1/d)^(1/d) (mu(X_free) / zeta_d)^(1/d)``; OMPL is given the
     rewire factor ``f sqrt(2 mu(X_free) / mu(X))`` (:func:`ompl_rewire_factor`), which makes
     the two radii equal for every ``n`` (``mu(X_free)`` is the map's free area for every
-    variant, the region one included, as for our planners). BIT* gets the same factor (its
-    radius has OMPL's form too) and has no ``range``.
+    variant, the region one included, as for our planners). BIT* keeps the radius rule
+    whatever the config, with the same factor (its radius has OMPL's form too), and has no
+    ``range``.
 The goal
     RRT*: a goal region of radius ``spec.rrt.goal_radius`` around the goal that, like ours,
     only counts a vertex when its segment to the exact goal is free; the path OMPL returns
@@ -102,6 +106,7 @@ import numpy as np
 from rpnn.errors import ConfigError, InvalidProblemError
 from rpnn.geometry import path_length, point_is_free, segment_is_free
 from rpnn.maps.grid import PlanningProblem
+from rpnn.planning.neighbours import KNearestRule
 from rpnn.planning.result import PlanResult
 from rpnn.planning.spec import PlannerSpec
 from rpnn.planning.termination import Termination
@@ -429,8 +434,12 @@ class OmplPlanner:
 
         map_occ = problem.map.occupancy  # the map's free space, as our planners use
         free_fraction = float((~map_occ).sum()) / map_occ.size
-        rewire = ompl_rewire_factor(cfg.rewire_factor, free_fraction)
-        planner = self._make_planner(si, cfg, rewire, term)
+        k_nearest = isinstance(cfg.neighbours, KNearestRule) and not self._is_bit
+        # OMPL's k-nearest constant is ours for the same factor; its radius needs converting
+        rewire = (
+            cfg.rewire_factor if k_nearest else ompl_rewire_factor(cfg.rewire_factor, free_fraction)
+        )
+        planner = self._make_planner(si, cfg, rewire, term, k_nearest)
         planner.setProblemDefinition(pdef)
         planner.setup()
 
@@ -480,6 +489,7 @@ class OmplPlanner:
             "motion_checks": stats.motions,
             "goal_checks": stats.goal,
             "ompl_rewire_factor": rewire,
+            "ompl_k_nearest": k_nearest,
             "ompl_seed": ompl_seed,
         }
         if pd_vertices is not None:
@@ -512,7 +522,7 @@ class OmplPlanner:
     def _samples_per_batch(term: Termination) -> int:
         return min(BIT_SAMPLES_PER_BATCH, term.max_samples)
 
-    def _make_planner(self, si, cfg, rewire: float, term: Termination):
+    def _make_planner(self, si, cfg, rewire: float, term: Termination, k_nearest: bool):
         if self._is_bit:
             planner = og.BITstar(si, "BITstar")
             planner.setUseKNearest(False)
@@ -523,7 +533,7 @@ class OmplPlanner:
         planner = cls(si)
         planner.setRange(cfg.step)
         planner.setGoalBias(0.0)
-        planner.setKNearest(False)
+        planner.setKNearest(k_nearest)
         planner.setRewireFactor(rewire)
         return planner
 

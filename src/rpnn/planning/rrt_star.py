@@ -3,9 +3,11 @@
 One planner class; RRT*, Informed RRT*, RPNN-RRT* and RPNN-Informed-RRT* differ only in
 the :mod:`~rpnn.planning.samplers` object they are given. Each iteration draws a sample,
 steers from its nearest vertex by at most ``step``, and, when that motion is free, picks
-the cheapest collision-free parent among the vertices within
-``r = min(gamma (log n / n)^(1/2), step)`` (ChooseParent) and reroutes those vertices
-through the new one where that is shorter (Rewire). A vertex within ``goal_radius`` of
+the cheapest collision-free parent among its near vertices (ChooseParent) and reroutes
+those vertices through the new one where that is shorter (Rewire). The near vertices are
+the ``ceil(k_rrt log n)`` nearest within ``step`` (:class:`KNearestRule`, the default) or
+those within ``min(gamma (log n / n)^(1/2), step)`` (:class:`RadiusRule`); see
+:mod:`rpnn.planning.neighbours`. A vertex within ``goal_radius`` of
 the goal that sees the goal joins the goal set; a solution is such a vertex's path plus
 the final segment to the exact goal, so a path's cost is never below ``c*``.
 
@@ -26,19 +28,10 @@ from rpnn.errors import ConfigError
 from rpnn.geometry import path_length
 from rpnn.maps.grid import PlanningProblem
 from rpnn.planning import _tree
+from rpnn.planning.neighbours import KNearestRule, NeighbourRule, RadiusRule
 from rpnn.planning.result import PlanResult
 from rpnn.planning.samplers import Sampler, UniformSampler
 from rpnn.planning.termination import Termination
-
-
-def gamma_star(free_area: float, dim: int = 2) -> float:
-    """Karaman & Frazzoli's lower bound on the RRT* rewire constant.
-
-    ``gamma* = 2 (1 + 1/d)^(1/d) (mu(X_free) / zeta_d)^(1/d)``, with ``zeta_d`` the
-    volume of the unit ball (``pi`` in 2-D).
-    """
-    zeta = math.pi ** (dim / 2) / math.gamma(dim / 2 + 1)
-    return 2.0 * (1.0 + 1.0 / dim) ** (1.0 / dim) * (free_area / zeta) ** (1.0 / dim)
 
 
 @dataclass(frozen=True)
@@ -56,17 +49,21 @@ class RRTStarConfig:
     step : float
         Maximum steer length in cells (OMPL's ``range``).
     rewire_factor : float
-        ``gamma = rewire_factor * gamma*`` (>= 1 keeps asymptotic optimality).
+        ``gamma = rewire_factor * gamma*`` for the radius rule, ``k_rrt = rewire_factor *
+        e (1 + 1/d)`` for the k-nearest rule (> 1 keeps asymptotic optimality).
     goal_radius : float
         Vertices this close to the goal (with a free segment to it) reach it.
     batch : int
         Samples drawn per vectorised batch.
+    neighbours : KNearestRule or RadiusRule
+        Which vertices are near a new one (:mod:`rpnn.planning.neighbours`).
     """
 
     step: float = 20.0
     rewire_factor: float = 1.5
     goal_radius: float = 20.0
     batch: int = 64
+    neighbours: NeighbourRule = field(default_factory=KNearestRule)
 
     def __post_init__(self) -> None:
         for name in ("step", "rewire_factor", "goal_radius"):
@@ -74,6 +71,10 @@ class RRTStarConfig:
                 raise ConfigError(f"{name} must be > 0, got {getattr(self, name)}")
         if self.batch < 1:
             raise ConfigError(f"batch must be at least 1, got {self.batch}")
+        if not isinstance(self.neighbours, (KNearestRule, RadiusRule)):
+            raise ConfigError(
+                f"neighbours must be KNearestRule() or RadiusRule(), got {self.neighbours!r}"
+            )
 
 
 @dataclass(frozen=True, eq=False)
@@ -139,22 +140,23 @@ class RRTStar:
         occ = problem.map.occupancy
         t0 = time.perf_counter()
         draw = self.sampler.bind(problem).draw
-        gamma = cfg.rewire_factor * gamma_star(float((~occ).sum()))
-        tree = _tree.Tree(term.max_samples + 1, problem.map.shape, cfg.step)
+        rule, coeff = cfg.neighbours.kernel_args(cfg.rewire_factor, float((~occ).sum()))
+        tree = _tree.Tree(term.max_samples + 1)
         arrays = tree.arrays()
         start, goal = problem.start, problem.goal
         target = term.target(c_star)
         stop_at = target if np.isfinite(target) else -np.inf
         done = _tree.add_root(
-            occ, start[0], start[1], goal[0], goal[1], cfg.step, cfg.goal_radius, stop_at, *arrays
+            occ, start[0], start[1], goal[0], goal[1], cfg.goal_radius, stop_at, *arrays
         )
         first_time = 0.0 if tree.first_solution is not None else None
         while not done and tree.samples < term.max_samples:
             n = min(cfg.batch, term.max_samples - tree.samples)
             pts = draw(rng, n, tree.best_cost)
             _tree.extend(
-                occ, pts, goal[0], goal[1], cfg.step, gamma, cfg.goal_radius, stop_at, *arrays
-            )
+                occ, pts, goal[0], goal[1], cfg.step, rule, coeff, cfg.goal_radius, stop_at,
+                *arrays,
+            )  # fmt: skip
             if first_time is None and tree.first_solution is not None:
                 first_time = time.perf_counter() - t0
             done = tree.best_cost <= stop_at
