@@ -56,7 +56,7 @@ def test_plan_region_planner_and_neural_planner(problem):
     region = region_mask(problem.map.occupancy, best.path_xy, 2.0)
     res = rpnn.plan(problem, "region-rrt-star", region=region, bias=0.8)
     assert res.success
-    given = rpnn.plan(problem, "rpnn-rrt-star", region=region, bias=0.8)
+    given = rpnn.plan(problem, "rpnn-rrt-star-paper", region=region, bias=0.8)
     np.testing.assert_array_equal(given.path_xy, res.path_xy)
     assert given.extras["inference_time_s"] == 0
     neural = rpnn.plan(problem, "rpnn-rrt-star")

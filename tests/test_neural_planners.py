@@ -26,10 +26,12 @@ from rpnn.inference import RegionPredictor, load_predictor, predict_region, reso
 from rpnn.maps import GridMap, PlanningProblem
 from rpnn.planners import PLANNERS, make_planner
 from rpnn.planning import PlannerSpec
+from rpnn.planning.repair import region_connects
 from rpnn.weights import BUNDLED, bundled_checkpoint, provenance
 
 NAMES = [
     "rpnn-rrt-star",
+    "rpnn-rrt-star-paper",
     "rpnn-informed-rrt-star",
     "unet-rrt-star",
     "need-rrt-star",
@@ -176,28 +178,40 @@ def test_predict_is_public_and_matches_the_result(predictor):
 # ==================================================================== where the region comes from
 
 
-def test_given_region_is_used_without_loading_a_model(tmp_path):
+@pytest.mark.parametrize("name", ["rpnn-rrt-star", "rpnn-rrt-star-paper"])
+def test_given_region_is_used_without_loading_a_model(tmp_path, name):
     c = case("bugtrap")
     missing = tmp_path / "nope.safetensors"  # never opened: the region is given
-    planner = make_planner(
-        "rpnn-rrt-star", PlannerSpec(region=c.region), Guidance(checkpoint=missing)
-    )
+    planner = make_planner(name, PlannerSpec(region=c.region), Guidance(checkpoint=missing))
     res = _solve(planner, "bugtrap")
-    np.testing.assert_array_equal(res.region, c.region)
+    np.testing.assert_array_equal(res.region, c.region)  # connected: nothing to repair
     assert res.extras["inference_time_s"] == 0 and res.extras["load_time_s"] == 0
     assert res.extras["total_time_s"] == res.time_s
     assert res.extras["region_cells"] == int((c.region & ~c.problem.map.occupancy).sum())
-    # the same samples as region-rrt-star with that region
-    ref = _solve(make_planner("region-rrt-star", PlannerSpec(region=c.region)), "bugtrap")
-    np.testing.assert_array_equal(res.path_xy, ref.path_xy)
+    if name == "rpnn-rrt-star":
+        assert res.extras["region_connected"] and res.extras["repair_cells"] == 0
+    else:  # the paper's planner: the same samples as region-rrt-star with that region
+        assert "region_connected" not in res.extras
+        ref = _solve(make_planner("region-rrt-star", PlannerSpec(region=c.region)), "bugtrap")
+        np.testing.assert_array_equal(res.path_xy, ref.path_xy)
     with pytest.raises(CheckpointError, match="does not exist"):
-        make_planner("rpnn-rrt-star", guidance=Guidance(checkpoint=missing)).predict(c.problem)
+        make_planner(name, guidance=Guidance(checkpoint=missing)).predict(c.problem)
+
+
+def test_given_probabilities_are_thresholded_by_the_paper_planner():
+    c = case("forest")
+    prob = np.where(c.region, 0.75, 0.25)
+    res = _solve(make_planner("rpnn-rrt-star-paper", PlannerSpec(region=prob)), "forest")
+    ref = _solve(make_planner("rpnn-rrt-star-paper", PlannerSpec(region=c.region)), "forest")
+    np.testing.assert_array_equal(res.region, c.region)
+    np.testing.assert_array_equal(res.path_xy, ref.path_xy)
 
 
 def test_given_region_of_wrong_shape_says_so():
-    planner = make_planner("rpnn-rrt-star", PlannerSpec(region=np.ones((8, 8), dtype=bool)))
-    with pytest.raises(InvalidProblemError, match="shape"):
-        _solve(planner)
+    for name in ("rpnn-rrt-star", "rpnn-rrt-star-paper"):
+        planner = make_planner(name, PlannerSpec(region=np.ones((8, 8), dtype=bool)))
+        with pytest.raises(InvalidProblemError, match="shape"):
+            _solve(planner)
 
 
 class _EmptyPredictor:
@@ -205,16 +219,16 @@ class _EmptyPredictor:
 
     load_time_s = 0.25
 
-    def predict(self, problem, threshold=0.5):
-        return np.zeros(problem.map.shape, dtype=bool)
+    def probabilities(self, problems):
+        return np.zeros((len(problems), *problems[0].map.shape), dtype=np.float32)
 
 
 @pytest.mark.parametrize(
     ("name", "spec", "guidance"),
     [
-        ("rpnn-rrt-star", PlannerSpec(), Guidance(predictor=_EmptyPredictor())),
+        ("rpnn-rrt-star-paper", PlannerSpec(), Guidance(predictor=_EmptyPredictor())),
         ("rpnn-informed-rrt-star", PlannerSpec(), Guidance(predictor=_EmptyPredictor())),
-        ("rpnn-rrt-star", PlannerSpec(region=np.zeros((64, 64), dtype=bool)), Guidance()),
+        ("rpnn-rrt-star-paper", PlannerSpec(region=np.zeros((64, 64), dtype=bool)), Guidance()),
     ],
 )
 def test_empty_region_falls_back_to_sampling_without_it(name, spec, guidance, caplog):
@@ -233,8 +247,26 @@ def test_region_of_obstacles_only_falls_back_too(caplog):
     c = case("wall-gap")
     spec = PlannerSpec(region=c.problem.map.occupancy.copy())
     with caplog.at_level(logging.WARNING, logger="rpnn.guided.planner"):
-        res = _solve(make_planner("rpnn-rrt-star", spec))
+        res = _solve(make_planner("rpnn-rrt-star-paper", spec))
     assert res.extras["region_cells"] == 0 and res.solved and "no free cell" in caplog.text
+
+
+@pytest.mark.parametrize(
+    "spec", [PlannerSpec(region=np.zeros((64, 64), dtype=bool)), PlannerSpec()]
+)
+def test_robust_planner_repairs_an_empty_region(spec, caplog):
+    """The robust planner joins start and goal instead of giving up on the region."""
+    c = case("wall-gap")
+    guidance = Guidance(predictor=_EmptyPredictor()) if spec.region is None else Guidance()
+    with caplog.at_level(logging.WARNING, logger="rpnn.guided.planner"):
+        res = _solve(make_planner("rpnn-rrt-star", spec, guidance))
+    assert "no free cell" not in caplog.text
+    x = res.extras
+    assert not x["region_connected"] and x["repair_cells"] == x["region_cells"] > 0
+    assert x["repair_time_s"] > 0 and x["total_time_s"] == x["inference_time_s"] + res.time_s
+    assert region_connects(res.region, c.problem.map.occupancy, c.problem.start, c.problem.goal)
+    check_contract(res, "rpnn-rrt-star", c, DEFAULT_TERM, c.c_star)
+    assert res.success
 
 
 def test_model_loads_once_per_process_and_not_at_all_when_shared(monkeypatch, predictor):

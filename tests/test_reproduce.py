@@ -30,7 +30,10 @@ def test_shipped_configs_load(experiment, scale):
 def test_cpu_table4_config_is_the_papers_protocol():
     cfg = load_config("table4", scale="cpu")
     assert (cfg.runs, cfg.epsilon, cfg.max_samples) == (50, 0.03, 5000)
-    assert cfg.planners[:4] == ("rrt-star", "need-rrt-star", "mpt-rrt-star", "rpnn-rrt-star")
+    assert cfg.planners[:4] == (
+        "rrt-star", "need-rrt-star", "mpt-rrt-star", "rpnn-rrt-star-paper",
+    )  # fmt: skip
+    assert "rpnn-rrt-star" in cfg.planners and cfg.sweep_planner == "rpnn-rrt-star-paper"
     assert cfg.split_problems_per_family == 30
     assert cfg.sweep_biases == (0.5, 0.7, 0.8, 0.9, 0.95, 1.0) and cfg.sweep_runs == 20
     assert (cfg.dataset.dir, cfg.dataset.count, cfg.dataset.size, cfg.dataset.seed) == (
@@ -161,7 +164,7 @@ def test_reproduce_table4_tiny_end_to_end_and_resume(scenario_data, dataset_sect
         "models": {"rpnn": "bundled"},
         "runs": 2,
         "max_samples": 800,
-        "planners": ["rrt-star", "rpnn-rrt-star"],
+        "planners": ["rrt-star", "rpnn-rrt-star-paper", "rpnn-rrt-star"],
         "split_problems_per_family": 1,
         "sweep_biases": [0.5, 1.0],
         "sweep_runs": 1,
@@ -173,11 +176,11 @@ def test_reproduce_table4_tiny_end_to_end_and_resume(scenario_data, dataset_sect
     for name in ("records.jsonl", "summary.json", "report.md", "fig8.png", "resources.json"):
         assert (out / name).is_file(), name
     records = read_records(out / "records.jsonl")
-    # 7 scenarios x 2 runs x 2 planners + 7 split problems x 2 + 7 x 1 run x 2 biases
-    assert len(records) == 28 + 14 + 14
+    # 7 scenarios x 2 runs x 3 planners + 7 split problems x 3 + 7 x 1 run x 2 biases
+    assert len(records) == 42 + 21 + 14
     sc = [r for r in records if r["part"] == "scenarios"]
     assert {r["scenario"] for r in sc} == set(range(1, 8))
-    assert all(r["inference_time_s"] > 0 for r in sc if r["planner"] == "rpnn-rrt-star")
+    assert all(r["inference_time_s"] > 0 for r in sc if r["planner"].startswith("rpnn"))
     assert all(r["inference_time_s"] == 0 for r in sc if r["planner"] == "rrt-star")
     seeds = {(r["scenario"], r["run"]): set() for r in sc}
     for r in sc:

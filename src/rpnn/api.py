@@ -50,7 +50,8 @@ def plan(
         Map, start and goal.
     planner : str
         Registry name: ``"rrt-star"``, ``"informed-rrt-star"``, ``"rpnn-rrt-star"``
-        (region predicted by the bundled RPNN), ``"region-rrt-star"`` (needs
+        (region predicted by the bundled RPNN, robust guidance), ``"rpnn-rrt-star-paper"``
+        (the paper's hard mask and fixed ``b_h``), ``"region-rrt-star"`` (needs
         ``region``), ``"ompl-rrt-star"``, ...
     c_star : "auto", float or None
         Optimal cost: ``"auto"`` computes it exactly (:func:`rpnn.oracle.shortest_path`);
@@ -64,10 +65,11 @@ def plan(
     seed : int
         Seed of the run's ``numpy.random.Generator``; same seed, same result.
     bias : float
-        Region sampling probability ``b_h`` of the region and neural planners.
-    region : ndarray of shape (H, W), bool, optional
-        Region mask for the region planners; given to a neural planner it replaces the
-        prediction.
+        Region sampling probability ``b_h`` of the region and neural planners (the robust
+        ``rpnn-rrt-star``'s largest share of guided samples).
+    region : ndarray of shape (H, W), bool or float, optional
+        Region for the region planners, a mask or probabilities in [0, 1] (thresholded at
+        0.5 by the mask planners); given to a neural planner it replaces the prediction.
     checkpoint : str, path or RegionPredictor, optional
         Weights of a neural planner: a ``.safetensors`` file, a run directory, or a loaded
         predictor; ``None`` = the planner's bundled checkpoint. Loaded predictors are
@@ -113,7 +115,7 @@ def plan(
     """
     problem.check_reachable()
     spec = PlannerSpec(
-        region=None if region is None else np.asarray(region, dtype=bool),
+        region=None if region is None else np.asarray(region),
         bias=bias,
         rrt=rrt or RRTStarConfig(),
     )

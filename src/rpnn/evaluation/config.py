@@ -267,7 +267,7 @@ class ExperimentConfig:
     warmup: bool = True
     runs: int = 50
     split_problems_per_family: int = 0
-    sweep_planner: str = "rpnn-rrt-star"
+    sweep_planner: str = "rpnn-rrt-star-paper"
     sweep_biases: tuple[float, ...] = ()
     sweep_runs: int = 20
     scenario: int = 1

@@ -44,8 +44,14 @@ TABLE3: dict[str, tuple[float, float]] = {
     "rpnn": (88.90, 0.15),
 }
 
-#: Table 4's columns, by our planner names.
-TABLE4_PLANNERS: tuple[str, ...] = ("rrt-star", "need-rrt-star", "mpt-rrt-star", "rpnn-rrt-star")
+#: Table 4's columns, by our planner names (the paper's RPNN-RRT* is
+#: ``rpnn-rrt-star-paper``: a hard mask and a fixed ``b_h``).
+TABLE4_PLANNERS: tuple[str, ...] = (
+    "rrt-star",
+    "need-rrt-star",
+    "mpt-rrt-star",
+    "rpnn-rrt-star-paper",
+)
 
 #: Table 4: scenario -> planner -> (vertices, time in s, success rate).
 TABLE4: dict[int, dict[str, tuple[float, float, float]]] = {
@@ -53,36 +59,40 @@ TABLE4: dict[int, dict[str, tuple[float, float, float]]] = {
         "rrt-star": (1017, 0.93, 0.98),
         "need-rrt-star": (727, 1.07, 0.28),
         "mpt-rrt-star": (447, 0.33, 0.74),
-        "rpnn-rrt-star": (261, 0.09, 1.00),
+        "rpnn-rrt-star-paper": (261, 0.09, 1.00),
     },
     2: {
         "rrt-star": (1712, 2.29, 0.82),
         "need-rrt-star": (1026, 1.26, 0.98),
         "mpt-rrt-star": (548, 0.50, 0.98),
-        "rpnn-rrt-star": (366, 0.23, 1.00),
+        "rpnn-rrt-star-paper": (366, 0.23, 1.00),
     },
     3: {
         "rrt-star": (1308, 1.53, 1.00),
         "need-rrt-star": (1314, 2.00, 0.84),
         "mpt-rrt-star": (404, 0.16, 1.00),
-        "rpnn-rrt-star": (522, 0.11, 1.00),
+        "rpnn-rrt-star-paper": (522, 0.11, 1.00),
     },
     4: {
         "rrt-star": (1620, 2.13, 0.90),
         "need-rrt-star": (904, 1.02, 0.82),
         "mpt-rrt-star": (595, 0.46, 1.00),
-        "rpnn-rrt-star": (448, 0.20, 1.00),
+        "rpnn-rrt-star-paper": (448, 0.20, 1.00),
     },
     5: {
         "rrt-star": (1934, 2.63, 0.70),
         "need-rrt-star": (565, 0.44, 0.84),
         "mpt-rrt-star": (575, 0.38, 0.98),
-        "rpnn-rrt-star": (510, 0.27, 1.00),
+        "rpnn-rrt-star-paper": (510, 0.27, 1.00),
     },
 }
 
 #: Fig. 1's captions: planner -> time in s on the figure's scenario.
-FIG1_TIME_S: dict[str, float] = {"rrt-star": 0.94, "need-rrt-star": 0.17, "rpnn-rrt-star": 0.13}
+FIG1_TIME_S: dict[str, float] = {
+    "rrt-star": 0.94,
+    "need-rrt-star": 0.17,
+    "rpnn-rrt-star-paper": 0.13,
+}
 
 #: The paper's claims about Table 4 (abstract, §1, §4.3): time cut of RPNN-RRT* vs RRT*
 #: of 90-91 %, vs NEED-RRT*/MPT-RRT* of 29-73 %, and 100 % success in every scenario.

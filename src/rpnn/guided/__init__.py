@@ -13,6 +13,7 @@ from rpnn.guided.planner import (
     NeuralPlanner,
     model_of,
     needed_models,
+    robust_sampler,
 )
 
 __all__ = [
@@ -22,4 +23,5 @@ __all__ = [
     "NeuralPlanner",
     "model_of",
     "needed_models",
+    "robust_sampler",
 ]

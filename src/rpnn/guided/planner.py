@@ -1,32 +1,48 @@
 """RRT* guided by a predicted region: :class:`NeuralPlanner` and the table of them.
 
-A :class:`NeuralPlanner` predicts the promising region of a problem with a trained model
-(:class:`rpnn.inference.RegionPredictor`) and hands it to the compiled
-:class:`~rpnn.planning.RRTStar` through a region sampler. The planners of
+A :class:`NeuralPlanner` predicts the region probabilities of a problem with a trained
+model (:meth:`rpnn.inference.RegionPredictor.probabilities`) and hands them to the compiled
+:class:`~rpnn.planning.RRTStar` through a sampler. The planners of
 :data:`NEURAL_PLANNERS`:
 
-==========================  ========  ===========================  =====================
-planner                     model     sampler                      empty-region fallback
-==========================  ========  ===========================  =====================
-``rpnn-rrt-star``           ``rpnn``  ``RegionSampler``            ``UniformSampler``
-``rpnn-informed-rrt-star``  ``rpnn``  ``RegionInformedSampler``    ``InformedSampler``
-``unet-rrt-star``           ``unet``  ``RegionSampler``            ``UniformSampler``
-``need-rrt-star``           ``need``  ``RegionSampler``            ``UniformSampler``
-``mpt-rrt-star``            ``mpt``   ``RegionSampler``            ``UniformSampler``
-==========================  ========  ===========================  =====================
+==========================  ========  ===============================  ===================
+planner                     model     sampler (``b_h`` = spec.bias)     empty-region fallback
+==========================  ========  ===============================  ===================
+``rpnn-rrt-star``           ``rpnn``  robust: repair, then             ``InformedSampler``
+                                      :func:`robust_sampler`
+``rpnn-rrt-star-paper``     ``rpnn``  ``RegionSampler(p >= 0.5, b_h)``  ``UniformSampler``
+``rpnn-informed-rrt-star``  ``rpnn``  ``RegionInformedSampler``         ``InformedSampler``
+``unet-rrt-star``           ``unet``  ``RegionSampler``                 ``UniformSampler``
+``need-rrt-star``           ``need``  ``RegionSampler``                 ``UniformSampler``
+``mpt-rrt-star``            ``mpt``   ``RegionSampler``                 ``UniformSampler``
+==========================  ========  ===============================  ===================
+
+``rpnn-rrt-star``, the library's default neural planner, is the robust variant: when the
+thresholded region does not join start and goal it is joined along the cheapest path
+(:class:`rpnn.planning.repair.RegionRepair`), then each batch of samples comes either
+from the probability map (``p^2``, informed once a solution exists) or from the informed
+sampler, the map's share falling from ``b_h`` towards 0.1 while its batches do not find
+or improve a solution (:class:`rpnn.planning.samplers.AdaptiveShare`). A wrong region
+costs it little and it keeps RRT*'s guarantees whatever the region
+(docs/architecture.md, "the floor"). ``rpnn-rrt-star-paper`` is the paper's planner
+(§3.3: a hard mask, a fixed ``b_h``); ``rpnn reproduce`` runs it for the paper's tables,
+and the baselines (UNet, NEED, MPT) are run the paper's way too.
 
 Where the weights come from (:class:`Guidance`): a loaded ``predictor`` (shared by many
 planners and runs) if given, else ``checkpoint``, else the model's bundled checkpoint
 (:mod:`rpnn.weights`), loaded through :func:`rpnn.inference.load_predictor`, the
 process-wide cache, on the first prediction (so torch loads only then). A ``spec.region``
-given to a neural planner replaces the prediction (no model is loaded,
-``inference_time_s`` is 0): the same planner then runs on, e.g., the ground-truth region.
+(a mask or probabilities) given to a neural planner replaces the prediction (no model is
+loaded, ``inference_time_s`` is 0): the same planner then runs on, e.g., the ground-truth
+region.
 
-Timing (docs/architecture.md): ``PlanResult.time_s`` is planning alone; ``extras`` adds
-``inference_time_s`` (region prediction, from encoding the input to the thresholded mask
-at map resolution), ``total_time_s`` (their sum), ``load_time_s`` (the one-off model
-load, the same on every result of one predictor), ``region_cells`` (free cells in the
-region) and ``model``.
+Timing (docs/architecture.md): ``PlanResult.time_s`` is planning (repair included);
+``extras`` adds ``inference_time_s`` (region prediction, from encoding the input to the
+probabilities at map resolution), ``total_time_s`` (their sum), ``load_time_s`` (the
+one-off model load, the same on every result of one predictor), ``region_cells`` (free
+cells in the region sampled from) and ``model``; a repairing planner also
+``region_connected`` (whether the region joined start and goal before the repair),
+``repair_cells`` and ``repair_time_s``.
 """
 
 from __future__ import annotations
@@ -52,14 +68,31 @@ from rpnn.planning import (
     Termination,
     UniformSampler,
 )
-from rpnn.planning.samplers import Sampler
+from rpnn.planning.repair import RegionRepair
+from rpnn.planning.samplers import (
+    AdaptiveShare,
+    GuidedSampler,
+    ProbabilitySampler,
+    Sampler,
+    as_mask,
+)
 
 if TYPE_CHECKING:
     from rpnn.inference import RegionPredictor
 
 logger = logging.getLogger(__name__)
 
-__all__ = ["NEURAL_PLANNERS", "Guidance", "NeuralKind", "NeuralPlanner", "model_of"]
+__all__ = [
+    "NEURAL_PLANNERS",
+    "Guidance",
+    "NeuralKind",
+    "NeuralPlanner",
+    "model_of",
+    "robust_sampler",
+]
+
+#: Sharpening exponent of the robust planner's probability map (density ``p^gamma``).
+ROBUST_GAMMA = 2.0
 
 
 @dataclass(frozen=True, eq=False)
@@ -80,6 +113,23 @@ class Guidance:
     predictor: RegionPredictor | None = None
 
 
+def robust_sampler(prob: np.ndarray, bias: float) -> Sampler:
+    """The robust planner's sampler: batches from ``p^gamma`` (informed once solved) with an
+    adaptive share starting at ``bias``, else informed samples."""
+    return GuidedSampler(
+        ProbabilitySampler(prob, ROBUST_GAMMA), InformedSampler(), AdaptiveShare(high=bias)
+    )
+
+
+def _thresholded(region_sampler: Callable[[np.ndarray, float], Sampler]):
+    """The paper's way: a hard mask ``p >= 0.5`` into a region sampler."""
+
+    def build(prob: np.ndarray, bias: float) -> Sampler:
+        return region_sampler(as_mask(prob), bias)
+
+    return build
+
+
 @dataclass(frozen=True)
 class NeuralKind:
     """One row of :data:`NEURAL_PLANNERS`.
@@ -90,21 +140,28 @@ class NeuralKind:
         Model name (``"rpnn"``, ``"unet"``, ``"need"``, ``"mpt"``): whose bundled
         checkpoint is used when the guidance names none.
     sampler : callable
-        ``sampler(mask, bias) -> Sampler``: a region sampler class.
+        ``sampler(prob, bias) -> Sampler`` from the region's probabilities (ndarray (H, W),
+        float in [0, 1], or a bool mask) and ``b_h``.
     fallback : callable
         ``fallback() -> Sampler``, used when the region holds no free cell (the
         sampler's non-region share on its own, so the planner stays complete).
+    repair : RegionRepair or None
+        Joins a region that does not connect start and goal before sampling.
     """
 
     model: str
-    sampler: Callable[[np.ndarray, float], Sampler] = RegionSampler
+    sampler: Callable[[np.ndarray, float], Sampler] = _thresholded(RegionSampler)
     fallback: Callable[[], Sampler] = UniformSampler
+    repair: RegionRepair | None = None
 
 
 #: The neural planners by registry name.
 NEURAL_PLANNERS: dict[str, NeuralKind] = {
-    "rpnn-rrt-star": NeuralKind("rpnn"),
-    "rpnn-informed-rrt-star": NeuralKind("rpnn", RegionInformedSampler, InformedSampler),
+    "rpnn-rrt-star": NeuralKind("rpnn", robust_sampler, InformedSampler, RegionRepair()),
+    "rpnn-rrt-star-paper": NeuralKind("rpnn"),
+    "rpnn-informed-rrt-star": NeuralKind(
+        "rpnn", _thresholded(RegionInformedSampler), InformedSampler
+    ),
     "unet-rrt-star": NeuralKind("unet"),
     "need-rrt-star": NeuralKind("need"),
     "mpt-rrt-star": NeuralKind("mpt"),
@@ -129,14 +186,15 @@ def needed_models(planners: Iterable[str]) -> list[str]:
 
 @dataclass(frozen=True, eq=False)
 class NeuralPlanner:
-    """RRT* that samples mostly inside a region predicted by a trained network.
+    """RRT* guided by a region predicted by a trained network.
 
     Parameters
     ----------
     name : str
         Registry name reported in results (a key of :data:`NEURAL_PLANNERS`).
     spec : PlannerSpec
-        ``region`` (replaces the prediction when given), ``bias`` (``b_h``) and ``rrt``.
+        ``region`` (a mask or probabilities; replaces the prediction when given), ``bias``
+        (``b_h``) and ``rrt``.
     guidance : Guidance
         Where the model comes from.
 
@@ -193,10 +251,23 @@ class NeuralPlanner:
         seconds : float
             Inference wall-clock time (model load excluded).
         """
+        prob, seconds = self.predict_probabilities(problem)
+        return as_mask(prob), seconds
+
+    def predict_probabilities(self, problem: PlanningProblem) -> tuple[np.ndarray, float]:
+        """The model's region probabilities for ``problem`` (ignores ``spec.region``).
+
+        Returns
+        -------
+        prob : ndarray of shape (H, W), float32
+            At map resolution.
+        seconds : float
+            Inference wall-clock time (model load excluded).
+        """
         predictor = self.load()
         t0 = time.perf_counter()
-        mask = predictor.predict(problem)
-        return mask, time.perf_counter() - t0
+        prob = predictor.probabilities([problem])[0]
+        return prob, time.perf_counter() - t0
 
     def solve(
         self,
@@ -215,37 +286,53 @@ class NeuralPlanner:
         Returns
         -------
         PlanResult
-            ``time_s`` is planning only; ``extras`` has ``inference_time_s``,
-            ``total_time_s``, ``load_time_s``, ``region_cells`` and ``model``;
-            ``region`` is the mask sampled from.
+            ``time_s`` is planning only (repair included); ``extras`` has
+            ``inference_time_s``, ``total_time_s``, ``load_time_s``, ``region_cells`` and
+            ``model`` (and the repair's figures); ``region`` is the mask sampled from.
         """
         if self.spec.region is not None:
-            region, inference, load = np.asarray(self.spec.region, dtype=bool), 0.0, 0.0
+            prob, inference, load = np.asarray(self.spec.region), 0.0, 0.0
         else:
-            region, inference = self.predict(problem)
+            prob, inference = self.predict_probabilities(problem)
             load = float(self.load().load_time_s)
-        sampler, cells = self._sampler(problem, region)
+        t0 = time.perf_counter()
+        prob, repair_extras = self._repair(problem, prob)
+        repair_time = time.perf_counter() - t0
+        sampler, cells = self._sampler(problem, prob)
         rrt = RRTStar(sampler, self.spec.rrt, name=self.name)
         res = rrt.solve(
             problem, rng, c_star=c_star, termination=termination, record_tree=record_tree,
             seed=seed,
         )  # fmt: skip
+        plan_time = res.time_s + repair_time
         extras = {
             **res.extras,
             "inference_time_s": inference,
-            "total_time_s": inference + res.time_s,
+            "total_time_s": inference + plan_time,
             "load_time_s": load,
             "region_cells": cells,
             "model": self.model,
+            **({"repair_time_s": repair_time, **repair_extras} if repair_extras else {}),
         }
-        return dataclasses.replace(res, extras=extras, region=region)
+        return dataclasses.replace(res, time_s=plan_time, extras=extras, region=as_mask(prob))
 
-    def _sampler(self, problem: PlanningProblem, region: np.ndarray) -> tuple[Sampler, int]:
-        """The region sampler and the region's free-cell count (fallback when 0)."""
-        sampler = self.kind.sampler(region, self.spec.bias)  # checks b_h
-        if region.shape != problem.map.shape:
+    def _repair(self, problem: PlanningProblem, prob: np.ndarray) -> tuple[np.ndarray, dict]:
+        """The probabilities after the row's repair, and the repair's figures (none without)."""
+        repair = self.kind.repair
+        if repair is None or prob.shape != problem.map.shape:
+            return prob, {}  # a wrong shape: the sampler's bind says how to fix it
+        fixed = repair.apply(prob, problem)
+        return fixed.prob, {
+            "region_connected": fixed.connected_before,
+            "repair_cells": fixed.added_cells,
+        }
+
+    def _sampler(self, problem: PlanningProblem, prob: np.ndarray) -> tuple[Sampler, int]:
+        """The row's sampler and the region's free-cell count (fallback when 0)."""
+        sampler = self.kind.sampler(prob, self.spec.bias)  # checks b_h
+        if prob.shape != problem.map.shape:
             return sampler, 0  # its bind raises, saying how to fix the mask
-        cells = int(np.count_nonzero(region & ~problem.map.occupancy))
+        cells = int(np.count_nonzero(as_mask(prob) & ~problem.map.occupancy))
         if cells:
             return sampler, cells
         fallback = self.kind.fallback()

@@ -61,11 +61,12 @@ class PlannerSpec:
 
     Parameters
     ----------
-    region : ndarray of shape (H, W), bool, optional
-        Promising region (required by the region planners). A neural planner given one
+    region : ndarray of shape (H, W), bool or float, optional
+        Promising region, a mask or probabilities in [0, 1] (required by the region
+        planners, which threshold probabilities at 0.5). A neural planner given one
         samples from it instead of predicting (``inference_time_s`` is then 0).
     bias : float
-        Region sampling probability ``b_h``.
+        Region sampling probability ``b_h`` (the robust planner's largest guided share).
     rrt : RRTStarConfig
         Step, rewire factor and goal radius (shared with the OMPL adapters).
     """

@@ -41,7 +41,10 @@ from rpnn.fileio import atomic_write_text
 log = logging.getLogger(__name__)
 
 KEY_FIELDS = ("part", "scenario", "sample_index", "planner", "bias", "run")
-OURS = "rpnn-rrt-star"
+#: The paper's RPNN-RRT* (hard mask, fixed b_h), whose claims the targets test.
+OURS = "rpnn-rrt-star-paper"
+#: The library's robust default, held to the paper's 100 % success claim too.
+ROBUST = "rpnn-rrt-star"
 #: Methods RPNN-RRT*'s time is compared with (those present in the records).
 RIVALS = (
     "rrt-star",
@@ -240,18 +243,18 @@ def _targets(s: dict) -> dict:
                 "paper": "29-73 %", "ours_min": v, "ours_max": red[rival]["max"],
                 "holds": v is not None and v >= t["cut_vs_neural_min"],
             }  # fmt: skip
-    ours = [g for g in s["scenarios"] if g["planner"] == OURS]
-    if ours:
-        rates = [g["success_rate"] for g in ours]
-        out["success_100"] = {
-            "paper": "100 %", "ours_min": min(rates),
-            "holds": all(r >= t["success_rate"] for r in rates),
-        }  # fmt: skip
+    for key, planner in (("success_100", OURS), ("success_100_robust", ROBUST)):
+        rates = [g["success_rate"] for g in s["scenarios"] if g["planner"] == planner]
+        if rates:
+            out[key] = {
+                "paper": "100 %", "ours_min": min(rates),
+                "holds": all(r >= t["success_rate"] for r in rates),
+            }  # fmt: skip
     return out
 
 
 #: Beyond the paper: our neural planners against OMPL's strongest anytime planners.
-BEYOND_OURS = ("rpnn-rrt-star", "rpnn-informed-rrt-star")
+BEYOND_OURS = ("rpnn-rrt-star-paper", "rpnn-rrt-star", "rpnn-informed-rrt-star")
 BEYOND_RIVALS = ("ompl-informed-rrt-star", "ompl-bit-star")
 
 
@@ -349,9 +352,9 @@ def _overall_md(groups: list[dict], planners: list[str], label: str) -> str:
 def _reductions_md(summary: dict, key: str = "reductions") -> str:
     red = summary[key]
     if not red:
-        return "(no rpnn-rrt-star records: no time reductions)\n"
+        return f"(no {OURS} records: no time reductions)\n"
     numbers = sorted({g["scenario"] for g in summary["scenarios"]})
-    header = ["rpnn-rrt-star vs", *[f"S{k}" for k in numbers], "min", "max", "overall"]
+    header = [f"{OURS} vs", *[f"S{k}" for k in numbers], "min", "max", "overall"]
     rows = [
         [rival, *[fmt_pct(v["per_scenario"][str(k)]) for k in numbers],
          fmt_pct(v["min"]), fmt_pct(v["max"]), fmt_pct(v["overall"])]
@@ -367,6 +370,7 @@ def _targets_md(summary: dict) -> str:
         "cut_vs_need-rrt-star": "time cut vs NEED-RRT* >= 29 % in every scenario (paper 29-73 %)",
         "cut_vs_mpt-rrt-star": "time cut vs MPT-RRT* >= 29 % in every scenario (paper 29-73 %)",
         "success_100": "RPNN-RRT* succeeds in 100 % of runs in every scenario",
+        "success_100_robust": "robust rpnn-rrt-star: 100 % success in every scenario",
     }
     for key, label in names.items():
         t = summary["targets"].get(key)
@@ -409,7 +413,8 @@ def write_report(ctx: Context, records: list[dict], summary: dict, prov: dict) -
         f"cost <= {1 + cfg.epsilon:g} c* (c* = the exact optimal cost from the oracle) or "
         f"{cfg.max_samples} samples; a failed run counts with the time and vertices it "
         "spent. Region planners sample the region with b_h = "
-        f"{cfg_bias(cfg, OURS)}.\n",
+        f"{cfg_bias(cfg, OURS)} (the robust rpnn-rrt-star starts its adaptive share "
+        "there).\n",
         "**Scenarios.** The paper shows five unnamed test maps; we use all seven CEMP "
         "families, one scenario each: the test-split problem whose detour ratio "
         "c*/|goal − start| is the family's (lower) median, ties to the lowest index. Our "

@@ -17,4 +17,4 @@ epsilon: 0.03
 max_samples: 5000
 bias: null
 warmup: true
-planners: [rrt-star, need-rrt-star, mpt-rrt-star, rpnn-rrt-star]
+planners: [rrt-star, need-rrt-star, mpt-rrt-star, rpnn-rrt-star-paper]

@@ -24,13 +24,14 @@ planners:
   - rrt-star
   - need-rrt-star
   - mpt-rrt-star
-  - rpnn-rrt-star
+  - rpnn-rrt-star-paper
+  - rpnn-rrt-star        # the robust default (repair, probability map, adaptive share)
   - informed-rrt-star
   - rpnn-informed-rrt-star
   - ompl-rrt-star
   - ompl-informed-rrt-star
   - ompl-bit-star
 split_problems_per_family: 100
-sweep_planner: rpnn-rrt-star
+sweep_planner: rpnn-rrt-star-paper
 sweep_biases: [0.5, 0.7, 0.8, 0.9, 0.95, 1.0]
 sweep_runs: 20
