@@ -324,6 +324,8 @@ def test_kernel_matches_reference(map_name, source, params, rule):
     assert math.isfinite(ref["best_cost"]) and len(ref["trace_cost"]) >= 1
     assert st["steered"] > 0 and st["blocked"] > 0 and st["other_parent"] > 0
     assert st["rewired"] > 0
+    if params == "default":  # samples joined through a near vertex, the nearest hidden
+        assert st["hidden_nearest"] > 0
     if source == "adversarial":
         assert st["at_vertex"] > 0 and st["nearest_ties"] > 0
 

@@ -29,6 +29,7 @@ from rpnn.planning import (
     RegionSampler,
     UniformSampler,
 )
+from rpnn.planning.samplers import AdaptiveShare, FixedShare, GuidedSampler, ProbabilitySampler
 
 
 @dataclass(frozen=True, eq=False)
@@ -37,6 +38,15 @@ class Case:
     rule: visgraph_slow.ExactRule
     region: np.ndarray
     c_star: float
+
+
+def _prob_map(occ: np.ndarray, region: np.ndarray) -> np.ndarray:
+    """Four probability levels: the region 0.9, a band 0.5, a block 0.2, the rest 0."""
+    prob = np.zeros(occ.shape)
+    prob[:, 30:] = 0.5
+    prob[30:, :20] = 0.2
+    prob[region] = 0.9
+    return prob
 
 
 @functools.cache
@@ -82,6 +92,12 @@ SAMPLERS = {
     "informed": lambda c: InformedSampler(),
     "region-informed": lambda c: RegionInformedSampler(c.region),
     "region-informed-all": lambda c: RegionInformedSampler(c.region, bias=1.0),
+    "probability": lambda c: ProbabilitySampler(_prob_map(c.problem.map.occupancy, c.region)),
+    "guided": lambda c: GuidedSampler(
+        ProbabilitySampler(_prob_map(c.problem.map.occupancy, c.region)),
+        InformedSampler(),
+        FixedShare(0.7),
+    ),
 }
 
 #: c_best values: no solution yet, a tight one (ellipse smaller than free space, drawn from
@@ -261,6 +277,155 @@ def test_region_informed_bias_zero_is_the_informed_sampler(c_best):
     a = RegionInformedSampler(c.region, 0.0).bind(c.problem).draw(np.random.default_rng(4), 300, cb)
     b = InformedSampler().bind(c.problem).draw(np.random.default_rng(4), 300, cb)
     np.testing.assert_array_equal(a, b)
+
+
+# ------------------------------------------------------------------ probability map
+
+
+@pytest.mark.parametrize("gamma", [1.0, 2.0, 4.0])
+def test_probability_density_follows_the_map(gamma):
+    """The share of points in each probability level is its weight p^gamma x free cells."""
+    c = case()
+    occ = c.problem.map.occupancy
+    prob = _prob_map(occ, c.region)
+    n = 40_000
+    pts = (
+        ProbabilitySampler(prob, gamma).bind(c.problem).draw(np.random.default_rng(6), n, math.inf)
+    )
+    weight = np.where(occ, 0.0, prob**gamma)
+    cell_p = prob[pts[:, 1].astype(int), pts[:, 0].astype(int)]
+    assert np.all(cell_p > 0) and not np.any(occ[pts[:, 1].astype(int), pts[:, 0].astype(int)])
+    for level in (0.9, 0.5, 0.2):
+        share = weight[prob == level].sum() / weight.sum()
+        assert _close_share(int((cell_p == level).sum()), n, share)
+    frac = pts - np.floor(pts)  # uniform inside each cell
+    assert _close_share(int((frac[:, 1] < 0.5).sum()), n, 0.5)
+
+
+def test_probability_map_of_a_mask_is_uniform_over_its_cells():
+    c = case()
+    n = 20_000
+    a = ProbabilitySampler(c.region).bind(c.problem).draw(np.random.default_rng(0), n, math.inf)
+    b = RegionSampler(c.region, 1.0).bind(c.problem).draw(np.random.default_rng(1), n, 1.0)
+    for split in (12, 24, 36):
+        assert _same_share(a[:, 0] < split, b[:, 0] < split)
+
+
+def test_probability_once_solved_is_the_same_density_in_the_ellipse():
+    c = case()
+    occ = c.problem.map.occupancy
+    prob = _prob_map(occ, c.region)
+    cb = 1.05 * c.c_star
+    n = 20_000
+    bound = ProbabilitySampler(prob).bind(c.problem)
+    pts = bound.draw(np.random.default_rng(2), n, cb)
+    assert np.all(_ellipse_sum(pts, c.problem) <= cb)
+    # inside the ellipse, the 0.9 and 0.5 levels keep their weight ratio (0.81 : 0.25)
+    ref = ProbabilitySampler(prob).bind(c.problem).draw(np.random.default_rng(3), 8 * n, math.inf)
+    ref = ref[_ellipse_sum(ref, c.problem) <= cb]
+    lvl = prob[pts[:, 1].astype(int), pts[:, 0].astype(int)]
+    lvl_ref = prob[ref[:, 1].astype(int), ref[:, 0].astype(int)]
+    assert _same_share(lvl == 0.9, lvl_ref == 0.9)
+    # a smaller ellipse later still draws inside it (the proposal cells shrink with it)
+    tighter = 1.01 * c.c_star
+    assert np.all(
+        _ellipse_sum(bound.draw(np.random.default_rng(4), 2000, tighter), c.problem) <= tighter
+    )
+
+
+def test_probability_without_weight_is_the_informed_sampler():
+    c = case()
+    zero = np.zeros(c.problem.map.shape)
+    for cb in (math.inf, 1.05 * c.c_star):
+        a = ProbabilitySampler(zero).bind(c.problem).draw(np.random.default_rng(7), 300, cb)
+        b = InformedSampler().bind(c.problem).draw(np.random.default_rng(7), 300, cb)
+        np.testing.assert_array_equal(a, b)
+
+
+def test_bad_probability_map():
+    c = case()
+    with pytest.raises(InvalidProblemError, match="shape"):
+        ProbabilitySampler(np.ones((20, 24))).bind(c.problem)
+    for bad in (1.5, -0.1, math.nan):
+        with pytest.raises(InvalidProblemError, match=r"\[0, 1\]"):
+            ProbabilitySampler(np.full(c.problem.map.shape, bad)).bind(c.problem)
+    with pytest.raises(ConfigError, match="gamma"):
+        ProbabilitySampler(c.region, gamma=0.0)
+
+
+# ------------------------------------------------------------------- guide and base
+
+
+def test_adaptive_share_known_answers():
+    s = AdaptiveShare(high=0.8, low=0.1, patience=100, half_life=50, horizon=1000)
+    assert s.share_at(0, 0) == s.share_at(100, 500) == 0.8  # within patience
+    assert s.share_at(150, 500) == pytest.approx(0.4)  # one half-life on
+    assert s.share_at(200, 500) == pytest.approx(0.2)
+    assert s.share_at(10_000, 500) == 0.1  # the floor
+    assert s.share_at(0, 4000) == pytest.approx(0.8 * 1000 / 4000)  # beyond the horizon
+    assert s.share_at(10_000, 100_000) == pytest.approx(0.008)  # below the floor, -> 0
+
+
+class _Tagged:
+    """A bound sampler returning points tagged with its number (to see who drew)."""
+
+    def __init__(self, tag):
+        self.tag = tag
+
+    def bind(self, problem):
+        return self
+
+    def draw(self, rng, n, c_best):
+        return np.full((n, 2), float(self.tag))
+
+
+def _sources(bound, costs, n=50):
+    """Who drew each batch when the best cost before each draw is ``costs[i]``."""
+    return [int(bound.draw(np.random.default_rng(i), n, c)[0, 0]) for i, c in enumerate(costs)]
+
+
+def test_adaptive_share_falls_without_pay_and_rises_when_guidance_pays():
+    sched = AdaptiveShare(high=0.9, low=0.0, patience=100, half_life=50, gain=0.01)
+    c = case()
+    # no solution for 1 000 samples: the share decays to ~0, base batches take over
+    bound = GuidedSampler(_Tagged(1), _Tagged(0), sched).bind(c.problem)
+    src = _sources(bound, [math.inf] * 20)
+    assert bound.state.since_paid == 950 and bound.state.share() < 1e-3
+    assert src[:2] == [1, 1] and sum(src[-6:]) == 0
+    # a guided batch finds a solution: back to the top share
+    bound = GuidedSampler(_Tagged(1), _Tagged(0), sched).bind(c.problem)
+    _sources(bound, [math.inf] * 10)
+    bound.state.since_paid, bound.last = 10_000, (True, 50, math.inf)
+    bound.draw(np.random.default_rng(0), 50, 100.0)  # the last (guided) batch solved
+    assert bound.state.since_paid == 0 and bound.state.share() == 0.9
+    # a base batch's improvement, or a guided gain below 1 %, is no pay
+    for guided, after in ((False, 50.0), (True, 99.5)):
+        bound.state.since_paid, bound.last = 300, (guided, 50, 100.0)
+        bound.draw(np.random.default_rng(0), 50, after)
+        assert bound.state.since_paid == 350
+    bound.state.since_paid, bound.last = 300, (True, 50, 100.0)
+    bound.draw(np.random.default_rng(0), 50, 98.0)
+    assert bound.state.since_paid == 0
+
+
+def test_fixed_share_is_the_share_of_guided_batches():
+    c = case()
+    bound = GuidedSampler(_Tagged(1), _Tagged(0), FixedShare(0.3)).bind(c.problem)
+    src = _sources(bound, [math.inf] * 2000, n=1)
+    assert _close_share(sum(src), 2000, 0.3)
+
+
+def test_bad_shares():
+    with pytest.raises(ConfigError, match="share"):
+        FixedShare(1.5)
+    with pytest.raises(ConfigError, match="high"):
+        AdaptiveShare(high=1.0)  # the base sampler must keep a share
+    with pytest.raises(ConfigError, match="low"):
+        AdaptiveShare(high=0.5, low=0.6)
+    with pytest.raises(ConfigError, match="patience"):
+        AdaptiveShare(patience=0)
+    with pytest.raises(ConfigError, match="gain"):
+        AdaptiveShare(gain=1.0)
 
 
 # ------------------------------------------------------------------------------ errors

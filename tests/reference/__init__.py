@@ -8,4 +8,7 @@ is evidence, not a tautology.
 * :mod:`.lattice` — approximate any-angle lattice search (numba) with a *conservative*
   collision test, so every path it returns is valid and its length is an upper bound of the
   exact optimum.
+* :mod:`.rrt_star_slow` — a brute-force RRT* the compiled kernel must match sample for sample.
+* :mod:`.grid_path_slow` — plain Dijkstra over grid cells, the least cost the compiled A* of
+  the connectivity repair must reach.
 """

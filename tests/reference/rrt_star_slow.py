@@ -12,15 +12,16 @@ One RRT* iteration, per sample ``q`` (every sample counts, whatever happens to i
 1. ``nearest``: the vertex closest to ``q``. If ``q`` is within ``EPS`` of it, skip.
 2. ``steer``: move from ``nearest`` towards ``q`` by at most ``step``; call the result
    ``s`` and the length ``d`` (``d = step`` exactly when steering shortened the motion).
-3. If the segment ``nearest -> s`` is not free, skip.
+3. Is the segment ``nearest -> s`` free?
 4. ``near``, with ``n = vertices + 1``: under the radius rule the vertices within
    ``r = min(coeff sqrt(log n / n), step)`` of ``s``; under the k-nearest rule the
    ``k = ceil(coeff log n)`` vertices of smallest (squared distance, index) among those
    within ``step`` (squared distances against ``r * r``, ``step * step``). Either set is
    processed in increasing vertex index.
-5. ChooseParent: start from ``nearest`` at ``cost(nearest) + d``; a near vertex ``u``
+5. ChooseParent: start from ``nearest`` at ``cost(nearest) + d`` if its segment is free,
+   else from no parent at infinite cost; a near vertex ``u`` (other than ``nearest``)
    replaces the current choice when ``cost(u) + |u s|`` is lower by more than ``EPS`` and
-   ``u -> s`` is free.
+   ``u -> s`` is free. Without a parent, skip.
 6. Add ``s`` as a new vertex under that parent.
 7. Rewire: every near vertex ``u`` other than the parent moves under ``s`` when
    ``cost(s) + |s u|`` is lower than its (current) cost by more than ``EPS`` and the
@@ -102,7 +103,8 @@ def run_reference(
         (1-based index of the sample that produced the first solution, ``-1`` none),
         ``goal_nodes`` (list, in joining order), ``trace_samples`` / ``trace_cost`` (lists:
         sample index and best cost at each improvement), ``stats`` (counts of samples at a
-        vertex, steered, blocked, of new vertices whose parent is not the nearest, of rewires,
+        vertex, steered, blocked (no near vertex sees them), added although the nearest
+        vertex does not see them, of new vertices whose parent is not the nearest, of rewires,
         of exact ties for the nearest, and of k-nearest sets cut at ``k`` / at ``step``).
     """
     rule = rule if rule is not None else ExactRule(occ)
@@ -123,8 +125,8 @@ def run_reference(
     trace_cost: list[float] = []
     # What happened, to show that a sample sequence exercises every branch.
     stats = dict.fromkeys(
-        ("at_vertex", "steered", "blocked", "other_parent", "rewired", "nearest_ties",
-         "k_bound", "step_bound"), 0,
+        ("at_vertex", "steered", "blocked", "hidden_nearest", "other_parent", "rewired",
+         "nearest_ties", "k_bound", "step_bound"), 0,
     )  # fmt: skip
 
     def d2(v: int, px: float, py: float) -> float:
@@ -191,23 +193,24 @@ def run_reference(
             sy = ys[nn] + dy * (step / d)
             d = step
             stats["steered"] += 1
-        if not free(xs[nn], ys[nn], sx, sy):
-            stats["blocked"] += 1
-            continue
+        nn_free = free(xs[nn], ys[nn], sx, sy)
 
         # 4: near set.
         near_set = near(sx, sy, len(xs) + 1.0)
 
         # 5: ChooseParent.
-        best_p = nn
-        best_c = cost[nn] + d
+        best_p, best_c = (nn, cost[nn] + d) if nn_free else (-1, math.inf)
         for u in near_set:
             if u == nn:
                 continue
             c = cost[u] + _dist(sx, sy, xs[u], ys[u])
             if c < best_c - EPS and free(xs[u], ys[u], sx, sy):
                 best_p, best_c = u, c
+        if best_p < 0:
+            stats["blocked"] += 1
+            continue
         stats["other_parent"] += best_p != nn
+        stats["hidden_nearest"] += not nn_free
 
         # 6: the new vertex.
         v = len(xs)

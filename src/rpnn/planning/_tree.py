@@ -590,21 +590,22 @@ def extend(
             sx = xy[nn, 0] + dx * (step / d)
             sy = xy[nn, 1] + dy * (step / d)
             d = step
-        if not segment_is_free(occ, xy[nn, 0], xy[nn, 1], sx, sy):
-            continue
+        nn_free = segment_is_free(occ, xy[nn, 0], xy[nn, 1], sx, sy)
         n = ints[N_VERTICES] + 1.0
         k = _neighbours(
             sx, sy, rule, coeff, step, n, xy, nd_box, nd_int, nd_split, pt_next, near, near_d2,
             q_stack, q_bound,
         )  # fmt: skip
-        # ChooseParent: cheapest collision-free near vertex (nearest is known free).
-        best_p = nn
-        best_c = cost[nn] + d
+        # ChooseParent: the cheapest collision-free near vertex, starting from the nearest
+        # when it sees the new point; when it does not, any near vertex that does (the
+        # sample is dropped only when none does).
+        best_p = nn if nn_free else -1
+        best_c = cost[nn] + d if nn_free else np.inf
         for j in range(k):
             u = near[j]
             near_free[j] = -1  # unknown
             if u == nn:
-                near_free[j] = 1
+                near_free[j] = 1 if nn_free else 0
                 continue
             c = cost[u] + np.hypot(sx - xy[u, 0], sy - xy[u, 1])
             if c < best_c - _EPS:
@@ -614,6 +615,8 @@ def extend(
                     best_p = u
                 else:
                     near_free[j] = 0
+        if best_p < 0:
+            continue
         v = add_vertex(
             sx, sy, best_p, best_c, xy, parent, cost, first_child, next_sibling, nd_box, nd_int,
             nd_split, pt_next, ints,

@@ -10,8 +10,8 @@ point); if not, it finds the cheapest free cell path from start to goal through 
 map ``1 + weight (1 - p)`` (compiled A*, :mod:`rpnn.planning._grid`), so the path runs
 through the region wherever that is not much longer, and adds every free cell within
 ``radius`` of the path's pieces outside the region (the label radius of the oracle's
-regions by default) with probability ``threshold``. The repaired region connects start
-and goal. A region that already connects them is left as it is.
+regions by default) with probability ``fill``. The repaired region connects start and
+goal. A region that already connects them is left as it is.
 
 No model, no torch: the robust neural planners (:mod:`rpnn.guided`) repair the predicted
 probabilities with it before sampling.
@@ -90,7 +90,7 @@ class RepairedRegion:
     Attributes
     ----------
     prob : ndarray of shape (H, W), float64
-        The probabilities, raised to the threshold on the added cells.
+        The probabilities, raised to ``fill`` on the added cells.
     mask : ndarray of shape (H, W), bool
         ``prob >= threshold``: the repaired region.
     connected_before : bool
@@ -123,11 +123,15 @@ class RegionRepair:
         ``sqrt(1/2)``.
     threshold : float
         Probability at or above which a cell is in the region (in ``(0, 1]``).
+    fill : float
+        Probability given to the cells the repair adds (in ``[threshold, 1]``): the cheapest
+        path crosses them, and a sampler should favour them as much as the region.
     """
 
     weight: float = 1.0
     radius: float | None = None
     threshold: float = REGION_THRESHOLD
+    fill: float = 1.0
 
     def __post_init__(self) -> None:
         if not self.weight >= 0:
@@ -136,6 +140,8 @@ class RegionRepair:
             raise ConfigError(f"repair radius must be >= sqrt(1/2) cells, got {self.radius}")
         if not 0 < self.threshold <= 1:
             raise ConfigError(f"threshold must be in (0, 1], got {self.threshold}")
+        if not self.threshold <= self.fill <= 1:
+            raise ConfigError(f"fill must be in [threshold, 1], got {self.fill}")
 
     def apply(self, prob, problem: PlanningProblem) -> RepairedRegion:
         """Repair ``prob`` (ndarray (H, W), float in [0, 1] or bool) for ``problem``."""
@@ -157,7 +163,7 @@ class RegionRepair:
             raise InvalidProblemError("the goal cannot be reached from the start")
         radius = self.radius if self.radius is not None else default_region_radius(occ.shape)
         corridor = self._corridor(occ, mask & ~occ, path, radius) & ~mask
-        out = np.where(corridor, self.threshold, p)
+        out = np.where(corridor, self.fill, p)
         return RepairedRegion(out, out >= self.threshold, False, int(corridor.sum()), path)
 
     @staticmethod

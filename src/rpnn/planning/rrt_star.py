@@ -2,9 +2,14 @@
 
 One planner class; RRT*, Informed RRT*, RPNN-RRT* and RPNN-Informed-RRT* differ only in
 the :mod:`~rpnn.planning.samplers` object they are given. Each iteration draws a sample,
-steers from its nearest vertex by at most ``step``, and, when that motion is free, picks
-the cheapest collision-free parent among its near vertices (ChooseParent) and reroutes
-those vertices through the new one where that is shorter (Rewire). The near vertices are
+steers from its nearest vertex by at most ``step``, picks the cheapest collision-free
+parent among its near vertices (ChooseParent) and reroutes those vertices through the new
+one where that is shorter (Rewire). One departure from Karaman & Frazzoli's Algorithm 6:
+when the motion from the nearest vertex is blocked, the steered point is still added if
+another near vertex sees it (they drop the sample). Behind a corner or in a gap the
+nearest vertex is often hidden while a near one is not, and the spiral and maze families
+need those samples (BENCHMARKS.md, "Robust guidance"). Wherever the nearest vertex sees
+the new point the iteration is the textbook one. The near vertices are
 the ``ceil(k_rrt log n)`` nearest within ``step`` (:class:`KNearestRule`, the default) or
 those within ``min(gamma (log n / n)^(1/2), step)`` (:class:`RadiusRule`); see
 :mod:`rpnn.planning.neighbours`. A vertex within ``goal_radius`` of

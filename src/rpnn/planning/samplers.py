@@ -423,7 +423,7 @@ class _FixedState:
     def share(self) -> float:
         return self.value
 
-    def update(self, guided: bool, improved: bool, n: int) -> None:
+    def update(self, guided: bool, before: float, after: float, n: int) -> None:
         pass
 
 
@@ -432,8 +432,10 @@ class AdaptiveShare:
     """A guide's share that falls when guidance stops paying and rises when it pays.
 
     Guidance *pays* when a batch drawn from the guide finds the first solution or lowers
-    the best cost. With ``s`` the samples drawn since it last paid (since the start, at
-    first) and ``n`` the samples drawn in all, the share of the next batch is::
+    the best cost by at least the fraction ``gain`` (refining a solution in the wrong
+    place lowers it by less and less, and then no longer counts). With ``s`` the samples
+    drawn since it last paid (since the start, at first) and ``n`` the samples drawn in
+    all, the share of the next batch is::
 
         min(max(high * 2^(-max(s - patience, 0) / half_life), low),
             high * horizon / max(n, horizon))
@@ -453,6 +455,8 @@ class AdaptiveShare:
         Floor of the share while it does not, in ``[0, high]``.
     patience, half_life, horizon : int
         In samples (>= 1).
+    gain : float
+        Smallest relative cost decrease that counts as paying, in ``[0, 1)``.
     """
 
     high: float = DEFAULT_BIAS
@@ -460,6 +464,7 @@ class AdaptiveShare:
     patience: int = 500
     half_life: int = 250
     horizon: int = 5000
+    gain: float = 0.01
 
     def __post_init__(self) -> None:
         if not 0.0 <= self.high < 1.0:
@@ -469,6 +474,8 @@ class AdaptiveShare:
         for name in ("patience", "half_life", "horizon"):
             if getattr(self, name) < 1:
                 raise ConfigError(f"{name} must be at least 1 sample, got {getattr(self, name)}")
+        if not 0.0 <= self.gain < 1.0:
+            raise ConfigError(f"gain must be in [0, 1), got {self.gain}")
 
     def start(self) -> _AdaptiveState:
         return _AdaptiveState(self)
@@ -489,9 +496,10 @@ class _AdaptiveState:
     def share(self) -> float:
         return self.schedule.share_at(self.since_paid, self.drawn)
 
-    def update(self, guided: bool, improved: bool, n: int) -> None:
+    def update(self, guided: bool, before: float, after: float, n: int) -> None:
         self.drawn += n
-        self.since_paid = 0 if guided and improved else self.since_paid + n
+        paid = guided and after < before * (1.0 - self.schedule.gain)  # inf: a first solution
+        self.since_paid = 0 if paid else self.since_paid + n
 
 
 @dataclass
@@ -504,7 +512,7 @@ class _BoundGuided:
     def draw(self, rng, n, c_best):
         if self.last is not None:
             guided, m, before = self.last
-            self.state.update(guided, c_best < before, m)
+            self.state.update(guided, before, c_best, m)
         share = self.state.share()
         guided = bool(rng.random() < share)
         self.last = (guided, n, c_best)
