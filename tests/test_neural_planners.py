@@ -303,3 +303,24 @@ def test_neural_planner_without_weights_says_how_to_get_them(monkeypatch):
     monkeypatch.delitem(rpnn.weights.BUNDLED, "need")
     with pytest.raises(CheckpointError, match="--checkpoint"):
         _solve(make_planner("need-rrt-star"))
+
+
+# ==================================================================== a wrong region (fixed seeds)
+
+
+@pytest.mark.parametrize("problem", ["rooms", "zigzag"])
+def test_a_wrong_region_costs_the_robust_planner_little(problem):
+    """The true region mirrored: the paper's planner mostly fails, the robust one succeeds
+    as uniform RRT* does (20 seeds)."""
+    c = case(problem)
+    wrong = PlannerSpec(region=c.region[:, ::-1].copy())
+    wins = {}
+    for name, spec in (
+        ("rrt-star", None),
+        ("rpnn-rrt-star-paper", wrong),
+        ("rpnn-rrt-star", wrong),
+    ):
+        planner = make_planner(name, spec)
+        wins[name] = sum(_solve(planner, problem, seed).success for seed in range(20))
+    assert wins["rpnn-rrt-star-paper"] <= 5
+    assert wins["rpnn-rrt-star"] >= wins["rrt-star"] - 1 >= 18

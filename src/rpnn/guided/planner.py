@@ -21,7 +21,7 @@ planner                     model     sampler (``b_h`` = spec.bias)     empty-re
 thresholded region does not join start and goal it is joined along the cheapest path
 (:class:`rpnn.planning.repair.RegionRepair`), then each batch of samples comes either
 from the probability map (``p^2``, informed once a solution exists) or from the informed
-sampler, the map's share falling from ``b_h`` towards 0.1 while its batches do not find
+sampler, the map's share falling from ``b_h`` towards 0.2 while its batches do not find
 or improve a solution (:class:`rpnn.planning.samplers.AdaptiveShare`). A wrong region
 costs it little and it keeps RRT*'s guarantees whatever the region
 (docs/architecture.md, "the floor"). ``rpnn-rrt-star-paper`` is the paper's planner

@@ -447,6 +447,9 @@ class AdaptiveShare:
     planner's samples become those of its base sampler as ``n`` grows
     (docs/architecture.md, "the floor").
 
+    The defaults were chosen on CEMP validation problems, off-distribution maps and wrong
+    regions (``benchmarks/robust_guidance.py``; BENCHMARKS.md, "Robust guidance").
+
     Parameters
     ----------
     high : float
@@ -460,9 +463,9 @@ class AdaptiveShare:
     """
 
     high: float = DEFAULT_BIAS
-    low: float = 0.1
-    patience: int = 500
-    half_life: int = 250
+    low: float = 0.2
+    patience: int = 1500
+    half_life: int = 500
     horizon: int = 5000
     gain: float = 0.01
 
