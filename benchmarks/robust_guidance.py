@@ -28,8 +28,10 @@ Measures
     with the wrong region. ``connectivity``: the share of predicted regions (bundled RPNN)
     that join start and goal, before and after the repair.
 
-Results go to ``benchmarks/results/robust_guidance_<command>[_<set>].json``; run timing
-commands under ``flock /work/notes/bench.lock`` (BENCHMARKS.md).
+Results go to ``benchmarks/results/robust_guidance_<command>[_<set>].json`` (``--tag``
+appends to the name); run timing commands under ``flock /work/notes/bench.lock``
+(BENCHMARKS.md). ``plan`` and ``per-sample`` also run against an older checkout
+(``PYTHONPATH=<old>/src``) for before/after figures.
 """
 
 from __future__ import annotations
@@ -54,7 +56,6 @@ from rpnn.maps.families import FAMILIES, generate_map, sample_problem
 from rpnn.oracle import default_region_radius, region_mask, shortest_path
 from rpnn.planners import is_neural, make_planner
 from rpnn.planning import PlannerSpec, Termination
-from rpnn.planning.repair import RegionRepair, region_connects
 
 RESULTS = Path("benchmarks/results")
 PLANNERS = ("rrt-star", "informed-rrt-star", "rpnn-rrt-star-paper", "rpnn-rrt-star")
@@ -294,6 +295,8 @@ def per_sample(problems, names, samples: int) -> list[dict]:
 
 def connectivity(data: Path, split: str, limit: int | None) -> dict:
     """Share of predicted regions (threshold 0.5) joining start and goal, before/after."""
+    from rpnn.planning.repair import RegionRepair, region_connects  # (not on main: per-sample)
+
     ds = CempDataset(data)
     predictor = load_predictor(None, "rpnn")
     repair = RegionRepair()
@@ -330,6 +333,7 @@ def main() -> None:
         p.add_argument("--split", default="test")
         p.add_argument("--problems", type=int, default=None)
         p.add_argument("--planners", default=",".join(PLANNERS))
+        p.add_argument("--tag", default="", help="suffix of the result file name")
         if name == "plan":
             p.add_argument("--set", choices=("cemp", "offdist", "wrong", "detour"), required=True)
             p.add_argument("--seeds", type=int, default=3)
@@ -355,7 +359,7 @@ def main() -> None:
                      [r["us_per_sample"] for r in recs if r["planner"] == n]))}
                 for n in names]  # fmt: skip
         out = {**_machine(), "max_samples": args.max_samples, "rows": rows, "records": recs}
-        atomic_write_json(RESULTS / "robust_guidance_per_sample.json", out, indent=1)
+        atomic_write_json(RESULTS / f"robust_guidance_per_sample{args.tag}.json", out, indent=1)
         for r in rows:
             print(f"| {r['planner']} | {r['runs']} | {r['median_us_per_sample']:.1f} |")
         return
@@ -369,7 +373,7 @@ def main() -> None:
     out = {**_machine(), "set": args.set, "data": str(args.data), "split": args.split,
            "problems": len(problems), "seeds": args.seeds, "rows": rows,
            "records": recs}  # fmt: skip
-    atomic_write_json(RESULTS / f"robust_guidance_plan_{args.set}.json", out, indent=1)
+    atomic_write_json(RESULTS / f"robust_guidance_plan_{args.set}{args.tag}.json", out, indent=1)
     _print_table(rows)
 
 

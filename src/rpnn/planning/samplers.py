@@ -341,15 +341,18 @@ class _BoundProbability:
 
     def _refresh(self, c_best: float) -> None:
         e = self.informed.ellipse
-        if self.proposal_rc is not None and e.area(c_best) > 0.5 * e.area(self.proposal_cost):
+        if self.proposal_rc is None:
+            self.proposal_rc, self.proposal_cum = self.cells_rc, self.cum
+        elif e.area(c_best) > 0.5 * e.area(self.proposal_cost):
             return
         # a point of a cell lies within sqrt(1/2) of its centre, which moves the sum of the
-        # distances to the foci by at most sqrt(2)
-        centres = self.cells_rc[:, ::-1] + 0.5
+        # distances to the foci by at most sqrt(2); a smaller ellipse's cells are among the
+        # last proposal's
+        centres = self.proposal_rc[:, ::-1] + 0.5
         keep = e.contains(centres, c_best + math.sqrt(2.0))
-        weights = np.diff(self.cum, prepend=0.0)[keep]
+        weights = np.diff(self.proposal_cum, prepend=0.0)[keep]
         self.proposal_cost = c_best
-        self.proposal_rc = self.cells_rc[keep]
+        self.proposal_rc = self.proposal_rc[keep]
         self.proposal_cum = np.cumsum(weights)
 
     def draw(self, rng, n, c_best):
