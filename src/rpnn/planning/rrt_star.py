@@ -2,10 +2,17 @@
 
 One planner class; RRT*, Informed RRT*, RPNN-RRT* and RPNN-Informed-RRT* differ only in
 the :mod:`~rpnn.planning.samplers` object they are given. Each iteration draws a sample,
-steers from its nearest vertex by at most ``step``, and, when that motion is free, picks
-the cheapest collision-free parent among the vertices within
-``r = min(gamma (log n / n)^(1/2), step)`` (ChooseParent) and reroutes those vertices
-through the new one where that is shorter (Rewire). A vertex within ``goal_radius`` of
+steers from its nearest vertex by at most ``step``, picks the cheapest collision-free
+parent among its near vertices (ChooseParent) and reroutes those vertices through the new
+one where that is shorter (Rewire). One departure from Karaman & Frazzoli's Algorithm 6:
+when the motion from the nearest vertex is blocked, the steered point is still added if
+another near vertex sees it (they drop the sample). Behind a corner or in a gap the
+nearest vertex is often hidden while a near one is not, and the spiral and maze families
+need those samples (BENCHMARKS.md, "Robust guidance"). Wherever the nearest vertex sees
+the new point the iteration is the textbook one. The near vertices are
+the ``ceil(k_rrt log n)`` nearest within ``step`` (:class:`KNearestRule`, the default) or
+those within ``min(gamma (log n / n)^(1/2), step)`` (:class:`RadiusRule`); see
+:mod:`rpnn.planning.neighbours`. A vertex within ``goal_radius`` of
 the goal that sees the goal joins the goal set; a solution is such a vertex's path plus
 the final segment to the exact goal, so a path's cost is never below ``c*``.
 
@@ -27,19 +34,10 @@ from rpnn.errors import ConfigError
 from rpnn.geometry import path_length
 from rpnn.maps.grid import PlanningProblem
 from rpnn.planning import _tree
+from rpnn.planning.neighbours import KNearestRule, NeighbourRule, RadiusRule
 from rpnn.planning.result import PlanResult
 from rpnn.planning.samplers import Sampler, UniformSampler
 from rpnn.planning.termination import Termination
-
-
-def gamma_star(free_area: float, dim: int = 2) -> float:
-    """Karaman & Frazzoli's lower bound on the RRT* rewire constant.
-
-    ``gamma* = 2 (1 + 1/d)^(1/d) (mu(X_free) / zeta_d)^(1/d)``, with ``zeta_d`` the
-    volume of the unit ball (``pi`` in 2-D).
-    """
-    zeta = math.pi ** (dim / 2) / math.gamma(dim / 2 + 1)
-    return 2.0 * (1.0 + 1.0 / dim) ** (1.0 / dim) * (free_area / zeta) ** (1.0 / dim)
 
 
 @dataclass(frozen=True)
@@ -57,17 +55,21 @@ class RRTStarConfig:
     step : float
         Maximum steer length in cells (OMPL's ``range``).
     rewire_factor : float
-        ``gamma = rewire_factor * gamma*`` (>= 1 keeps asymptotic optimality).
+        ``gamma = rewire_factor * gamma*`` for the radius rule, ``k_rrt = rewire_factor *
+        e (1 + 1/d)`` for the k-nearest rule (> 1 keeps asymptotic optimality).
     goal_radius : float
         Vertices this close to the goal (with a free segment to it) reach it.
     batch : int
         Samples drawn per vectorised batch.
+    neighbours : KNearestRule or RadiusRule
+        Which vertices are near a new one (:mod:`rpnn.planning.neighbours`).
     """
 
     step: float = 20.0
     rewire_factor: float = 1.5
     goal_radius: float = 20.0
     batch: int = 64
+    neighbours: NeighbourRule = field(default_factory=KNearestRule)
 
     def __post_init__(self) -> None:
         for name in ("step", "rewire_factor", "goal_radius"):
@@ -75,6 +77,10 @@ class RRTStarConfig:
                 raise ConfigError(f"{name} must be > 0, got {getattr(self, name)}")
         if self.batch < 1:
             raise ConfigError(f"batch must be at least 1, got {self.batch}")
+        if not isinstance(self.neighbours, (KNearestRule, RadiusRule)):
+            raise ConfigError(
+                f"neighbours must be KNearestRule() or RadiusRule(), got {self.neighbours!r}"
+            )
 
 
 @dataclass(frozen=True, eq=False)
@@ -140,14 +146,14 @@ class RRTStar:
         occ = problem.map.occupancy
         t0 = time.perf_counter()
         draw = self.sampler.bind(problem).draw
-        gamma = cfg.rewire_factor * gamma_star(float((~occ).sum()))
-        tree = _tree.Tree(term.max_samples + 1, problem.map.shape, cfg.step)
+        rule, coeff = cfg.neighbours.kernel_args(cfg.rewire_factor, float((~occ).sum()))
+        tree = _tree.Tree(term.max_samples + 1)
         arrays = tree.arrays()
         start, goal = problem.start, problem.goal
         target = term.target(c_star)
         stop_at = target if np.isfinite(target) else -np.inf
         done = _tree.add_root(
-            occ, start[0], start[1], goal[0], goal[1], cfg.step, cfg.goal_radius, stop_at, *arrays
+            occ, start[0], start[1], goal[0], goal[1], cfg.goal_radius, stop_at, *arrays
         )
         first_time = 0.0 if tree.first_solution is not None else None
         trace_time = [0.0] * int(tree.ints[_tree.TRACE_LEN])
@@ -155,8 +161,9 @@ class RRTStar:
             n = min(cfg.batch, term.max_samples - tree.samples)
             pts = draw(rng, n, tree.best_cost)
             _tree.extend(
-                occ, pts, goal[0], goal[1], cfg.step, gamma, cfg.goal_radius, stop_at, *arrays
-            )
+                occ, pts, goal[0], goal[1], cfg.step, rule, coeff, cfg.goal_radius, stop_at,
+                *arrays,
+            )  # fmt: skip
             # the batch's trace points get its end time (the kernel keeps no clock)
             new_points = int(tree.ints[_tree.TRACE_LEN]) - len(trace_time)
             trace_time += [time.perf_counter() - t0] * new_points
