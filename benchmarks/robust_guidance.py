@@ -359,7 +359,7 @@ def main() -> None:
                      [r["us_per_sample"] for r in recs if r["planner"] == n]))}
                 for n in names]  # fmt: skip
         out = {**_machine(), "max_samples": args.max_samples, "rows": rows, "records": recs}
-        atomic_write_json(RESULTS / f"robust_guidance_per_sample{args.tag}.json", out, indent=1)
+        atomic_write_json(RESULTS / f"robust_guidance_per_sample{args.tag}.json", out, indent=None)
         for r in rows:
             print(f"| {r['planner']} | {r['runs']} | {r['median_us_per_sample']:.1f} |")
         return
@@ -373,7 +373,7 @@ def main() -> None:
     out = {**_machine(), "set": args.set, "data": str(args.data), "split": args.split,
            "problems": len(problems), "seeds": args.seeds, "rows": rows,
            "records": recs}  # fmt: skip
-    atomic_write_json(RESULTS / f"robust_guidance_plan_{args.set}{args.tag}.json", out, indent=1)
+    atomic_write_json(RESULTS / f"robust_guidance_plan_{args.set}{args.tag}.json", out, indent=None)
     _print_table(rows)
 
 

@@ -61,7 +61,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "--bias",
         type=float,
         default=DEFAULT_BIAS,
-        help=f"region sampling probability b_h ({DEFAULT_BIAS})",
+        help=f"region sampling probability b_h ({DEFAULT_BIAS}; rpnn-rrt-star's largest share)",
     )
     p.add_argument("--max-samples", type=positive_int, default=5000, help="sample budget (5000)")
     p.add_argument("--epsilon", type=float, default=0.03, help="stop at (1+eps) c* (0.03)")
