@@ -218,6 +218,10 @@ class _EmptyPredictor:
     """Duck-typed predictor whose region is empty."""
 
     load_time_s = 0.25
+    backend, precision = "stub", "f32"
+
+    def prepare(self, map_shape, batch=1):
+        pass
 
     def probabilities(self, problems):
         return np.zeros((len(problems), *problems[0].map.shape), dtype=np.float32)

@@ -23,7 +23,9 @@ COMMANDS: dict[str, str] = {
     "train": "rpnn.commands.train",
     "evaluate": "rpnn.commands.evaluate",
     "predict": "rpnn.commands.predict",
+    "export": "rpnn.commands.export",
     "reproduce": "rpnn.commands.reproduce",
+    "bench": "rpnn.commands.bench",
     "demo": "rpnn.commands.demo",
 }
 
@@ -51,6 +53,7 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
+    args.argv = list(sys.argv[1:] if argv is None else argv)  # for reports' provenance
     logging.basicConfig(
         level=logging.INFO if args.verbose else logging.WARNING,
         format="%(levelname)s %(name)s: %(message)s",

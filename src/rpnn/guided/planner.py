@@ -39,10 +39,11 @@ region.
 Timing (docs/architecture.md): ``PlanResult.time_s`` is planning (repair included);
 ``extras`` adds ``inference_time_s`` (region prediction, from encoding the input to the
 probabilities at map resolution), ``total_time_s`` (their sum), ``load_time_s`` (the
-one-off model load, the same on every result of one predictor), ``region_cells`` (free
-cells in the region sampled from) and ``model``; a repairing planner also
-``region_connected`` (whether the region joined start and goal before the repair),
-``repair_cells`` and ``repair_time_s``.
+one-off model load and compile, the same on every result of one predictor once it has
+seen the map shape), ``region_cells`` (free cells in the region sampled from), ``model``,
+and ``backend`` and ``precision`` (how the network ran, :mod:`rpnn.inference.backends`);
+a repairing planner also ``region_connected`` (whether the region joined start and goal
+before the repair), ``repair_cells`` and ``repair_time_s``.
 """
 
 from __future__ import annotations
@@ -106,11 +107,20 @@ class Guidance:
         the planner's model (:mod:`rpnn.weights`).
     predictor : RegionPredictor, optional
         A loaded predictor, shared across many planners and runs so the model loads
-        once; takes precedence over ``checkpoint``.
+        once; takes precedence over ``checkpoint`` (and the three fields below).
+    backend, precision : str
+        Inference backend and precision for a loaded checkpoint (``"auto"``: the fastest
+        installed backend, reduced precision only where verified; see
+        :func:`rpnn.inference.backends.open_runner`).
+    threads : int, optional
+        Inference threads (default: ``$RPNN_THREADS``, else the physical cores).
     """
 
     checkpoint: str | Path | None = None
     predictor: RegionPredictor | None = None
+    backend: str = "auto"
+    precision: str = "auto"
+    threads: int | None = None
 
 
 def robust_sampler(prob: np.ndarray, bias: float) -> Sampler:
@@ -239,7 +249,9 @@ class NeuralPlanner:
             return self.guidance.predictor
         from rpnn.inference import load_predictor  # torch loads on the first prediction
 
-        return load_predictor(self.guidance.checkpoint, self.model)
+        g = self.guidance
+        return load_predictor(g.checkpoint, self.model, backend=g.backend,
+                              precision=g.precision, threads=g.threads)  # fmt: skip
 
     def predict(self, problem: PlanningProblem) -> tuple[np.ndarray, float]:
         """Predict the region of ``problem`` with the model (ignores ``spec.region``).
@@ -249,7 +261,7 @@ class NeuralPlanner:
         mask : ndarray of shape (H, W), bool
             At map resolution.
         seconds : float
-            Inference wall-clock time (model load excluded).
+            Inference wall-clock time (model load and compile excluded).
         """
         prob, seconds = self.predict_probabilities(problem)
         return as_mask(prob), seconds
@@ -262,9 +274,10 @@ class NeuralPlanner:
         prob : ndarray of shape (H, W), float32
             At map resolution.
         seconds : float
-            Inference wall-clock time (model load excluded).
+            Inference wall-clock time (model load and compile excluded).
         """
         predictor = self.load()
+        predictor.prepare(problem.map.shape)  # one-off per map shape: load time
         t0 = time.perf_counter()
         prob = predictor.probabilities([problem])[0]
         return prob, time.perf_counter() - t0
@@ -287,14 +300,18 @@ class NeuralPlanner:
         -------
         PlanResult
             ``time_s`` is planning only (repair included); ``extras`` has
-            ``inference_time_s``, ``total_time_s``, ``load_time_s``, ``region_cells`` and
-            ``model`` (and the repair's figures); ``region`` is the mask sampled from.
+            ``inference_time_s``, ``total_time_s``, ``load_time_s``, ``region_cells``,
+            ``model``, ``backend`` and ``precision`` (``None`` both for a given region) and
+            the repair's figures; ``region`` is the mask sampled from.
         """
+        runtime = {"backend": None, "precision": None}
         if self.spec.region is not None:
             prob, inference, load = np.asarray(self.spec.region), 0.0, 0.0
         else:
             prob, inference = self.predict_probabilities(problem)
-            load = float(self.load().load_time_s)
+            predictor = self.load()
+            load = float(predictor.load_time_s)
+            runtime = {"backend": predictor.backend, "precision": predictor.precision}
         t0 = time.perf_counter()
         prob, repair_extras = self._repair(problem, prob)
         repair_time = time.perf_counter() - t0
@@ -312,6 +329,7 @@ class NeuralPlanner:
             "load_time_s": load,
             "region_cells": cells,
             "model": self.model,
+            **runtime,
             **({"repair_time_s": repair_time, **repair_extras} if repair_extras else {}),
         }
         return dataclasses.replace(res, time_s=plan_time, extras=extras, region=as_mask(prob))
