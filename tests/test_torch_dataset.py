@@ -75,6 +75,23 @@ def _overlap_reference(region: np.ndarray, shape: tuple[int, int]) -> np.ndarray
     return out
 
 
+def _area_reference(region: np.ndarray, shape: tuple[int, int]) -> np.ndarray:
+    """Slow reference: the share of each pixel's area that region cells cover."""
+    h, w = region.shape
+    ho, wo = shape
+    out = np.zeros(shape, dtype=np.float64)
+    for i in range(ho):
+        y0, y1 = i * h / ho, (i + 1) * h / ho
+        for j in range(wo):
+            x0, x1 = j * w / wo, (j + 1) * w / wo
+            for r in range(int(np.floor(y0)), min(h, int(np.ceil(y1)))):
+                dy = min(y1, r + 1) - max(y0, r)
+                for c in range(int(np.floor(x0)), min(w, int(np.ceil(x1)))):
+                    if region[r, c]:
+                        out[i, j] += dy * (min(x1, c + 1) - max(x0, c))
+    return out / ((h / ho) * (w / wo))
+
+
 def _pixel_of(xy: np.ndarray, map_shape, shape) -> tuple[int, int]:
     (h, w), (ho, wo) = map_shape, shape
     return int(np.floor(xy[1] * ho / h)), int(np.floor(xy[0] * wo / w))
@@ -109,7 +126,7 @@ def test_item_shapes_dtypes_and_ranges(cemp, encoding, resolution):
         assert y.shape == (1, resolution, resolution) and y.dtype == torch.float32
         assert item["index"] == int(ds.indices[i])
         assert float(x.min()) >= 0.0 and float(x.max()) <= 1.0
-        assert set(torch.unique(y).tolist()) <= {0.0, 1.0}
+        assert float(y.min()) >= 0.0 and float(y.max()) <= 1.0  # soft: area shares
         assert 0.0 < float(y.mean()) < 1.0
 
 
@@ -198,7 +215,7 @@ def test_label_at_map_resolution_is_the_region(cemp):
 
 @pytest.mark.parametrize("resolution", RESOLUTIONS + ODD_RESOLUTIONS)
 def test_label_resampling_rule(cemp, resolution):
-    ds = RegionDataset(cemp, split=None, resolution=resolution)
+    ds = RegionDataset(cemp, split=None, resolution=resolution, label="max")
     for i in range(len(ds)):
         region, label = ds.sample(i).region, ds[i]["label"][0].numpy()
         np.testing.assert_array_equal(label, _overlap_reference(region, ds.shape))
@@ -209,6 +226,21 @@ def test_label_resampling_rule(cemp, resolution):
         if resolution > SIZE and resolution % SIZE == 0:  # nearest neighbour
             k = resolution // SIZE
             np.testing.assert_array_equal(label, region.repeat(k, 0).repeat(k, 1))
+
+
+@pytest.mark.parametrize("resolution", RESOLUTIONS + ODD_RESOLUTIONS)
+def test_soft_label_is_the_area_share_with_the_max_rules_support(cemp, resolution):
+    soft = RegionDataset(cemp, split=None, resolution=resolution)
+    hard = RegionDataset(cemp, split=None, resolution=resolution, label="max")
+    assert soft.label == "soft"
+    for i in range(len(soft)):
+        region, label = soft.sample(i).region, soft[i]["label"][0].numpy()
+        np.testing.assert_allclose(label, _area_reference(region, soft.shape), atol=1e-6)
+        np.testing.assert_array_equal(label > 0, hard[i]["label"][0].numpy() > 0)
+        if resolution < SIZE and SIZE % resolution == 0:
+            k = SIZE // resolution
+            means = region.reshape(resolution, k, resolution, k).mean(axis=(1, 3))
+            np.testing.assert_allclose(label, means, atol=1e-6)
 
 
 @pytest.mark.parametrize("resolution", RESOLUTIONS + ODD_RESOLUTIONS)

@@ -23,7 +23,8 @@ def _add_arguments(p: argparse.ArgumentParser) -> None:
         "--preset",
         default="cpu",
         metavar="NAME",
-        help="training preset: cpu (2 cores, about an hour), paper (GPU), or a .yaml file "
+        help="training preset: cpu (2 cores, about an hour), general (every map family, "
+        "augmented, resumable), paper (GPU), or a .yaml file "
         "(default cpu); the options below override it",
     )
     p.add_argument("--variant", help="model variant, e.g. a Table 1 row for rpnn")
@@ -31,6 +32,25 @@ def _add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--resolution", type=positive_int, help="model input side, multiple of 16")
     p.add_argument("--encoding", choices=("rgb", "channels"), help="input encoding")
     p.add_argument("--width", type=positive_int, help="base channel count (paper 64)")
+    p.add_argument(
+        "--label",
+        choices=("soft", "max"),
+        help="label at the model's resolution: soft = area share (default), max = any region "
+        "cell in the pixel (the bundled CEMP models)",
+    )
+    p.add_argument(
+        "--symmetries",
+        action="store_true",
+        default=None,
+        help="augment: a random rotation/flip of each training map per epoch",
+    )
+    p.add_argument(
+        "--fresh-pairs",
+        type=float,
+        metavar="P",
+        help="augment: with probability P a fresh start/goal pair per training map and epoch "
+        "(oracle recomputed)",
+    )
     p.add_argument("--epochs", type=positive_int)
     p.add_argument("--batch", type=positive_int, help="batch size per process")
     p.add_argument("--lr", type=positive_float, help="Adam learning rate")
@@ -75,6 +95,9 @@ def build_config(args: argparse.Namespace):
         loss=args.loss,
         resolution=args.resolution,
         encoding=args.encoding,
+        label=args.label,
+        symmetries=args.symmetries,
+        fresh_pairs=args.fresh_pairs,
         epochs=args.epochs,
         batch_size=args.batch,
         lr=args.lr,

@@ -7,7 +7,7 @@ as-is (no custom ``collate_fn``):
 key            item                                 batch of ``B``
 =============  ===================================  ==========================================
 ``"input"``    float32 tensor (3, H', W'), [0, 1]   (B, 3, H', W')
-``"label"``    float32 tensor (1, H', W'), {0, 1}   (B, 1, H', W')
+``"label"``    float32 tensor (1, H', W'), [0, 1]   (B, 1, H', W')
 ``"index"``    int (global sample index)            int64 tensor (B,)
 =============  ===================================  ==========================================
 
@@ -16,9 +16,9 @@ The map-resolution label is not part of an item (it would make every batch carry
 
 Resolution, input encodings and label resampling are the model-input contract of
 :mod:`rpnn.maps.encoding` (:func:`~rpnn.maps.encoding.target_shape`,
-:data:`~rpnn.maps.encoding.ENCODINGS`, :func:`~rpnn.maps.encoding.resample_label`); its
-docstring states the rules, including why the resampled label still covers the optimal
-path at any resolution.
+:data:`~rpnn.maps.encoding.ENCODINGS`, :data:`~rpnn.maps.encoding.LABEL_RULES`); its
+docstring states the rules. A training split may be augmented (:mod:`rpnn.data.augment`):
+call :meth:`RegionDataset.set_epoch` at the start of every epoch so each epoch draws anew.
 """
 
 from __future__ import annotations
@@ -31,8 +31,15 @@ import numpy as np
 import torch
 from torch.utils.data import Dataset
 
+from rpnn.data.augment import Augmentation, item_rng
 from rpnn.data.reader import CempDataset, Sample
-from rpnn.maps.encoding import check_encoding, encode_input, resample_label, target_shape
+from rpnn.maps.encoding import (
+    check_encoding,
+    check_label_rule,
+    encode_input,
+    label_at,
+    target_shape,
+)
 
 __all__ = ["RegionDataset"]
 
@@ -58,6 +65,13 @@ class RegionDataset(Dataset):
     transform : callable, optional
         ``transform(item) -> item`` applied to each item dict (e.g. augmentation); it
         must keep the keys and shapes that batching needs.
+    label : {"soft", "max"}
+        How the map-resolution region becomes the label at the model's shape
+        (:data:`rpnn.maps.encoding.LABEL_RULES`).
+    augment : Augmentation, optional
+        Augmentation of every item (:mod:`rpnn.data.augment`); ``None`` = none.
+    seed : int
+        Seed of the augmentation draws (with the epoch and the sample index).
 
     Attributes
     ----------
@@ -98,8 +112,15 @@ class RegionDataset(Dataset):
         encoding: str = "rgb",
         in_memory: bool = False,
         transform: Callable[[dict], dict] | None = None,
+        label: str = "soft",
+        augment: Augmentation | None = None,
+        seed: int = 0,
     ):
         check_encoding(encoding)
+        self.label = check_label_rule(label)
+        self.augment = augment if augment is not None and augment.active else None
+        self.seed = int(seed)
+        self.epoch = 0
         if isinstance(root_or_dataset, CempDataset):
             self.dataset = root_or_dataset
         else:
@@ -110,6 +131,7 @@ class RegionDataset(Dataset):
         self.transform = transform
         self.map_shape: tuple[int, int] = tuple(self.dataset.shape)  # type: ignore[assignment]
         self.shape = target_shape(self.map_shape, resolution)
+        self._radius = float(self.dataset.manifest.get("params", {}).get("region_radius") or 0)
         if split is None:
             self.indices = np.arange(len(self.dataset), dtype=np.int64)
         else:
@@ -135,10 +157,22 @@ class RegionDataset(Dataset):
         """The full-resolution :class:`~rpnn.data.Sample` behind item ``i``."""
         return self.dataset[self._global(i)]
 
-    def __getitem__(self, i: int) -> dict[str, Any]:
+    def set_epoch(self, epoch: int) -> None:
+        """Choose the epoch whose augmentation draws :meth:`__getitem__` returns."""
+        self.epoch = int(epoch)
+
+    def augmented(self, i: int) -> Sample:
+        """The map-resolution :class:`~rpnn.data.Sample` item ``i`` is encoded from: the
+        stored sample, augmented when this dataset has an :class:`Augmentation`."""
         s = self.sample(i)
+        if self.augment is None:
+            return s
+        return self.augment.apply(s, item_rng(self.seed, self.epoch, s.index), self._radius)
+
+    def __getitem__(self, i: int) -> dict[str, Any]:
+        s = self.augmented(i)
         x = encode_input(s.occupancy, s.start_xy, s.goal_xy, self.shape, self.encoding)
-        y = resample_label(s.region, self.shape)
+        y = label_at(s.region, self.shape, self.label)
         item = {
             "input": torch.from_numpy(x),
             "label": torch.from_numpy(y)[None],

@@ -1,9 +1,12 @@
 """Region-prediction quality: the code path of ``rpnn evaluate`` and Tables 1-3.
 
 :func:`iter_region_metrics` predicts a batch of problems at map resolution (the network's
-output upsampled, thresholded) and scores each sample with
-:func:`rpnn.training.metrics.evaluate_sample`; :func:`evaluate_split` summarises those rows
-over a dataset split with :func:`rpnn.training.metrics.summarise`, and
+output upsampled, set to 0 on obstacles, thresholded) and scores each sample with
+:func:`rpnn.training.metrics.evaluate_sample` on free space (the label holds free cells
+only), beside the *ceiling*: the same scores for the prediction a perfect network would
+make (its training label, resampled and post-processed like a prediction; issue #15).
+:func:`evaluate_split` summarises those rows over a dataset split with
+:func:`rpnn.training.metrics.summarise`, and
 :func:`evaluate_checkpoint` does so for a checkpoint file (``rpnn evaluate``) on any
 inference backend. :func:`compare_backends` measures how far each backend and precision
 is from the torch float32 reference (mask agreement, Dice): the accuracy rule of
@@ -17,6 +20,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 __all__ = [
+    "CEILING_METRICS",
     "BackendAgreement",
     "RegionEvaluation",
     "compare_backends",
@@ -25,9 +29,13 @@ __all__ = [
     "iter_region_metrics",
 ]
 
+#: The metrics scored for the ceiling (a perfect network's prediction) beside each score.
+CEILING_METRICS = ("dice", "iou", "precision", "recall")
+
 
 def iter_region_metrics(ds, predictor, indices: Sequence[int], *, batch: int = 16,
-                        threshold: float = 0.5) -> Iterator[tuple[object, dict]]:  # fmt: skip
+                        threshold: float = 0.5,
+                        ceiling: bool = True) -> Iterator[tuple[object, dict]]:  # fmt: skip
     """Yield ``(sample, metrics)`` for every index, predicting ``batch`` maps at a time.
 
     Parameters
@@ -40,15 +48,20 @@ def iter_region_metrics(ds, predictor, indices: Sequence[int], *, batch: int = 1
         Maps per forward pass.
     threshold : float
         Probability at or above which a cell is in the region.
+    ceiling : bool
+        Also score the prediction a perfect network would make
+        (:meth:`rpnn.inference.RegionPredictor.perfect_probabilities`): ``ceiling_dice``,
+        ``ceiling_iou``, ``ceiling_precision``, ``ceiling_recall``.
 
     Yields
     ------
     sample : rpnn.data.Sample
     metrics : dict
         ``dice, iou, precision, recall, path_coverage`` (float) and ``connectivity``
-        (bool), at map resolution.
+        (bool), at map resolution on free space (predictions are 0 on obstacles, labels
+        hold free cells only), and the ceiling's scores.
     """
-    from rpnn.training.metrics import evaluate_sample
+    from rpnn.training.metrics import METRICS, evaluate_sample
 
     for lo in range(0, len(indices), batch):
         samples = [ds[int(i)] for i in indices[lo : lo + batch]]
@@ -57,6 +70,10 @@ def iter_region_metrics(ds, predictor, indices: Sequence[int], *, batch: int = 1
             m = evaluate_sample(
                 prob >= threshold, s.region, s.occupancy, s.path_xy, s.start_xy, s.goal_xy
             )
+            if ceiling:
+                perfect = predictor.perfect_probabilities(s.occupancy, s.region) >= threshold
+                for key in CEILING_METRICS:
+                    m[f"ceiling_{key}"] = METRICS[key](perfect, s.region)
             yield s, m
 
 

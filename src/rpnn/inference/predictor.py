@@ -4,7 +4,9 @@ The network runs at its training resolution (e.g. 128 px for 256-cell maps; othe
 shapes keep their aspect ratio, each side rounded to a multiple of
 :data:`rpnn.maps.encoding.NET_MULTIPLE` so every model accepts it) on a backend
 (:mod:`rpnn.inference.backends`: torch, ONNX Runtime or OpenVINO); its probability map is
-upsampled bilinearly to the map and thresholded at 0.5 (docs/architecture.md). Encoding
+upsampled bilinearly to the map, set to 0 on obstacle cells (issue #15: a region holds
+free cells only, as the labels do, so every score and every planner sees the same region)
+and thresholded at 0.5 (docs/architecture.md). Encoding
 and this post-processing are the same numpy code for every backend, so backends differ
 only in the logits (:func:`_to_map` is torch's bilinear interpolation, in numpy). Model
 loading, and compiling for an input shape (:meth:`RegionPredictor.prepare`), is
@@ -22,7 +24,7 @@ import numpy as np
 
 from rpnn.inference.backends import Runner, open_runner
 from rpnn.inference.cpu import requested_threads
-from rpnn.maps.encoding import encode_input, net_input_shape
+from rpnn.maps.encoding import encode_input, label_at, net_input_shape
 from rpnn.maps.grid import PlanningProblem
 from rpnn.models.checkpoint import BEST, load_model
 
@@ -122,6 +124,7 @@ class RegionPredictor:
         Returns
         -------
         ndarray of shape (n, H, W), float32
+            0 on every obstacle cell.
         """
         shapes = {p.map.shape for p in problems}
         if len(shapes) != 1:
@@ -135,7 +138,37 @@ class RegionPredictor:
                 for p in problems
             ]
         )
-        return _to_map(self.runner.run(x), map_shape)
+        prob = _to_map(self.runner.run(x), map_shape)
+        for p, out in zip(problems, prob):
+            out[p.map.occupancy] = 0.0
+        return prob
+
+    @property
+    def label_rule(self) -> str:
+        """The label rule the network was trained on (:data:`rpnn.maps.encoding.LABEL_RULES`;
+        ``"max"`` for runs from before the rule was recorded)."""
+        return str((self.info.get("train") or {}).get("label", "max"))
+
+    def perfect_probabilities(self, occupancy: np.ndarray, region: np.ndarray) -> np.ndarray:
+        """What this predictor would return if its network predicted its training label
+        exactly: the region resampled to the network's resolution by :attr:`label_rule`,
+        then post-processed as a prediction is. Its score is the *ceiling* of the
+        evaluation protocol (:mod:`rpnn.evaluation.regions`).
+
+        Parameters
+        ----------
+        occupancy, region : ndarray of shape (H, W), bool
+
+        Returns
+        -------
+        ndarray of shape (H, W), float32
+            0 on every obstacle cell.
+        """
+        occ = np.asarray(occupancy, dtype=bool)
+        label = label_at(region, net_input_shape(occ.shape, self.resolution), self.label_rule)
+        prob = resize_to_map(label[None], occ.shape)[0].copy()
+        prob[occ] = 0.0
+        return prob
 
     def predict(self, problem: PlanningProblem, threshold: float = 0.5) -> np.ndarray:
         """Region mask of one problem, ndarray of shape (H, W), bool."""
@@ -169,7 +202,7 @@ def _resize(x: np.ndarray, n_out: int, axis: int) -> np.ndarray:
 
 def _to_map(logits: np.ndarray, map_shape: tuple[int, int]) -> np.ndarray:
     """Probabilities ``(B, H, W)`` float32 from logits ``(B, 1, H', W')``: sigmoid, then
-    bilinear resampling to the map (half-pixel centres), columns first as torch does.
+    :func:`resize_to_map`.
 
     numpy on one thread, on purpose: after a backend's own thread pool has run, torch's
     OpenMP pool waits for cores that pool still holds (measured 4.5 ms instead of 0.15 ms
@@ -179,6 +212,24 @@ def _to_map(logits: np.ndarray, map_shape: tuple[int, int]) -> np.ndarray:
         prob = np.exp(-logits[:, 0])
     prob += 1
     np.reciprocal(prob, out=prob)
+    return resize_to_map(prob, map_shape)
+
+
+def resize_to_map(prob: np.ndarray, map_shape: tuple[int, int]) -> np.ndarray:
+    """Bilinear resampling of network-resolution maps to the map (half-pixel centres,
+    columns first, as ``torch.nn.functional.interpolate(mode="bilinear")`` does).
+
+    Parameters
+    ----------
+    prob : ndarray of shape (B, H', W'), float32
+    map_shape : (int, int)
+        ``(H, W)``.
+
+    Returns
+    -------
+    ndarray of shape (B, H, W), float32
+        ``prob`` itself when the shapes already agree.
+    """
     if prob.shape[2] != map_shape[1]:
         prob = _resize(prob, map_shape[1], axis=2)
     if prob.shape[1] != map_shape[0]:

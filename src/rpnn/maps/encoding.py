@@ -40,6 +40,19 @@ Input encodings (:data:`ENCODINGS`)
 
 Label resampling
 ----------------
+Two rules (:data:`LABEL_RULES`, chosen by a training run's ``label`` field; see
+:func:`label_at`):
+
+``"soft"`` (the default of new runs, issue #15)
+    :func:`area_resample`: label pixel ``(i, j)`` is the share of its area that region
+    cells cover, in ``[0, 1]``. It does not fatten the band: a pixel half over an
+    obstacle, or half outside the band, is taught 0.5, not 1. A network that predicts it
+    exactly, upsampled bilinearly, masked by free space and thresholded at 0.5, scores
+    about 99 % Dice against the map-resolution label (the *ceiling* that
+    :mod:`rpnn.evaluation.regions` reports beside every score).
+``"max"`` (runs trained before issue #15; what the bundled CEMP models learned)
+    :func:`resample_label`, below: "any region cell in the pixel".
+
 :func:`resample_label`: label pixel ``(i, j)`` is 1 exactly when a region cell overlaps its
 area with positive area: the maximum over map rows ``floor(i H / H') .. ceil((i + 1) H / H')
 - 1`` and columns ``floor(j W / W') .. ceil((j + 1) W / W') - 1``, the windows of
@@ -70,12 +83,15 @@ __all__ = [
     "MARK_RADIUS_FRACTION",
     "NET_MULTIPLE",
     "START_RGB",
+    "LABEL_RULES",
     "area_resample",
     "channel_encoding",
     "check_encoding",
+    "check_label_rule",
     "default_mark_radius",
     "disk_mask",
     "encode_input",
+    "label_at",
     "net_input_shape",
     "resample_label",
     "rgb_encoding",
@@ -269,6 +285,66 @@ def resample_label(region: np.ndarray, shape: tuple[int, int]) -> np.ndarray:
         return values
     rows = _max_pool_rows(values, ho)
     return np.ascontiguousarray(_max_pool_rows(rows.T, wo).T)
+
+
+def _soft_label(region: np.ndarray, shape: tuple[int, int]) -> np.ndarray:
+    reg = np.asarray(region)
+    if reg.ndim != 2:
+        raise ValueError(f"region must be 2-D (H, W), got shape {reg.shape}")
+    return area_resample(reg.astype(bool, copy=False), shape)
+
+
+LABEL_RULES: dict[str, Callable[[np.ndarray, tuple[int, int]], np.ndarray]] = {
+    "soft": _soft_label,
+    "max": resample_label,
+}
+"""Label resampling rules: name -> ``rule(region (H, W) bool, (H', W')) -> (H', W') float32``."""
+
+
+def label_at(region: np.ndarray, shape: tuple[int, int], rule: str = "soft") -> np.ndarray:
+    """The region label at the network's resolution under a named rule.
+
+    Parameters
+    ----------
+    region : ndarray of shape (H, W), bool
+        The map-resolution region.
+    shape : (int, int)
+        ``(H', W')``.
+    rule : {"soft", "max"}
+        :data:`LABEL_RULES` (module docstring).
+
+    Returns
+    -------
+    ndarray of shape (H', W'), float32
+        In ``[0, 1]`` (``"soft"``) or ``{0, 1}`` (``"max"``).
+
+    Raises
+    ------
+    ValueError
+        An unknown rule or a region that is not 2-D.
+
+    Examples
+    --------
+    >>> m = np.zeros((4, 4), dtype=bool); m[3, 0] = True
+    >>> label_at(m, (2, 2)).tolist()
+    [[0.0, 0.0], [0.25, 0.0]]
+    >>> label_at(m, (2, 2), "max").tolist()
+    [[0.0, 0.0], [1.0, 0.0]]
+    """
+    return LABEL_RULES[check_label_rule(rule)](region, shape)
+
+
+def check_label_rule(rule: str) -> str:
+    """Return ``rule`` if it names a :data:`LABEL_RULES` entry.
+
+    Raises
+    ------
+    ValueError
+        With the valid names.
+    """
+    if rule not in LABEL_RULES:
+        raise ValueError(f"unknown label rule {rule!r}; valid: {', '.join(LABEL_RULES)}")
+    return rule
 
 
 # -------------------------------------------------------------- start/goal marks

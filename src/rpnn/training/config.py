@@ -26,6 +26,7 @@ from pathlib import Path
 
 from rpnn.config import check_keys, from_mapping, read_yaml_mapping, shipped_config, shipped_names
 from rpnn.errors import ConfigError
+from rpnn.maps.encoding import LABEL_RULES
 from rpnn.models.base import ModelConfig
 
 __all__ = [
@@ -75,6 +76,18 @@ class TrainConfig:
         ``None`` = map resolution.
     encoding : {"rgb", "channels"}
         Input encoding (:data:`rpnn.maps.encoding.ENCODINGS`).
+    label : {"soft", "max"}
+        How the map-resolution region becomes the label at ``resolution``
+        (:data:`rpnn.maps.encoding.LABEL_RULES`): ``"soft"`` (area share, the default)
+        or ``"max"`` (any region cell in the pixel: what runs before issue #15 used; a
+        ``config.json`` without the field reads as ``"max"``). Deep supervision pools the
+        label to each side output by the same rule (mean or max).
+    symmetries : bool
+        Augment training maps with a random one of the eight grid rotations/flips per
+        item and epoch (:mod:`rpnn.data.augment`).
+    fresh_pairs : float
+        Probability per training item and epoch of a fresh start/goal pair on its map,
+        with the optimal path and label recomputed by the oracle.
     epochs : int
         Number of passes over the training split.
     batch_size : int
@@ -119,6 +132,9 @@ class TrainConfig:
     loss: str | None = None
     resolution: int | None = 128
     encoding: str = "rgb"
+    label: str = "soft"
+    symmetries: bool = False
+    fresh_pairs: float = 0.0
     epochs: int = 30
     batch_size: int = 16
     lr: float = 1e-3
@@ -156,6 +172,11 @@ class TrainConfig:
             raise ConfigError(
                 f"resolution must be a multiple of 16 (e.g. 64, 128, 256), got {self.resolution!r}"
             )
+        if self.label not in LABEL_RULES:
+            raise ConfigError(f"unknown label rule {self.label!r}; valid: {', '.join(LABEL_RULES)}")
+        if isinstance(self.fresh_pairs, bool) or not 0.0 <= float(self.fresh_pairs) <= 1.0:
+            raise ConfigError(f"fresh_pairs must be in [0, 1], got {self.fresh_pairs!r}")
+        object.__setattr__(self, "fresh_pairs", float(self.fresh_pairs))
         if not isinstance(self.num_workers, int) or self.num_workers < 0:
             raise ConfigError(f"num_workers must be >= 0, got {self.num_workers!r}")
         if not self.lr > 0:

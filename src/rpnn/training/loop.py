@@ -142,10 +142,10 @@ def validate(model, loader, device, *, mode: Mode | None = None) -> tuple[float,
 # ---------------------------------------------------------------------- training
 
 
-def _loss_step(model, batch, device, loss_cfg, mode: Mode):
+def _loss_step(model, batch, device, loss_cfg, mode: Mode, label: str = "max"):
     """Forward + loss of one batch (module-level so tests can interrupt a run here)."""
     from rpnn.models.base import SegOutput
-    from rpnn.training.losses import total_loss
+    from rpnn.training.losses import LABEL_POOLING, total_loss
 
     x = mode.batch(batch["input"].to(device, non_blocking=True))
     y = batch["label"].to(device, non_blocking=True)
@@ -156,7 +156,7 @@ def _loss_step(model, batch, device, loss_cfg, mode: Mode):
         tuple(s.float() for s in out.side),
         None if out.patch_logits is None else out.patch_logits.float(),
     )
-    return total_loss(out, y, loss_cfg)
+    return total_loss(out, y, loss_cfg, LABEL_POOLING[label])
 
 
 def train(
@@ -245,6 +245,7 @@ def _prepare(data_dir: Path, config: TrainConfig, out: Path, resume: bool, mode:
         A model input not divisible by 16, or a bad config / run directory
         (:func:`rpnn.training.rundir.check_run`).
     """
+    from rpnn.data.augment import Augmentation
     from rpnn.data.reader import CempDataset
     from rpnn.data.torch_dataset import RegionDataset
     from rpnn.models import build_model
@@ -252,8 +253,13 @@ def _prepare(data_dir: Path, config: TrainConfig, out: Path, resume: bool, mode:
 
     loss_cfg = loss_preset(config.loss)
     cemp = CempDataset(data_dir, in_memory=config.in_memory)
-    kw = {"resolution": config.resolution, "encoding": config.encoding}
-    train_ds = RegionDataset(cemp, "train", **kw)
+    kw = {"resolution": config.resolution, "encoding": config.encoding, "label": config.label}
+    augment = Augmentation(
+        symmetries=config.symmetries,
+        fresh_pairs=config.fresh_pairs,
+        min_distance_fraction=cemp.manifest["params"].get("min_distance_fraction", 0.5),
+    )
+    train_ds = RegionDataset(cemp, "train", augment=augment, seed=config.seed, **kw)
     val_ds = RegionDataset(cemp, "val", **kw)
     for name, ds in (("train", train_ds), ("val", val_ds)):
         if len(ds) == 0:
@@ -412,7 +418,11 @@ class _Run:
             "pin_memory": self.device.type == "cuda",
             "persistent_workers": config.num_workers > 0,
         }
-        self.train_loader = DataLoader(train_ds, sampler=self.sampler, drop_last=False, **loader_kw)
+        # Workers copy the dataset when they start: an augmented one must restart them every
+        # epoch to see set_epoch.
+        train_kw = {**loader_kw, "persistent_workers": loader_kw["persistent_workers"]
+                    and train_ds.augment is None}  # fmt: skip
+        self.train_loader = DataLoader(train_ds, sampler=self.sampler, drop_last=False, **train_kw)
         val_share = Subset(self.val_ds, list(range(dist.rank, len(self.val_ds), dist.world_size)))
         self.val_loader = DataLoader(val_share, shuffle=False, **loader_kw)
         self.iters = len(self.train_loader)
@@ -450,6 +460,7 @@ class _Run:
         config, dist = self.config, self.dist
         torch.manual_seed(epoch_seed(config.seed, epoch))  # dropout etc.
         self.order.manual_seed(epoch_seed(config.seed, epoch))
+        self.train_ds.set_epoch(epoch)  # augmentation draws of this epoch
         if dist.distributed:
             self.sampler.set_epoch(epoch)
         sums: dict[str, float] = {}
@@ -488,7 +499,9 @@ class _Run:
         """
         config, optimizer, scaler = self.config, self.optimizer, self.scaler
         optimizer.zero_grad(set_to_none=True)
-        loss, terms = _loss_step(self.net, batch, self.device, self.loss_cfg, self.mode)
+        loss, terms = _loss_step(
+            self.net, batch, self.device, self.loss_cfg, self.mode, self.config.label
+        )
         bad = not math.isfinite(terms["total"]) and not self.mode.scaler
         if self.dist.distributed:
             bad = D.any_rank(self.dist, bad)

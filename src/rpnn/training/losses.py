@@ -47,10 +47,11 @@ Decisions the paper leaves open
   size of the other terms.
 * **Dice smoothing** ``eps = 1`` in numerator and denominator (soft Dice); identical
   masks give exactly 0 and two empty masks give 0, not ``0/0``.
-* **Π^l** is ``adaptive_max_pool2d`` to the side output's size: "any region pixel in
-  the block", the same rule the dataset uses to resample labels
-  (:func:`rpnn.maps.encoding.resample_label`); nearest-neighbour would drop
-  one-pixel-wide parts of the region.
+* **Π^l** follows the run's label rule (:data:`rpnn.maps.encoding.LABEL_RULES`): for
+  soft labels ``adaptive_avg_pool2d`` (the share of the block in the region, which for
+  the label pyramid equals area-resampling the map-resolution region), for max-pooled
+  labels ``adaptive_max_pool2d`` ("any region pixel in the block"); nearest-neighbour
+  would drop one-pixel-wide parts of the region. ``pooling`` of :func:`total_loss`.
 * **Per-level loss of deep supervision**: the same pixel losses as the row it belongs
   to, without the purity loss: ``wBCE + Dice`` for the ``wbce`` rows (the default),
   ``BCE + Dice`` for the ``bce`` rows. The levels are summed with ``β_l`` as in Eq. 8
@@ -75,7 +76,9 @@ from rpnn.errors import ConfigError
 from rpnn.models.base import SegOutput
 
 __all__ = [
+    "LABEL_POOLING",
     "LOSS_PRESETS",
+    "POOLINGS",
     "PURITY_KERNEL",
     "SIDE_TERMS",
     "LossConfig",
@@ -238,24 +241,32 @@ def purity_loss(prob: Tensor, target: Tensor) -> Tensor:
     return (purity(target) - purity(prob)).abs().mean() / _KP_SUM
 
 
-def downsample_label(target: Tensor, size: Sequence[int]) -> Tensor:
-    """``Π^l``: the label at a side output's size, "any region pixel in the block".
+#: ``Π^l`` of each pooling rule: the label's share of the block, or its maximum.
+POOLINGS = {"mean": F.adaptive_avg_pool2d, "max": F.adaptive_max_pool2d}
+#: The pooling that matches each label rule of :data:`rpnn.maps.encoding.LABEL_RULES`.
+LABEL_POOLING = {"soft": "mean", "max": "max"}
+
+
+def downsample_label(target: Tensor, size: Sequence[int], pooling: str = "max") -> Tensor:
+    """``Π^l``: the label at a side output's size.
 
     Parameters
     ----------
-    target : Tensor of shape (B, 1, H, W), float in {0, 1}
+    target : Tensor of shape (B, 1, H, W), float in [0, 1]
     size : (h, w)
+    pooling : {"max", "mean"}
+        "Any region pixel in the block" (max-pooled labels) or the block's mean (soft
+        labels): :data:`POOLINGS`.
 
     Returns
     -------
     Tensor of shape (B, 1, h, w)
-        :func:`torch.nn.functional.adaptive_max_pool2d`, as the dataset resamples labels.
     """
     _check_map(target, "target")
     h, w = int(size[0]), int(size[1])
     if (h, w) == tuple(target.shape[-2:]):
         return target
-    return F.adaptive_max_pool2d(target, (h, w))
+    return POOLINGS[pooling](target, (h, w))
 
 
 def deep_supervision_weights(n: int) -> list[float]:
@@ -267,6 +278,7 @@ def deep_supervision_loss(
     side_logits: Sequence[Tensor],
     target: Tensor,
     base_loss: Callable[[Tensor, Tensor], Tensor],
+    pooling: str = "max",
 ) -> Tensor:
     """Deep supervision (Eq. 8): ``Σ_l β_l · base_loss(P̂_l, Π^l(P))``.
 
@@ -278,6 +290,8 @@ def deep_supervision_loss(
     target : Tensor of shape (B, 1, H, W), float in {0, 1}
     base_loss : callable ``(logits, target) -> scalar Tensor``
         The per-level loss (e.g. wBCE + Dice at that level).
+    pooling : {"max", "mean"}
+        ``Π^l`` (:func:`downsample_label`).
 
     Returns
     -------
@@ -294,21 +308,22 @@ def deep_supervision_loss(
             raise ValueError(
                 f"side output batch {s.shape[0]} differs from the target's {target.shape[0]}"
             )
-        label = _next_level(label, target, s.shape[-2:])
+        label = _next_level(label, target, s.shape[-2:], pooling)
         term = beta * base_loss(s, label)
         total = term if total is None else total + term
     return total
 
 
-def _next_level(previous: Tensor, target: Tensor, size: Sequence[int]) -> Tensor:
+def _next_level(previous: Tensor, target: Tensor, size: Sequence[int], pooling: str) -> Tensor:
     """``Π^l(target)`` at ``size``, from the previous (finer) level when ``size`` halves
-    it exactly (the max over a 2 x 2 block of block maxima is the max over the block, so
-    the pyramid equals pooling the full label, at a fraction of the cost)."""
+    it exactly (the max of block maxima, or the mean of equal blocks' means, is that of
+    the whole block, so the pyramid equals pooling the full label, at a fraction of the
+    cost)."""
     h, w = int(size[0]), int(size[1])
     ph, pw = previous.shape[-2:]
     if (ph, pw) == (2 * h, 2 * w):
-        return F.max_pool2d(previous, 2)
-    return downsample_label(target, (h, w))
+        return F.max_pool2d(previous, 2) if pooling == "max" else F.avg_pool2d(previous, 2)
+    return downsample_label(target, (h, w), pooling)
 
 
 def patch_labels(target: Tensor, size: Sequence[int]) -> Tensor:
@@ -502,7 +517,10 @@ def _pixel_terms(
 
 
 def total_loss(
-    output: SegOutput | Tensor, target: Tensor, config: LossConfig | str = LOSS_PRESETS["hybrid"]
+    output: SegOutput | Tensor,
+    target: Tensor,
+    config: LossConfig | str = LOSS_PRESETS["hybrid"],
+    pooling: str = "max",
 ) -> tuple[Tensor, dict[str, float]]:
     """The configured loss and the value of each term.
 
@@ -515,6 +533,9 @@ def total_loss(
         Region label at the model's resolution.
     config : LossConfig or str
         Term weights, or a :data:`LOSS_PRESETS` name.
+    pooling : {"max", "mean"}
+        How deep supervision pools the label to each side output (:func:`downsample_label`;
+        :data:`LABEL_POOLING` gives the one matching a label rule).
 
     Returns
     -------
@@ -546,7 +567,9 @@ def total_loss(
             def level(s: Tensor, t: Tensor) -> Tensor:
                 return sum(_pixel_terms(s, t, config.side_terms, config).values())
 
-            values["sup"] = deep_supervision_loss([s.float() for s in output.side], target, level)
+            values["sup"] = deep_supervision_loss(
+                [s.float() for s in output.side], target, level, pooling
+            )
         if "patch" in weights:
             if output.patch_logits is None:
                 raise ConfigError(

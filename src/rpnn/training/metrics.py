@@ -34,6 +34,7 @@ import numpy as np
 from scipy import ndimage
 
 __all__ = [
+    "METRICS",
     "connectivity",
     "dice",
     "evaluate_sample",
@@ -103,6 +104,10 @@ def recall(pred, target) -> float:
     p, t = _masks(pred, target)
     n = int(np.count_nonzero(t))
     return _ratio(int(np.count_nonzero(p & t)), n, not p.any())
+
+
+METRICS = {"dice": dice, "iou": iou, "precision": precision, "recall": recall}
+"""The mask-overlap metrics by name: ``metric(pred (H, W) bool, target (H, W) bool) -> float``."""
 
 
 def _cell(mask: np.ndarray, r, c) -> np.ndarray:
@@ -303,7 +308,8 @@ def summarise(samples: Iterable[Mapping]) -> dict:
         ``dice_mean``, ``dice_std`` (population std, ``ddof = 0``), the means of
         ``iou``, ``precision``, ``recall``, ``path_coverage``, ``connectivity`` (the
         share of connected samples), all fractions in ``[0, 1]``, and ``count``. A key
-        no sample has (or ``count = 0``) gives ``nan``.
+        no sample has (or ``count = 0``) gives ``nan``. Where samples carry
+        ``ceiling_<metric>`` (the score of a perfect prediction), its mean too.
 
     Examples
     --------
@@ -323,5 +329,8 @@ def summarise(samples: Iterable[Mapping]) -> dict:
     out = {"dice_mean": mean(d), "dice_std": float(d.std()) if d.size else float("nan")}
     for key in _MEANS:
         out[key] = mean(values(key))
+    for key in METRICS:  # a perfect prediction's scores, where they were computed
+        if any(f"ceiling_{key}" in r for r in rows):
+            out[f"ceiling_{key}"] = mean(values(f"ceiling_{key}"))
     out["count"] = len(rows)
     return out

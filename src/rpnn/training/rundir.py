@@ -73,7 +73,8 @@ def read_run(out: Path) -> tuple[dict | None, TrainConfig | None]:
         return None, None
     try:
         rec = json.loads(path.read_text())
-        return rec, TrainConfig.from_dict(rec["train"])
+        # Runs from before the label field trained on max-pooled labels.
+        return rec, TrainConfig.from_dict({"label": "max", **rec["train"]})
     except (json.JSONDecodeError, KeyError, TypeError, RpnnError) as exc:
         raise CheckpointError(
             f"{path} is not a readable rpnn run description ({exc}); choose another --out"

@@ -17,6 +17,9 @@ model:
 loss: null          # null = hybrid (Eq. 9); mpt for --model mpt
 resolution: 256
 encoding: rgb
+label: soft         # area-share labels at the model's resolution (issue #15); max = before
+symmetries: false
+fresh_pairs: 0.0
 epochs: 150
 batch_size: 16      # per process
 lr: 1.0e-3
