@@ -79,7 +79,7 @@ def iter_region_metrics(ds, predictor, indices: Sequence[int], *, batch: int = 1
 
 def evaluate_split(data, predictor, split: str = "test", *, batch: int = 16,
                    limit: int | None = None, threshold: float = 0.5,
-                   progress: bool = True) -> dict:  # fmt: skip
+                   progress: bool = True, by_family: bool = False) -> dict:  # fmt: skip
     """Region metrics of ``predictor`` over a dataset split.
 
     Parameters
@@ -96,13 +96,15 @@ def evaluate_split(data, predictor, split: str = "test", *, batch: int = 16,
         Probability at or above which a cell is in the region.
     progress : bool
         Show a progress bar.
+    by_family : bool
+        Add ``by_family``: the same summary for each map family of the split.
 
     Returns
     -------
     dict
         :func:`rpnn.training.metrics.summarise` of the per-sample metrics: ``count``,
         ``dice_mean``, ``dice_std``, ``iou``, ``precision``, ``recall``,
-        ``path_coverage``, ``connectivity``.
+        ``path_coverage``, ``connectivity`` and the ``ceiling_*`` scores.
     """
     from tqdm.auto import tqdm
 
@@ -111,13 +113,20 @@ def evaluate_split(data, predictor, split: str = "test", *, batch: int = 16,
 
     ds = data if isinstance(data, CempDataset) else CempDataset(data)
     indices = ds.split_indices(split)[:limit]
-    rows = []
+    rows, families = [], []
     with tqdm(total=len(indices), unit="map", disable=not progress, desc="evaluate") as bar:
-        for _, metrics in iter_region_metrics(ds, predictor, indices, batch=batch,
-                                              threshold=threshold):  # fmt: skip
+        for sample, metrics in iter_region_metrics(ds, predictor, indices, batch=batch,
+                                                   threshold=threshold):  # fmt: skip
             rows.append(metrics)
+            families.append(sample.family)
             bar.update(1)
-    return summarise(rows)
+    out = summarise(rows)
+    if by_family:
+        out["by_family"] = {
+            f: summarise([r for r, g in zip(rows, families) if g == f])
+            for f in sorted(set(families))
+        }
+    return out
 
 
 @dataclass(frozen=True)
@@ -156,12 +165,14 @@ class RegionEvaluation:
 def evaluate_checkpoint(data, checkpoint: str | Path, split: str = "test", *, batch: int = 16,
                         limit: int | None = None, threshold: float = 0.5,
                         progress: bool = True, backend: str = "auto", precision: str = "auto",
-                        threads: int | None = None) -> RegionEvaluation:  # fmt: skip
+                        threads: int | None = None,
+                        by_family: bool = False) -> RegionEvaluation:  # fmt: skip
     """Load a checkpoint (a file, a run directory or a bundled model's name) and evaluate
     it over a split (:func:`evaluate_split`).
 
     ``backend``, ``precision`` and ``threads`` choose how the network runs
-    (:func:`rpnn.inference.backends.open_runner`).
+    (:func:`rpnn.inference.backends.open_runner`); ``by_family`` adds a summary per map
+    family (:func:`evaluate_split`).
 
     Raises
     ------
@@ -177,7 +188,8 @@ def evaluate_checkpoint(data, checkpoint: str | Path, split: str = "test", *, ba
     predictor = RegionPredictor.load(resolve_checkpoint(checkpoint), backend=backend,
                                      precision=precision, threads=threads)  # fmt: skip
     metrics = evaluate_split(data, predictor, split, batch=batch, limit=limit,
-                             threshold=threshold, progress=progress)  # fmt: skip
+                             threshold=threshold, progress=progress,
+                             by_family=by_family)  # fmt: skip
     return RegionEvaluation(split=split, checkpoint=str(checkpoint),
                             model=predictor.info["model"], resolution=predictor.resolution,
                             metrics=metrics, runtime=predictor.runtime())  # fmt: skip
