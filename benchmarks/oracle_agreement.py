@@ -40,7 +40,8 @@ from rpnn.maps import GridMap, PlanningProblem  # noqa: E402
 from rpnn.oracle import shortest_path  # noqa: E402
 
 try:
-    from rpnn.maps.families import FAMILIES, generate_map, sample_problem
+    from rpnn.maps.families import CEMP_FAMILIES as FAMILIES
+    from rpnn.maps.families import generate_map, sample_problem
 except ImportError:  # pragma: no cover - families not written yet
     FAMILIES = None
 

@@ -52,7 +52,7 @@ from rpnn.fileio import atomic_write_json
 from rpnn.guided import Guidance
 from rpnn.inference import load_predictor
 from rpnn.maps import GridMap, PlanningProblem
-from rpnn.maps.families import FAMILIES, generate_map, sample_problem
+from rpnn.maps.families import CEMP_FAMILIES, generate_map, sample_problem
 from rpnn.oracle import default_region_radius, region_mask, shortest_path
 from rpnn.planners import is_neural, make_planner
 from rpnn.planning import PlannerSpec, Termination
@@ -82,7 +82,7 @@ def _random_field(shape, rng) -> np.ndarray:
 
 
 def _offdist_map(kind: str, rng) -> np.ndarray:
-    family = list(FAMILIES)[int(rng.integers(0, len(FAMILIES)))]
+    family = CEMP_FAMILIES[int(rng.integers(0, len(CEMP_FAMILIES)))]
     if kind == "rot90":
         return np.rot90(generate_map(family, (256, 256), rng).occupancy).copy()
     if kind == "transpose":

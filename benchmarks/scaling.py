@@ -39,7 +39,7 @@ from pathlib import Path
 import numpy as np
 
 from rpnn.errors import InvalidMapError
-from rpnn.maps.families import FAMILIES, generate_map, sample_problem
+from rpnn.maps.families import CEMP_FAMILIES, generate_map, sample_problem
 from rpnn.maps.grid import GridMap, PlanningProblem
 from rpnn.oracle import shortest_path
 from rpnn.planners import make_planner
@@ -202,7 +202,7 @@ def measure_problem(problem, head, planners, predictor, term, seed) -> list[dict
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--sides", default="256,512,1024,2048")
-    ap.add_argument("--families", default=",".join(FAMILIES))
+    ap.add_argument("--families", default=",".join(CEMP_FAMILIES))
     ap.add_argument("--time-cap", type=float, default=10.0, help="seconds per planner run")
     ap.add_argument("--max-samples", type=int, default=4_000_000)
     ap.add_argument("--seed", type=int, default=0)

@@ -22,7 +22,7 @@ from rpnn.inference.cpu import THREADS_ENV, _cores_from_cpuinfo, resolve_threads
 from rpnn.inference.export import INPUT, bind_weights, graph_for, graph_key
 from rpnn.inference.precision import MIN_MASK_AGREEMENT, verified_record
 from rpnn.maps import GridMap, PlanningProblem
-from rpnn.maps.families import FAMILIES, generate_map, sample_problem
+from rpnn.maps.families import CEMP_FAMILIES, generate_map, sample_problem
 from rpnn.models import ModelConfig, build_model
 from rpnn.models.checkpoint import load_model, save_weights
 from rpnn.weights import BUNDLED, bundled_checkpoint, provenance, shipped_graph
@@ -40,7 +40,7 @@ def _load(model: str, backend: str, precision: str = "f32") -> RegionPredictor:
 def problems() -> list[PlanningProblem]:
     """One 256 x 256 problem per CEMP family (fixed seed): real inputs, not noise."""
     out = []
-    for k, family in enumerate(FAMILIES):
+    for k, family in enumerate(CEMP_FAMILIES):
         rng = np.random.default_rng([7, k])
         out.append(sample_problem(generate_map(family, (256, 256), rng), rng))
     return out

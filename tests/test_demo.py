@@ -7,7 +7,7 @@ import re
 import pytest
 
 from rpnn.cli import main
-from rpnn.maps.families import FAMILIES
+from rpnn.maps.families import CEMP_FAMILIES
 
 
 @pytest.mark.slow
@@ -17,8 +17,8 @@ def test_demo_writes_report_with_both_planners(tmp_path, capsys):
     report = (out / "report.md").read_text()
     assert "RPNN-RRT*" in report and "RRT*" in report
     rows = [line for line in report.splitlines() if line.startswith("| ") and "---" not in line]
-    assert [r.split("|")[1].strip() for r in rows[1:]] == list(FAMILIES)
-    for family in FAMILIES:
+    assert [r.split("|")[1].strip() for r in rows[1:]] == list(CEMP_FAMILIES)
+    for family in CEMP_FAMILIES:
         assert (out / f"{family}.png").stat().st_size > 10_000
         assert f"]({family}.png)" in report
     # every success cell is a percentage

@@ -10,6 +10,7 @@ from rpnn.errors import InvalidMapError
 from rpnn.geometry import segment_is_free
 from rpnn.maps import GridMap, PlanningProblem
 from rpnn.maps.families import (
+    CEMP_FAMILIES,
     FAMILIES,
     MIN_SIDE,
     ProblemSamplerConfig,
@@ -20,7 +21,7 @@ from rpnn.maps.families import (
 
 REQUIRED = ("narrow_gaps", "maze", "forest", "rooms", "bugtrap")
 SHAPES = [(32, 32), (64, 64), (128, 128), (256, 256), (300, 200), (40, 97)]
-NAMES = sorted(FAMILIES)
+NAMES = sorted(CEMP_FAMILIES)
 
 
 def _maps(name, shape, n, seed=0):

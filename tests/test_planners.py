@@ -32,7 +32,7 @@ from rpnn import oracle
 from rpnn.errors import ConfigError
 from rpnn.geometry import path_is_free, segment_is_free
 from rpnn.maps import GridMap, PlanningProblem
-from rpnn.maps.families import FAMILIES, generate_map, sample_problem
+from rpnn.maps.families import CEMP_FAMILIES, generate_map, sample_problem
 from rpnn.planners import PLANNERS, make_planner
 from rpnn.planning import (
     InformedSampler,
@@ -523,7 +523,7 @@ def _wall_gap_64() -> PlanningProblem:
     return PlanningProblem(GridMap(occ), (8.5, 8.5), (56.5, 10.5))
 
 
-PROBLEMS = ["wall-gap", *FAMILIES]
+PROBLEMS = ["wall-gap", *CEMP_FAMILIES]
 
 
 @functools.cache
@@ -531,7 +531,7 @@ def case(name: str) -> Case:
     if name == "wall-gap":
         problem = _wall_gap_64()
     else:
-        i = list(FAMILIES).index(name)
+        i = list(CEMP_FAMILIES).index(name)
         grid = generate_map(name, (64, 64), np.random.default_rng(1000 + i))
         problem = sample_problem(grid, np.random.default_rng(2000 + i))
     occ = problem.map.occupancy

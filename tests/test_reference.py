@@ -390,7 +390,7 @@ def test_oracle_never_longer_than_lattice():
 
 def test_oracle_never_longer_than_lattice_on_families():
     rng = np.random.default_rng(6)
-    for name in sorted(families.FAMILIES):
+    for name in sorted(families.CEMP_FAMILIES):
         grid_map = families.generate_map(name, (40, 40), rng)
         problem = families.sample_problem(grid_map, rng)
         cost, path = oracle_cost(grid_map.occupancy, problem.start_xy, problem.goal_xy)

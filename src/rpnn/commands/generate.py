@@ -1,4 +1,4 @@
-"""``rpnn generate``: make (or resume) a CEMP dataset."""
+"""``rpnn generate``: make (or resume) a dataset (CEMP families by default)."""
 
 from __future__ import annotations
 
@@ -8,13 +8,14 @@ from rpnn.commands._args import add_executor_args, executor_spec, map_size, posi
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
-    from rpnn.maps.families import FAMILIES
+    from rpnn.maps.families import CEMP_FAMILIES, FAMILY_MIXES
 
     p = sub.add_parser(
         "generate",
-        help="generate a CEMP dataset (maps, exact optimal paths, region labels)",
+        help="generate a dataset (maps, exact optimal paths, region labels; CEMP by default)",
         description=(
-            "Generate a deterministic CEMP dataset. Same options -> byte-identical files, "
+            "Generate a deterministic dataset (the CEMP families unless --families says "
+            "otherwise). Same options -> byte-identical files, "
             "whatever --workers or --executor. Rerunning an interrupted command resumes it. "
             "With --executor dask the shards are tasks on a Dask cluster whose workers write "
             "them into --out (a folder every worker shares)."
@@ -25,8 +26,12 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--size", type=map_size, default=(256, 256), help="map side N or HxW (256)")
     p.add_argument(
         "--families",
-        default=",".join(FAMILIES),
-        help=f"comma-separated map families (default all: {','.join(FAMILIES)})",
+        default="cemp",
+        metavar="MIX|F1,F2,...",
+        help=(
+            f"a family mix ({', '.join(FAMILY_MIXES)}) or comma-separated families and mixes, "
+            f"e.g. 'general,maze' (default cemp: {','.join(CEMP_FAMILIES)})"
+        ),
     )
     p.add_argument("--seed", type=int, default=0, help="master seed (0)")
     p.add_argument(
@@ -51,11 +56,12 @@ def run(args: argparse.Namespace) -> int:
     from rpnn.data.generate import generate_dataset
     from rpnn.data.layout import GenerationConfig
     from rpnn.executors import open_executor
+    from rpnn.maps.families import resolve_families
 
     config = GenerationConfig(
         count=args.count,
         size=args.size,
-        families=tuple(f.strip() for f in args.families.split(",") if f.strip()),
+        families=resolve_families(args.families),
         seed=args.seed,
         shard_size=args.shard_size,
         region_radius=args.region_radius,

@@ -83,6 +83,13 @@ def _family_names() -> tuple[str, ...]:
     return tuple(FAMILIES)
 
 
+def _default_families() -> tuple[str, ...]:
+    # The CEMP seven in their original order: a default dataset stays byte-identical.
+    from rpnn.maps.families import CEMP_FAMILIES
+
+    return CEMP_FAMILIES
+
+
 @dataclass(frozen=True)
 class GenerationConfig:
     """Parameters of a dataset; all of them are recorded in the manifest.
@@ -94,7 +101,8 @@ class GenerationConfig:
     size : tuple of int
         Map shape ``(H, W)``; the paper uses ``(256, 256)``.
     families : tuple of str
-        Map families (see :data:`rpnn.maps.families.FAMILIES`), assigned round-robin.
+        Map families (see :data:`rpnn.maps.families.FAMILIES`), assigned round-robin;
+        default the seven CEMP families (:data:`rpnn.maps.families.CEMP_FAMILIES`).
     seed : int
         Master seed.
     shard_size : int
@@ -109,7 +117,7 @@ class GenerationConfig:
 
     count: int
     size: tuple[int, int] = (256, 256)
-    families: tuple[str, ...] = field(default_factory=_family_names)
+    families: tuple[str, ...] = field(default_factory=_default_families)
     seed: int = 0
     shard_size: int = 500
     region_radius: float | None = None

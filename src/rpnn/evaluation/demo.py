@@ -131,11 +131,11 @@ def run_demo(out: str | Path, *, seed: int = 2024, runs: int = 5,
 
 def _problems(seed: int) -> list:
     """One 256 x 256 problem per CEMP family, from ``seed``."""
-    from rpnn.maps.families import FAMILIES, generate_map, sample_problem
+    from rpnn.maps.families import CEMP_FAMILIES, generate_map, sample_problem
 
-    seqs = np.random.SeedSequence(seed).spawn(len(FAMILIES))
+    seqs = np.random.SeedSequence(seed).spawn(len(CEMP_FAMILIES))
     out = []
-    for family, seq in zip(FAMILIES, seqs):
+    for family, seq in zip(CEMP_FAMILIES, seqs):
         rng = np.random.default_rng(seq)
         out.append((family, sample_problem(generate_map(family, (256, 256), rng), rng)))
     return out

@@ -13,8 +13,8 @@ A SOURCE is one of
     path relative to the folder in any format of :func:`rpnn.maps.io.load_map`, points in
     cell units); or a folder of ``.scen`` files (each as above, in name order).
 ``FAMILY:COUNT``
-    ``COUNT`` maps of a CEMP family (:data:`rpnn.maps.families.FAMILIES`) of ``size``,
-    drawn from the master seed.
+    ``COUNT`` maps of a map family (:data:`rpnn.maps.families.FAMILIES`, CEMP or
+    general) of ``size``, drawn from the master seed.
 
 ``problems_per_map`` keeps that many problems per map (of a scenario file or
 ``problems.csv``: evenly spaced over the map's rows, so every difficulty bucket of a

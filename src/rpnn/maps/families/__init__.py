@@ -1,4 +1,4 @@
-"""Map families for CEMP-like "complex environments with narrow passages", and problem sampling.
+"""Map families (CEMP's narrow passages and general planning maps), and problem sampling.
 
 Every family is a function ``family(shape, rng, **params) -> ndarray of shape (H, W), bool``
 (``True`` = obstacle) that works for any ``H, W >= 32``. Sizes (wall thickness, gap width,
@@ -10,9 +10,16 @@ Every map returned by a family has **one** free-space component under 4-connecti
 of :mod:`rpnn.geometry` does not let a path cross): small isolated pockets are filled
 with obstacles. A map is redrawn (from the same generator, so still deterministic) when
 the largest component held less than 80 % of the free cells before filling or when the
-free fraction falls outside ``[0.35, 0.9]``.
+free fraction falls outside ``[0.35, 0.9]`` (a general family may set its own bounds, given
+below).
 
-Families (see :data:`FAMILIES`; one module each or per small group):
+:data:`FAMILIES` holds every family; :data:`FAMILY_MIXES` names sets of them for
+``rpnn generate --families``: ``cemp`` (the seven CEMP families, in their original order:
+the default, so a CEMP dataset is unchanged), ``general`` (the six families below that
+imitate the maps people plan on) and ``all`` (both). :func:`resolve_families` turns a mix
+name or a comma-separated list of names and mixes into a tuple of family names.
+
+CEMP families (one module each or per small group):
 
 ``narrow_gaps``
     1-3 parallel walls crossing the map, each with 1-2 narrow gaps (2-5 % of the side),
@@ -33,6 +40,30 @@ Families (see :data:`FAMILIES`; one module each or per small group):
     A serpentine: parallel walls attached alternately to opposite borders, with narrow
     turning gaps, sometimes a narrow shortcut, plus blocks.
 
+General families. Their sizes are quoted in cells at a 256-cell short side and scale
+with the map; each draws its feature scale (1 to 30 cells at 256) per map:
+
+``city``
+    Street maps: districts (a weighted Voronoi split) with street grids at their own
+    angles, blocks of varied size, streets 2-20 cells wide, main roads along district
+    borders, diagonal avenues, dead-end stubs and courtyards entered through a gap.
+    Free fraction in ``[0.2, 0.85]``.
+``floorplan``
+    A building floor: rooms and corridors from a binary space partition inside an outer
+    wall, walls 1-3 cells thick, doors 1-3 cells wide. Free fraction in ``[0.5, 0.97]``.
+``cave``
+    Cellular-automaton caves (the 4-5 rule) on a coarse lattice of pitch 1-12 cells,
+    smoothed at full resolution.
+``game``
+    Game-like maps: open areas separated by rock 3-30 cells thick, joined by narrow
+    passes (2-10 cells), with scattered blocks and rounded blobs.
+``field``
+    Random obstacle fields, square cells or round blobs of 1-30 cells, covering 5-35 % of
+    the map. Free fraction in ``[0.65, 0.95]``.
+``maze_wide``
+    Spanning-tree mazes with corridors 1-16 and walls 1-4 cells wide (one of each per map).
+    Free fraction in ``[0.15, 0.97]``.
+
 Randomness comes only from the ``rng`` argument: the same generator state gives the
 same map.
 
@@ -50,9 +81,16 @@ from __future__ import annotations
 
 import numpy as np
 
+from rpnn.errors import ConfigError
 from rpnn.maps.families._base import MIN_SIDE, Family, connect_free_space
+from rpnn.maps.families.cave import cave
+from rpnn.maps.families.city import city
+from rpnn.maps.families.field import field
+from rpnn.maps.families.floorplan import floorplan
 from rpnn.maps.families.forest import forest
+from rpnn.maps.families.game import game
 from rpnn.maps.families.maze import maze
+from rpnn.maps.families.maze_wide import maze_wide
 from rpnn.maps.families.rooms import rooms
 from rpnn.maps.families.sampling import ProblemSamplerConfig, sample_problem
 from rpnn.maps.families.traps import bugtrap, spiral
@@ -60,15 +98,25 @@ from rpnn.maps.families.walls import narrow_gaps, zigzag
 from rpnn.maps.grid import GridMap
 
 __all__ = [
+    "CEMP_FAMILIES",
     "FAMILIES",
+    "FAMILY_MIXES",
+    "GENERAL_FAMILIES",
     "MIN_SIDE",
     "ProblemSamplerConfig",
     "bugtrap",
+    "cave",
+    "city",
     "connect_free_space",
+    "field",
+    "floorplan",
     "forest",
+    "game",
     "generate_map",
     "maze",
+    "maze_wide",
     "narrow_gaps",
+    "resolve_families",
     "rooms",
     "sample_problem",
     "spiral",
@@ -84,8 +132,72 @@ FAMILIES: dict[str, Family] = {
     "bugtrap": bugtrap,
     "spiral": spiral,
     "zigzag": zigzag,
+    "city": city,
+    "floorplan": floorplan,
+    "cave": cave,
+    "game": game,
+    "field": field,
+    "maze_wide": maze_wide,
 }
 """Registry of map families: name -> ``family(shape, rng, **params) -> (H, W) bool``."""
+
+CEMP_FAMILIES: tuple[str, ...] = (
+    "narrow_gaps",
+    "maze",
+    "forest",
+    "rooms",
+    "bugtrap",
+    "spiral",
+    "zigzag",
+)
+"""The seven CEMP families in their original order: the default of ``rpnn generate``."""
+
+GENERAL_FAMILIES: tuple[str, ...] = ("city", "floorplan", "cave", "game", "field", "maze_wide")
+"""The six general families (street maps, floor plans, caves, game maps, fields, mazes)."""
+
+FAMILY_MIXES: dict[str, tuple[str, ...]] = {
+    "cemp": CEMP_FAMILIES,
+    "general": GENERAL_FAMILIES,
+    "all": CEMP_FAMILIES + GENERAL_FAMILIES,
+}
+"""Named sets of families for ``rpnn generate --families``: name -> family names."""
+
+
+def resolve_families(spec: str) -> tuple[str, ...]:
+    """Family names from a mix name or a comma-separated list of names and mixes.
+
+    Parameters
+    ----------
+    spec : str
+        E.g. ``"all"``, ``"general,maze"`` or ``"city,field"``. Order is kept; a family
+        named twice (directly or through a mix) is kept once, at its first place.
+
+    Returns
+    -------
+    tuple of str
+
+    Raises
+    ------
+    ConfigError
+        If an item is neither a family nor a mix, or ``spec`` names nothing.
+
+    Examples
+    --------
+    >>> resolve_families("general,maze")
+    ('city', 'floorplan', 'cave', 'game', 'field', 'maze_wide', 'maze')
+    """
+    items = [part.strip() for part in str(spec).split(",") if part.strip()]
+    unknown = [item for item in items if item not in FAMILY_MIXES and item not in FAMILIES]
+    if unknown:
+        raise ConfigError(
+            f"unknown map families {unknown}; give a mix ({', '.join(FAMILY_MIXES)}) or "
+            f"comma-separated families ({', '.join(FAMILIES)})"
+        )
+    names = [name for item in items for name in FAMILY_MIXES.get(item, (item,))]
+    if not names:
+        raise ConfigError(f"no map family in {spec!r}; give a mix ({', '.join(FAMILY_MIXES)}) "
+                         "or comma-separated family names")  # fmt: skip
+    return tuple(dict.fromkeys(names))
 
 
 def generate_map(family: str, shape, rng: np.random.Generator, **params) -> GridMap:

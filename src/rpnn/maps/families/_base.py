@@ -68,8 +68,18 @@ def connect_free_space(occupancy: np.ndarray) -> tuple[np.ndarray, float]:
     return labels != keep, float(counts[keep] / counts.sum())
 
 
-def _family(build: Callable[..., np.ndarray]) -> Family:
-    """Turn a raw builder ``build(h, w, rng, **params)`` into a checked family."""
+def _family(
+    build: Callable[..., np.ndarray] | None = None,
+    *,
+    free_range: tuple[float, float] = _FREE_RANGE,
+) -> Family:
+    """Turn a raw builder ``build(h, w, rng, **params)`` into a checked family.
+
+    Use as ``@_family`` (free fraction in ``[0.35, 0.9]``) or as
+    ``@_family(free_range=(lo, hi))`` for a family with its own bounds.
+    """
+    if build is None:
+        return functools.partial(_family, free_range=free_range)
 
     @functools.wraps(build)
     def family(shape, rng: np.random.Generator, **params) -> np.ndarray:
@@ -79,12 +89,12 @@ def _family(build: Callable[..., np.ndarray]) -> Family:
             raw = build(h, w, rng, **params)
             occ, largest = connect_free_space(raw)
             free = 1.0 - np.count_nonzero(occ) / occ.size
-            if largest >= _MIN_LARGEST_SHARE and _FREE_RANGE[0] <= free <= _FREE_RANGE[1]:
+            if largest >= _MIN_LARGEST_SHARE and free_range[0] <= free <= free_range[1]:
                 return occ
         raise InvalidMapError(
             f"family {build.__name__!r} could not make an acceptable {h}x{w} map in "
             f"{_MAX_ATTEMPTS} attempts (last: free fraction {free:.2f}, largest component "
-            f"{largest:.0%} of free space; need free in [{_FREE_RANGE[0]}, {_FREE_RANGE[1]}] "
+            f"{largest:.0%} of free space; need free in [{free_range[0]}, {free_range[1]}] "
             f"and >= {_MIN_LARGEST_SHARE:.0%}); check the parameters {params!r}"
         )
 

@@ -9,6 +9,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 import numpy as np
+from scipy import ndimage
 
 
 def _cells(s: int, lo: float, hi: float, rng: np.random.Generator, minimum: int = 1) -> int:
@@ -125,3 +126,72 @@ def _wall_rows(
     t = _cells(s, *wall_fraction, rng)
     centre = (i + 1) * strip + rng.uniform(-jitter, jitter) * strip
     return int(np.clip(round(centre - t / 2), 1, h - t - 1)), t
+
+
+REFERENCE_SIDE = 256
+"""Map side at which the feature sizes of the general families are quoted (in cells)."""
+
+
+def _scaled(cells_at_256: float, s: int, minimum: int = 1) -> int:
+    """``cells_at_256`` cells of a 256-cell side, scaled to a short side ``s``, rounded."""
+    return max(minimum, round(cells_at_256 * s / REFERENCE_SIDE))
+
+
+def _log_uniform(lo: float, hi: float, rng: np.random.Generator) -> float:
+    """A draw from ``[lo, hi]`` uniform in ``log``: small and large scales equally often."""
+    return float(np.exp(rng.uniform(np.log(lo), np.log(hi))))
+
+
+def _round_blobs(h: int, w: int, n: int, radius: float, rng: np.random.Generator) -> np.ndarray:
+    """An ``(h, w)`` bool grid of ``n`` discs of ``radius`` cells at random cells.
+
+    One distance transform draws them all (fast for thousands of small discs).
+    """
+    centres = np.ones((h, w), dtype=bool)
+    centres[rng.integers(0, h, n), rng.integers(0, w, n)] = False
+    return ndimage.distance_transform_edt(centres) <= max(0.5, radius)
+
+
+def _thick_segment(occ: np.ndarray, p0, p1, width: float, value: bool = False) -> None:
+    """Set the cells whose centres lie within ``width / 2`` of the segment ``p0 -> p1``.
+
+    ``p0`` and ``p1`` are ``(row, col)`` points; the band has round ends.
+    """
+    (r0, c0), (r1, c1) = p0, p1
+    h, w = occ.shape
+    rad = width / 2
+    a0, a1 = max(0, int(min(r0, r1) - rad)), min(h, int(max(r0, r1) + rad) + 2)
+    b0, b1 = max(0, int(min(c0, c1) - rad)), min(w, int(max(c0, c1) + rad) + 2)
+    if a1 <= a0 or b1 <= b0:
+        return
+    yy = np.arange(a0, a1)[:, None] + 0.5
+    xx = np.arange(b0, b1)[None, :] + 0.5
+    dr, dc = r1 - r0, c1 - c0
+    length2 = dr * dr + dc * dc
+    u = np.clip(((yy - r0) * dr + (xx - c0) * dc) / length2, 0.0, 1.0) if length2 else 0.0
+    d2 = (yy - (r0 + u * dr)) ** 2 + (xx - (c0 + u * dc)) ** 2
+    occ[a0:a1, b0:b1][d2 <= rad * rad] = value
+
+
+def _weighted_voronoi(h: int, w: int, sites: np.ndarray, weight: np.ndarray) -> np.ndarray:
+    """``(h, w)`` index of the site nearest each cell, distances divided by ``weight``.
+
+    ``sites`` is ``(k, 2)`` ``(row, col)`` points and ``weight`` ``(k,)``; unequal weights
+    curve the borders. Worked out on every second cell and blown up, so the borders step
+    by two cells: callers draw them at least that wide.
+    """
+    yy = np.arange(0, h, 2, dtype=np.float32)[:, None] + 1.0
+    xx = np.arange(0, w, 2, dtype=np.float32)[None, :] + 1.0
+    site = sites.astype(np.float32)
+    w2 = (weight.astype(np.float32) ** 2)[:, None, None]
+    d2 = (yy[None] - site[:, 0, None, None]) ** 2 + (xx[None] - site[:, 1, None, None]) ** 2
+    label = np.argmin(d2 / w2, axis=0)
+    return np.repeat(np.repeat(label, 2, axis=0), 2, axis=1)[:h, :w]
+
+
+def _label_borders(label: np.ndarray) -> np.ndarray:
+    """``(H, W)`` bool: cells whose right or lower neighbour has another label."""
+    border = np.zeros(label.shape, dtype=bool)
+    border[:, :-1] |= label[:, 1:] != label[:, :-1]
+    border[:-1, :] |= label[1:, :] != label[:-1, :]
+    return border

@@ -51,6 +51,22 @@ def maze(
     t = int(np.clip(round(pitch * rng.uniform(*wall_ratio)), 1, 3))
     nr = max(2, min(round(h / pitch), (h - 1) // 3))
     nc = max(2, min(round(w / pitch), (w - 1) // 3))
+    pic = _maze_picture(nr, nc, braid, rng)
+    reps_r = _lattice_repeats(h, nr, t, rng)
+    reps_c = _lattice_repeats(w, nc, t, rng)
+    return np.repeat(np.repeat(pic, reps_r, axis=0), reps_c, axis=1)
+
+
+def _maze_picture(
+    nr: int, nc: int, braid: tuple[float, float], rng: np.random.Generator
+) -> np.ndarray:
+    """A braided random spanning-tree maze on ``nr x nc`` cells as a small picture.
+
+    Returns an ``(2 nr + 1, 2 nc + 1)`` bool array, ``True`` = wall: odd rows and
+    columns are cells, even ones walls. The passages form a uniform random spanning tree
+    (a minimum spanning tree with random weights); a share ``U(*braid)`` of the remaining
+    inner walls is then removed to add loops.
+    """
     # Uniform spanning tree over the nr x nc lattice: right edges then down edges.
     idx = np.arange(nr * nc).reshape(nr, nc)
     src = np.concatenate([idx[:, :-1].ravel(), idx[:-1, :].ravel()])
@@ -72,14 +88,11 @@ def maze(
     n_braid = round(rng.uniform(*braid) * closed.size)
     if n_braid:
         is_open[rng.choice(closed, n_braid, replace=False)] = True
-    # Small lattice picture: odd rows/cols are cells, even ones walls.
     pic = np.ones((2 * nr + 1, 2 * nc + 1), dtype=bool)
     pic[1::2, 1::2] = False
     pic[1::2, 2:-1:2] = ~is_open[:n_right].reshape(nr, nc - 1)
     pic[2:-1:2, 1::2] = ~is_open[n_right:].reshape(nr - 1, nc)
-    reps_r = _lattice_repeats(h, nr, t, rng)
-    reps_c = _lattice_repeats(w, nc, t, rng)
-    return np.repeat(np.repeat(pic, reps_r, axis=0), reps_c, axis=1)
+    return pic
 
 
 def _lattice_repeats(length: int, n: int, t: int, rng: np.random.Generator) -> np.ndarray:
