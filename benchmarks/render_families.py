@@ -1,8 +1,9 @@
 """Render one example per map family and time the generators.
 
 Writes ``docs/images/family-<name>.png`` (one problem per family: map, start, goal and,
-when :mod:`rpnn.oracle` is available, the exact optimal path and its promising region)
-and ``docs/images/families.png`` (all families in one grid), then prints the mean
+when :mod:`rpnn.oracle` is available, the exact optimal path and its promising region),
+``docs/images/families.png`` (the CEMP families in one grid) and
+``docs/images/families-general.png`` (the general families), then prints the mean
 generation time per family (map + connectivity fix-up, and map + problem sampling).
 
 For each family the example is the problem, among a few sampled ones, whose optimal
@@ -22,7 +23,14 @@ from pathlib import Path
 
 import numpy as np
 
-from rpnn.maps.families import FAMILIES, generate_map, sample_problem
+from rpnn.maps.families import (
+    CEMP_FAMILIES,
+    FAMILIES,
+    FAMILY_MIXES,
+    GENERAL_FAMILIES,
+    generate_map,
+    sample_problem,
+)
 from rpnn.viz import render_problem, save_problem_figure
 
 try:
@@ -31,9 +39,20 @@ except ImportError:  # the oracle is optional for this script
     shortest_path = None
 
 
+GRIDS = {"cemp": "families.png", "general": "families-general.png"}
+"""Gallery grid file per family mix."""
+
+
+def _seed_index(family: str) -> int:
+    """A family's seed index: CEMP families keep the one they had before the general ones."""
+    if family in CEMP_FAMILIES:
+        return sorted(CEMP_FAMILIES).index(family)
+    return len(CEMP_FAMILIES) + sorted(GENERAL_FAMILIES).index(family)
+
+
 def example(family: str, shape: tuple[int, int], seed: int, candidates: int) -> dict:
     """Map, problem and (if available) optimal path and region for one family."""
-    rng = np.random.default_rng(np.random.SeedSequence([seed, sorted(FAMILIES).index(family)]))
+    rng = np.random.default_rng(np.random.SeedSequence([seed, _seed_index(family)]))
     grid = generate_map(family, shape, rng)
     best = None
     for _ in range(candidates if shortest_path is not None else 1):
@@ -77,32 +96,14 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", type=Path, default=Path("docs/images"))
     parser.add_argument("--candidates", type=int, default=6, help="problems tried per family")
     parser.add_argument("--time-maps", type=int, default=300, help="maps per family timed")
+    parser.add_argument(
+        "--mix", choices=sorted(GRIDS), action="append", help="gallery to draw (default both)"
+    )
     args = parser.parse_args(argv)
     shape = (args.size, args.size)
     args.out.mkdir(parents=True, exist_ok=True)
-
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
-
-    names = list(FAMILIES)
-    ncols = 4
-    nrows = -(-len(names) // ncols)
-    grid_fig = Figure(figsize=(2.4 * ncols, 2.75 * nrows), dpi=100)
-    FigureCanvasAgg(grid_fig)
-    axes = grid_fig.subplots(nrows, ncols, squeeze=False).ravel()
-    for ax, name in zip(axes, names, strict=False):
-        ex = example(name, shape, args.seed, args.candidates)
-        kwargs = {"path_xy": ex["path_xy"], "region": ex["region"]}
-        title = name if "cost" not in ex else f"{name}  c*={ex['cost']:.0f}"
-        save_problem_figure(args.out / f"family-{name}.png", ex["problem"], title=title, **kwargs)
-        render_problem(ax, ex["problem"], marker_size=5.0, **kwargs)
-        ax.set_title(name, fontsize=10)
-        print(f"wrote {args.out / f'family-{name}.png'}  cost/straight {ex['ratio']:.3f}")
-    for ax in axes[len(names) :]:
-        ax.axis("off")
-    grid_fig.tight_layout(pad=0.4)
-    grid_fig.savefig(args.out / "families.png", dpi=100)
-    print(f"wrote {args.out / 'families.png'}")
+    for mix in args.mix or list(GRIDS):
+        _gallery(FAMILY_MIXES[mix], args.out, GRIDS[mix], shape, args.seed, args.candidates)
     if shortest_path is None:
         print("rpnn.oracle not available: pictures show no optimal path or region")
 
@@ -111,6 +112,31 @@ def main(argv: list[str] | None = None) -> int:
     for name, (gen, both) in timings(shape, args.time_maps, args.seed).items():
         print(f"{name:12s} {gen:14.2f} {both:14.2f}")
     return 0
+
+
+def _gallery(names, out: Path, grid_name: str, shape, seed: int, candidates: int) -> None:
+    """One image per family of ``names`` into ``out`` and all of them in ``out / grid_name``."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    ncols = 4
+    nrows = -(-len(names) // ncols)
+    grid_fig = Figure(figsize=(2.4 * ncols, 2.75 * nrows), dpi=100)
+    FigureCanvasAgg(grid_fig)
+    axes = grid_fig.subplots(nrows, ncols, squeeze=False).ravel()
+    for ax, name in zip(axes, names, strict=False):
+        ex = example(name, shape, seed, candidates)
+        kwargs = {"path_xy": ex["path_xy"], "region": ex["region"]}
+        title = name if "cost" not in ex else f"{name}  c*={ex['cost']:.0f}"
+        save_problem_figure(out / f"family-{name}.png", ex["problem"], title=title, **kwargs)
+        render_problem(ax, ex["problem"], marker_size=5.0, **kwargs)
+        ax.set_title(name, fontsize=10)
+        print(f"wrote {out / f'family-{name}.png'}  cost/straight {ex['ratio']:.3f}")
+    for ax in axes[len(names) :]:
+        ax.axis("off")
+    grid_fig.tight_layout(pad=0.4)
+    grid_fig.savefig(out / grid_name, dpi=100)
+    print(f"wrote {out / grid_name}")
 
 
 if __name__ == "__main__":
