@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 import hashlib
+import json
 
 import numpy as np
 import pytest
 from scipy import ndimage
 
+from rpnn.cli import main
 from rpnn.data.layout import GenerationConfig
 from rpnn.errors import ConfigError
 from rpnn.geometry import segment_is_free
@@ -224,3 +226,12 @@ def test_floorplan_doors_1_to_3_and_walls_1_to_3():
             assert 1 <= sides[0] <= 3 and sides[1] <= 3  # door width and wall thickness
             door_widths.add(sides[0])
     assert door_widths == {1, 2, 3}
+
+
+def test_generate_cli_takes_a_mix_or_a_list(tmp_path):
+    out = tmp_path / "d"
+    args = ["generate", "--out", str(out), "--count", "7", "--size", "64", "--no-progress"]
+    assert main([*args, "--families", "general,maze"]) == 0
+    manifest = json.loads((out / "manifest.json").read_text())
+    assert manifest["families"] == [*GENERAL_FAMILIES, "maze"]
+    assert main(["generate", "--out", str(tmp_path / "e"), "--count", "1", "--families", "x"]) == 2
