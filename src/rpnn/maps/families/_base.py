@@ -2,7 +2,8 @@
 
 :func:`_family` turns a raw builder ``build(h, w, rng, **params)`` into a family
 ``family(shape, rng, **params)`` that redraws until the map is acceptable (see
-:mod:`rpnn.maps.families`); :func:`_oriented` lets a builder of horizontal structures
+:mod:`rpnn.maps.families`; ``@_family(free_range=(lo, hi))`` gives a family its own
+free-fraction bounds); :func:`_oriented` lets a builder of horizontal structures
 draw vertical ones half the time.
 """
 

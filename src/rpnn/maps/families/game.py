@@ -53,9 +53,10 @@ def game(
     areas : (int, int)
         Range of the number of open areas.
     rock : (float, float)
-        Range of the rock thickness between areas, in cells at a 256-cell short side.
+        Range of the rock thickness between areas, in cells at a 256-cell short side
+        (at least 2 cells).
     passes : (float, float)
-        Range of pass widths, in cells at a 256-cell short side.
+        Range of pass widths, in cells at a 256-cell short side (at least 2 cells).
     extra_passes : float
         Share of the non-tree neighbour pairs that also get a pass.
     clutter : (float, float)
@@ -78,7 +79,7 @@ def game(
     keep = pairs[_tree_and_extras(k, pairs, extra_passes, rng)]
     cut = np.zeros((h, w), dtype=bool)
     for a, b in keep.tolist():
-        width = max(1.0, _log_uniform(*passes, rng) * s / 256)
+        width = max(2.0, _log_uniform(*passes, rng) * s / 256)  # 1 would pinch diagonally
         _thick_segment(cut, sites[a], sites[b], width, True)
     occ &= ~cut
     forbid = ndimage.binary_dilation(cut, iterations=2) | occ

@@ -59,7 +59,9 @@ def maze_wide(
     return np.repeat(np.repeat(pic, reps_r, axis=0), reps_c, axis=1)
 
 
-def _repeats(length: int, n: int, c: int, t: int, c_max: int, rng) -> np.ndarray:
+def _repeats(
+    length: int, n: int, c: int, t: int, c_max: int, rng: np.random.Generator
+) -> np.ndarray:
     """Repeat counts: ``n + 1`` walls of ``t`` and ``n`` corridors of ``c`` to ``c_max``.
 
     The ``length - n c - (n + 1) t`` spare cells widen random corridors by one cell at a
