@@ -27,6 +27,7 @@ COMMANDS: dict[str, str] = {
     "reproduce": "rpnn.commands.reproduce",
     "bench": "rpnn.commands.bench",
     "demo": "rpnn.commands.demo",
+    "serve": "rpnn.commands.serve",
 }
 
 
