@@ -22,6 +22,7 @@ from fastapi import FastAPI, File, Form, Request, UploadFile
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import FileResponse, JSONResponse, Response
 from fastapi.staticfiles import StaticFiles
+from starlette.exceptions import HTTPException
 
 from rpnn.errors import RpnnError
 from rpnn.serve import handlers
@@ -152,6 +153,10 @@ def _add_error_handlers(app: FastAPI, config: ServeConfig) -> None:
             where = ".".join(str(p) for p in err.get("loc", ()) if p != "body") or "body"
             parts.append(f"{where}: {err.get('msg', 'invalid')}")
         return _error(422, "ValidationError", "; ".join(parts))
+
+    @app.exception_handler(HTTPException)
+    async def http_error(request: Request, exc: HTTPException) -> JSONResponse:
+        return _error(exc.status_code, "HTTPError", str(exc.detail))
 
     @app.exception_handler(_Busy)
     async def busy(request: Request, exc: _Busy) -> JSONResponse:

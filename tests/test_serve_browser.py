@@ -1,0 +1,143 @@
+"""The planning page in a real browser: Playwright drives Debian's ``chromium`` headless
+against ``rpnn serve`` on 127.0.0.1 (Playwright's own browser downloads are not used).
+
+Generate a map, place a start and a goal by clicking, run two planners, check the panel's
+numbers against the library's result and the path's pixels on the canvas, take a
+screenshot (also written to ``$RPNN_SERVE_SCREENSHOT`` when set: README's image), then
+put the start in an obstacle and read the error on the page.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import rpnn
+from rpnn.maps.families import FAMILIES, generate_map
+from rpnn.oracle import shortest_path
+from rpnn.serve import ServeConfig, background_server
+
+sync_api = pytest.importorskip("playwright.sync_api", reason="the playwright package is missing")
+
+CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
+FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+         "--disable-background-networking", "--disable-component-update", "--disable-sync"]  # fmt: skip
+PATH_RGB = (230, 0, 126)  # COLORS.path of app.js
+SIDE, MAP_SEED, RUN_SEED, BUDGET = 64, 1, 2, 3000
+
+
+@pytest.fixture(scope="module")
+def page(tmp_path_factory):
+    if not Path(CHROMIUM).exists():
+        pytest.skip(
+            "Debian's chromium is not installed (make test installs it with apt-get when it "
+            "runs as root or with sudo)"
+        )
+    profile = tmp_path_factory.mktemp("chromium-profile")  # empty: no state between runs
+    with sync_api.sync_playwright() as pw, background_server(ServeConfig(port=0)) as url:
+        context = pw.chromium.launch_persistent_context(
+            str(profile), executable_path=CHROMIUM, headless=True, args=FLAGS,
+            viewport={"width": 1280, "height": 800},
+        )  # fmt: skip
+        page = context.new_page()
+        page.goto(url)
+        page.wait_for_function("document.querySelectorAll('#family option').length > 0")
+        yield page
+        context.close()
+
+
+def click_cell(page, canvas: str, xy, side: int) -> None:
+    box = page.locator(canvas).bounding_box()
+    page.mouse.click(
+        box["x"] + xy[0] / side * box["width"], box["y"] + xy[1] / side * box["height"]
+    )
+
+
+def canvas_rgb(page, canvas: str, xy, side: int) -> tuple[int, int, int]:
+    return tuple(page.evaluate(
+        """([id, x, y, side]) => { const c = document.getElementById(id);
+             const s = c.width / side;
+             return Array.from(c.getContext('2d').getImageData(Math.floor(x * s),
+                               Math.floor(y * s), 1, 1).data.slice(0, 3)); }""",
+        [canvas, xy[0], xy[1], side],
+    ))  # fmt: skip
+
+
+def path_probe(path) -> tuple[float, float]:
+    """The middle of the path's longest segment: away from both markers."""
+    pts = np.asarray(path)
+    k = int(np.argmax(np.linalg.norm(np.diff(pts, axis=0), axis=1)))
+    return tuple((pts[k] + pts[k + 1]) / 2)
+
+
+def test_generate_place_run_two_planners_and_read_the_panel(page, tmp_path):
+    family = list(FAMILIES)[0]
+    page.fill("#map-width", str(SIDE))
+    page.fill("#map-height", str(SIDE))
+    page.select_option("#family", family)
+    page.fill("#map-seed", str(MAP_SEED))
+    page.click("#generate")
+    page.wait_for_function(f"rpnnState.width === {SIDE} && rpnnState.start !== null")
+    occ = np.array(page.evaluate("Array.from(rpnnState.occ)"), dtype=bool).reshape(SIDE, SIDE)
+    gridmap = generate_map(family, (SIDE, SIDE), np.random.default_rng(MAP_SEED))
+    np.testing.assert_array_equal(occ, gridmap.occupancy)
+
+    # Place the start and goal by clicking: the sampled pair, swapped.
+    sampled_start, sampled_goal = page.evaluate("[rpnnState.start, rpnnState.goal]")
+    page.check("input[name=tool][value=start]")
+    click_cell(page, "#canvas-0", sampled_goal, SIDE)
+    click_cell(page, "#canvas-0", sampled_start, SIDE)  # the tool moved on to the goal
+    assert page.evaluate("[rpnnState.start, rpnnState.goal]") == [sampled_goal, sampled_start]
+
+    page.select_option("#planner-a", "rrt-star")
+    page.select_option("#planner-b", "rpnn-rrt-star")
+    page.fill("#seed", str(RUN_SEED))
+    page.fill("#budget", str(BUDGET))
+    page.click("#run")
+    page.wait_for_function("rpnnState.results[0] && rpnnState.results[1]", timeout=60_000)
+    assert page.locator("#error").is_hidden()
+
+    problem = rpnn.PlanningProblem(gridmap, tuple(sampled_goal), tuple(sampled_start))
+    c_star = shortest_path(problem).cost
+    assert page.text_content("#c-star").startswith(f"c* = {c_star:.2f}")
+    results = page.evaluate("rpnnState.results")
+    for k, name in enumerate(["rrt-star", "rpnn-rrt-star"]):
+        want = rpnn.plan(problem, name, seed=RUN_SEED, max_samples=BUDGET, c_star=c_star)
+        assert page.text_content(f"#col-{k}") == name
+        assert page.text_content(f"#r-samples-{k}") == str(want.samples)
+        assert page.text_content(f"#r-vertices-{k}") == str(want.vertices)
+        if want.solved:
+            assert page.text_content(f"#r-cost-{k}") == f"{want.cost:.2f}"
+            assert page.text_content(f"#r-ratio-{k}") == f"{want.cost / c_star:.4f}"
+            assert canvas_rgb(page, f"canvas-{k}", path_probe(results[k]["path"]), SIDE) == PATH_RGB
+        assert page.text_content(f"#r-success-{k}") == (
+            "yes" if want.success else "solved" if want.solved else "no"
+        )
+    assert float(page.text_content("#r-inference-1")) > 0  # the neural planner's column
+    assert page.text_content("#r-inference-0") == "–"
+    assert page.evaluate("rpnnState.heat[1] !== null && rpnnState.heat[0] === null")
+
+    shot = tmp_path / "serve.png"
+    page.screenshot(path=str(shot))
+    assert shot.stat().st_size > 10_000
+    if os.environ.get("RPNN_SERVE_SCREENSHOT"):
+        shutil.copy(shot, os.environ["RPNN_SERVE_SCREENSHOT"])
+
+    # Hiding the path takes it off the canvas.
+    solved = [k for k in (0, 1) if results[k]["cost"] is not None]
+    page.uncheck("#show-path")
+    for k in solved:
+        assert canvas_rgb(page, f"canvas-{k}", path_probe(results[k]["path"]), SIDE) != PATH_RGB
+    page.check("#show-path")
+
+    # A start inside an obstacle: the page says so in words.
+    rr, cc = np.argwhere(occ[1:-1, 1:-1])[0] + 1
+    page.check("input[name=tool][value=start]")
+    click_cell(page, "#canvas-0", (cc + 0.5, rr + 0.5), SIDE)
+    page.click("#run")
+    page.wait_for_selector("#error:not([hidden])")
+    assert "obstacle" in page.text_content("#error")

@@ -1,0 +1,88 @@
+"""``rpnn serve`` over a real socket on 127.0.0.1: concurrent plan requests all answered
+correctly (none lost, each equal to the library's result for its seed), and the event
+loop answers while every worker computes."""
+
+from __future__ import annotations
+
+import http.client
+import json
+import threading
+from urllib.parse import urlsplit
+
+import numpy as np
+
+import rpnn
+from rpnn.maps import GridMap, PlanningProblem
+from rpnn.oracle import shortest_path
+from rpnn.serve import ServeConfig, background_server
+from rpnn.serve import handlers as serve_handlers
+from rpnn.serve.codec import encode_map
+from rpnn.serve.load import post_all
+
+CONCURRENT = 16
+
+
+def wall_problem() -> PlanningProblem:
+    occ = np.zeros((64, 64), dtype=bool)
+    occ[:56, 32] = True
+    return PlanningProblem(GridMap(occ), (10.5, 5.5), (53.5, 5.5))
+
+
+def _get(url: str, path: str) -> tuple[int, object]:
+    parts = urlsplit(url)
+    conn = http.client.HTTPConnection(parts.hostname, parts.port, timeout=30)
+    try:
+        conn.request("GET", path)
+        response = conn.getresponse()
+        return response.status, json.loads(response.read())
+    finally:
+        conn.close()
+
+
+def test_concurrent_plans_are_all_answered_correctly():
+    problem = wall_problem()
+    c_star = shortest_path(problem).cost
+    shared = {"map": encode_map(problem.map), "start": list(problem.start_xy),
+              "goal": list(problem.goal_xy)}  # fmt: skip
+    runs = [("rrt-star" if i % 4 else "rpnn-rrt-star", i % 5) for i in range(CONCURRENT)]
+    bodies = [
+        {"problem": shared, "planner": name, "seed": seed, "max_samples": 1500,
+         "c_star": c_star, "tree": False}
+        for name, seed in runs
+    ]  # fmt: skip
+    expected = {
+        run: rpnn.plan(problem, run[0], seed=run[1], max_samples=1500, c_star=c_star)
+        for run in set(runs)
+    }
+    with background_server(ServeConfig(port=0, workers=4)) as url:
+        replies = post_all(url, "/api/plan", bodies, concurrency=CONCURRENT)
+    assert [r.status for r in replies] == [200] * CONCURRENT, [r.body for r in replies]
+    for (name, seed), reply in zip(runs, replies):
+        want = expected[name, seed]
+        assert (reply.body["planner"], reply.body["seed"]) == (name, seed)
+        assert reply.body["cost"] == want.cost and reply.body["samples"] == want.samples
+        assert reply.body["path"] == want.path_xy.tolist()
+
+
+def test_the_event_loop_answers_while_every_worker_computes(monkeypatch):
+    release, entered = threading.Event(), threading.Event()
+
+    def blocked(body, config):
+        entered.set()
+        assert release.wait(30)
+        return {"cost": 1.0}
+
+    monkeypatch.setattr(serve_handlers, "oracle", blocked)
+    problem = wall_problem()
+    body = {"problem": {"map": encode_map(problem.map), "start": [10.5, 5.5], "goal": [53.5, 5.5]}}
+    with background_server(ServeConfig(port=0, workers=1)) as url:
+        replies: list = []
+        worker = threading.Thread(target=lambda: replies.extend(post_all(url, "/api/oracle",
+                                                                         [body], 1)))  # fmt: skip
+        worker.start()
+        assert entered.wait(30)
+        status, families = _get(url, "/api/families")  # the only worker is busy
+        release.set()
+        worker.join(30)
+    assert status == 200 and families
+    assert replies[0].status == 200 and replies[0].body == {"cost": 1.0}
