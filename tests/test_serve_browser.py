@@ -24,8 +24,16 @@ from rpnn.serve import ServeConfig, background_server
 sync_api = pytest.importorskip("playwright.sync_api", reason="the playwright package is missing")
 
 CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
-FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-         "--disable-background-networking", "--disable-component-update", "--disable-sync"]  # fmt: skip
+FLAGS = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+]
 PATH_RGB = (230, 0, 126)  # COLORS.path of app.js
 SIDE, MAP_SEED, RUN_SEED, BUDGET = 64, 1, 2, 3000
 
@@ -40,9 +48,12 @@ def page(tmp_path_factory):
     profile = tmp_path_factory.mktemp("chromium-profile")  # empty: no state between runs
     with sync_api.sync_playwright() as pw, background_server(ServeConfig(port=0)) as url:
         context = pw.chromium.launch_persistent_context(
-            str(profile), executable_path=CHROMIUM, headless=True, args=FLAGS,
+            str(profile),
+            executable_path=CHROMIUM,
+            headless=True,
+            args=FLAGS,
             viewport={"width": 1280, "height": 800},
-        )  # fmt: skip
+        )
         page = context.new_page()
         page.goto(url)
         page.wait_for_function("document.querySelectorAll('#family option').length > 0")
@@ -58,13 +69,15 @@ def click_cell(page, canvas: str, xy, side: int) -> None:
 
 
 def canvas_rgb(page, canvas: str, xy, side: int) -> tuple[int, int, int]:
-    return tuple(page.evaluate(
-        """([id, x, y, side]) => { const c = document.getElementById(id);
+    return tuple(
+        page.evaluate(
+            """([id, x, y, side]) => { const c = document.getElementById(id);
              const s = c.width / side;
              return Array.from(c.getContext('2d').getImageData(Math.floor(x * s),
                                Math.floor(y * s), 1, 1).data.slice(0, 3)); }""",
-        [canvas, xy[0], xy[1], side],
-    ))  # fmt: skip
+            [canvas, xy[0], xy[1], side],
+        )
+    )
 
 
 def path_probe(path) -> tuple[float, float]:

@@ -58,11 +58,13 @@ def mutated(data: bytes):
     n = len(data)
     return st.one_of(
         st.integers(0, n).map(lambda k: data[:k]),
-        st.lists(st.tuples(st.integers(0, n - 1), st.integers(0, 255)), min_size=1, max_size=8)
-        .map(lambda edits: _edit(data, edits)),
-        st.tuples(st.integers(0, n), st.binary(min_size=1, max_size=16))
-        .map(lambda t: data[: t[0]] + t[1] + data[t[0] :]),
-    )  # fmt: skip
+        st.lists(st.tuples(st.integers(0, n - 1), st.integers(0, 255)), min_size=1, max_size=8).map(
+            lambda edits: _edit(data, edits)
+        ),
+        st.tuples(st.integers(0, n), st.binary(min_size=1, max_size=16)).map(
+            lambda t: data[: t[0]] + t[1] + data[t[0] :]
+        ),
+    )
 
 
 def _edit(data: bytes, edits) -> bytes:
@@ -107,8 +109,9 @@ def test_movingai_map_parser(data):
 @given(scen=st.one_of(st.binary(max_size=256), mutated(VALID_SCEN)), index=st.integers(-2, 3))
 def test_movingai_scen_parser(scen, index):
     try:
-        _, problem = read_upload("m.map", VALID_MAP, max_side=64, scen_name="m.scen",
-                                 scen_data=scen, index=index)  # fmt: skip
+        _, problem = read_upload(
+            "m.map", VALID_MAP, max_side=64, scen_name="m.scen", scen_data=scen, index=index
+        )
     except RpnnError as err:
         assert str(err)
     else:
@@ -130,10 +133,11 @@ def test_map_codec(height, width, bits):
 
 JSON_VALUES = st.recursive(
     st.none() | st.booleans() | st.integers() | st.floats(allow_nan=False) | st.text(max_size=8),
-    lambda inner: st.lists(inner, max_size=4) | st.dictionaries(st.text(max_size=8), inner,
-                                                                 max_size=4),
+    lambda inner: (
+        st.lists(inner, max_size=4) | st.dictionaries(st.text(max_size=8), inner, max_size=4)
+    ),
     max_leaves=12,
-)  # fmt: skip
+)
 ENDPOINTS = ["/api/plan", "/api/oracle", "/api/predict", "/api/maps/generate", "/api/problem.png"]
 
 
@@ -151,10 +155,25 @@ def test_endpoints_take_truncated_and_mutated_bodies(client, path, body):
 
 @FUZZ
 @given(
-    field=st.sampled_from(["planner", "seed", "bias", "max_samples", "epsilon", "time_limit",
-                           "c_star", "tree", "start", "goal", "height", "width", "bits"]),
+    field=st.sampled_from(
+        [
+            "planner",
+            "seed",
+            "bias",
+            "max_samples",
+            "epsilon",
+            "time_limit",
+            "c_star",
+            "tree",
+            "start",
+            "goal",
+            "height",
+            "width",
+            "bits",
+        ]
+    ),
     value=JSON_VALUES,
-)  # fmt: skip
+)
 def test_plan_takes_any_field_value(client, field, value):
     body = json.loads(json.dumps(GOOD_BODY))
     if field in ("start", "goal"):
@@ -176,8 +195,9 @@ def test_upload_endpoint_takes_any_file(client, name, data, index):
     files = {"map": (name or "x", data)}
     if index is not None:
         files["scen"] = ("s.scen", VALID_SCEN)
-    response = client.post("/api/maps/upload", files=files,
-                           data={} if index is None else {"index": index})  # fmt: skip
+    response = client.post(
+        "/api/maps/upload", files=files, data={} if index is None else {"index": index}
+    )
     assert_answer(response)
 
 

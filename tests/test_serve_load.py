@@ -42,14 +42,23 @@ def _get(url: str, path: str) -> tuple[int, object]:
 def test_concurrent_plans_are_all_answered_correctly():
     problem = wall_problem()
     c_star = shortest_path(problem).cost
-    shared = {"map": encode_map(problem.map), "start": list(problem.start_xy),
-              "goal": list(problem.goal_xy)}  # fmt: skip
+    shared = {
+        "map": encode_map(problem.map),
+        "start": list(problem.start_xy),
+        "goal": list(problem.goal_xy),
+    }
     runs = [("rrt-star" if i % 4 else "rpnn-rrt-star", i % 5) for i in range(CONCURRENT)]
     bodies = [
-        {"problem": shared, "planner": name, "seed": seed, "max_samples": 1500,
-         "c_star": c_star, "tree": False}
+        {
+            "problem": shared,
+            "planner": name,
+            "seed": seed,
+            "max_samples": 1500,
+            "c_star": c_star,
+            "tree": False,
+        }
         for name, seed in runs
-    ]  # fmt: skip
+    ]
     expected = {
         run: rpnn.plan(problem, run[0], seed=run[1], max_samples=1500, c_star=c_star)
         for run in set(runs)
@@ -77,8 +86,9 @@ def test_the_event_loop_answers_while_every_worker_computes(monkeypatch):
     body = {"problem": {"map": encode_map(problem.map), "start": [10.5, 5.5], "goal": [53.5, 5.5]}}
     with background_server(ServeConfig(port=0, workers=1)) as url:
         replies: list = []
-        worker = threading.Thread(target=lambda: replies.extend(post_all(url, "/api/oracle",
-                                                                         [body], 1)))  # fmt: skip
+        worker = threading.Thread(
+            target=lambda: replies.extend(post_all(url, "/api/oracle", [body], 1))
+        )
         worker.start()
         assert entered.wait(30)
         status, families = _get(url, "/api/families")  # the only worker is busy
