@@ -24,7 +24,7 @@ from rpnn.maps.io import (
     save_movingai_map,
     save_movingai_scen,
 )
-from rpnn.oracle import shortest_path
+from rpnn.oracle import default_region_radius, region_mask, shortest_path
 from rpnn.planners import PLANNERS, make_planner
 from rpnn.serve import STATIC, ServeConfig, asgi_app
 from rpnn.serve import handlers as serve_handlers
@@ -350,3 +350,18 @@ def test_config_and_command_line(capsys):
     with pytest.raises(SystemExit):
         main(["serve", "--help"])
     assert "--max-samples" in capsys.readouterr().out
+
+
+def test_region_planners_take_the_optimal_region(client):
+    problem = wall_problem()
+    planners = {p["name"]: p["needs_region"] for p in client.get("/api/planners").json()}
+    assert planners["region-rrt-star"] and not planners["rrt-star"]
+    assert not planners["rpnn-rrt-star"]
+    request = {"problem": problem_json(problem), "planner": "region-rrt-star", "max_samples": 500}
+    assert "needs a region" in error_of(client.post("/api/plan", json=request), 400, "ConfigError")
+    body = client.post("/api/plan", json={**request, "region": "optimal"}).json()
+    exact = shortest_path(problem)
+    truth = region_mask(problem.map.occupancy, exact.path_xy, default_region_radius((64, 64)))
+    direct = rpnn.plan(problem, "region-rrt-star", region=truth, max_samples=500)
+    assert body["cost"] == direct.cost and body["samples"] == direct.samples
+    assert decode_map(**body["region"], max_side=128).occupancy.tolist() == truth.tolist()

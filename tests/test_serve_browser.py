@@ -36,6 +36,7 @@ FLAGS = [
 ]
 PATH_RGB = (230, 0, 126)  # COLORS.path of app.js
 SIDE, MAP_SEED, RUN_SEED, BUDGET = 64, 1, 2, 3000
+JS_ERRORS: list[str] = []  # uncaught errors of the page's script
 
 
 @pytest.fixture(scope="module")
@@ -55,6 +56,7 @@ def page(tmp_path_factory):
             viewport={"width": 1280, "height": 800},
         )
         page = context.new_page()
+        page.on("pageerror", lambda err: JS_ERRORS.append(str(err)))
         page.goto(url)
         page.wait_for_function("document.querySelectorAll('#family option').length > 0")
         yield page
@@ -154,3 +156,51 @@ def test_generate_place_run_two_planners_and_read_the_panel(page, tmp_path):
     page.click("#run")
     page.wait_for_selector("#error:not([hidden])")
     assert "obstacle" in page.text_content("#error")
+    assert not JS_ERRORS
+
+
+def test_draw_on_a_blank_map_and_upload_a_movingai_map(page, tmp_path):
+    page.fill("#map-width", str(SIDE))
+    page.fill("#map-height", str(SIDE))
+    page.click("#blank")
+    page.wait_for_function(f"rpnnState.width === {SIDE} && rpnnState.start === null")
+    page.check("input[name=tool][value=draw]")
+    page.fill("#brush", "1")
+    box = page.locator("#canvas-0").bounding_box()
+    x = box["x"] + 32.5 / SIDE * box["width"]
+    page.mouse.move(x, box["y"] + 2)
+    page.mouse.down()
+    for y in np.linspace(2, 0.8 * box["height"], 40):
+        page.mouse.move(x, box["y"] + y)
+    page.mouse.up()
+    occ = np.array(page.evaluate("Array.from(rpnnState.occ)"), dtype=bool).reshape(SIDE, SIDE)
+    assert occ[:45, 32].all() and not occ[:, :30].any() and not occ[60:].any()
+
+    page.check("input[name=tool][value=start]")
+    click_cell(page, "#canvas-0", (10.5, 5.5), SIDE)
+    click_cell(page, "#canvas-0", (53.5, 5.5), SIDE)
+    page.select_option("#planner-a", "rrt-star")
+    page.select_option("#planner-b", "")
+    page.click("#run")
+    page.wait_for_function("rpnnState.results[0] !== null", timeout=60_000)
+    assert page.locator("#view-1").is_hidden()
+    problem = rpnn.PlanningProblem(rpnn.GridMap(occ), (10.5, 5.5), (53.5, 5.5))
+    assert page.evaluate("rpnnState.cStar") == shortest_path(problem).cost
+
+    # A Moving AI map with a scenario file and an index.
+    from rpnn.maps.io import MovingAIScenario, save_movingai_map, save_movingai_scen
+
+    save_movingai_map(problem.map, tmp_path / "drawn.map")
+    scen = MovingAIScenario(0, "drawn.map", SIDE, SIDE, (3.5, 60.5), (60.5, 60.5), 0.0)
+    save_movingai_scen([scen], tmp_path / "drawn.map.scen")
+    page.set_input_files("#upload-map", str(tmp_path / "drawn.map"))
+    page.set_input_files("#upload-scen", str(tmp_path / "drawn.map.scen"))
+    page.fill("#upload-index", "0")
+    page.click("#upload")
+    page.wait_for_function("rpnnState.start && rpnnState.start[1] === 60.5")
+    assert page.evaluate("[rpnnState.start, rpnnState.goal]") == [[3.5, 60.5], [60.5, 60.5]]
+    page.fill("#upload-index", "5")
+    page.click("#upload")
+    page.wait_for_selector("#error:not([hidden])")
+    assert "holds 1 scenarios" in page.text_content("#error")
+    assert not JS_ERRORS

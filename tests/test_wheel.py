@@ -90,3 +90,18 @@ def test_installed_wheel_trains_a_preset_and_reproduces(
     prov = json.loads((out / "provenance.json").read_text())
     assert prov["rpnn_version"] == version and prov["git_commit"] is None  # no checkout
     assert "git commit unknown" in (out / "report.md").read_text()
+
+
+@pytest.mark.slow
+def test_installed_wheel_serves_its_page(installed, tmp_path):
+    """The page's static files ship in the wheel and the installed app serves them."""
+    site, env = installed
+    probe = (
+        "import json; from fastapi.testclient import TestClient; from rpnn.serve import "
+        "STATIC, create_app; c = TestClient(create_app()); "
+        "print(json.dumps([str(STATIC), c.get('/').text, c.get('/static/app.js').status_code,"
+        " c.get('/static/style.css').status_code]))"
+    )
+    static, page, script, style = json.loads(_run([sys.executable, "-c", probe], env, tmp_path))
+    assert Path(static).is_relative_to(site)
+    assert "/static/app.js" in page and (script, style) == (200, 200)

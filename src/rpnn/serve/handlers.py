@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import io
 import threading
+from functools import cache
 
 import numpy as np
 from PIL import Image
@@ -19,7 +20,7 @@ from rpnn.guided import NEURAL_PLANNERS, model_of
 from rpnn.maps.families import FAMILIES, MIN_SIDE, generate_map, sample_problem
 from rpnn.maps.grid import GridMap, PlanningProblem
 from rpnn.maps.io import render_problem_rgb
-from rpnn.oracle import resolve_c_star, shortest_path
+from rpnn.oracle import default_region_radius, region_mask, resolve_c_star, shortest_path
 from rpnn.planners import PLANNERS, make_planner
 from rpnn.serve.codec import (
     check_side,
@@ -49,9 +50,24 @@ _MODEL_LOCK = threading.Lock()
 _TREE_DECIMALS = 3  # a thousandth of a cell is below a pixel at any zoom
 
 
+@cache
+def needs_region(name: str) -> bool:
+    """Whether planner ``name`` cannot run without a given region (the region planners:
+    building one without a region is the registry's ``ConfigError``)."""
+    try:
+        make_planner(name)
+    except ConfigError:
+        return True
+    return False
+
+
 def planners() -> list[dict]:
-    """Every planner of the registry: ``name``, ``neural``, ``model``."""
-    return [{"name": n, "neural": n in NEURAL_PLANNERS, "model": model_of(n)} for n in PLANNERS]
+    """Every planner of the registry: ``name``, ``neural``, ``model``, ``needs_region``."""
+    return [
+        {"name": n, "neural": n in NEURAL_PLANNERS, "model": model_of(n),
+         "needs_region": needs_region(n)}
+        for n in PLANNERS
+    ]  # fmt: skip
 
 
 def families() -> list[str]:
@@ -103,7 +119,8 @@ def oracle(body: OracleIn, config: ServeConfig) -> dict:
 def plan_run(body: PlanIn, config: ServeConfig) -> dict:
     """One run of :func:`rpnn.api.plan`: :meth:`PlanResult.to_dict`'s keys, plus
     ``c_star``, ``cost_ratio``, ``tree`` (``[[[x0, y0], [x1, y1]], ...]`` or ``None``),
-    ``region`` (the mask a neural planner sampled from, as a map, or ``None``)."""
+    ``region`` (the mask sampled from, as a map: a neural planner's, or the one given by
+    ``body.region``; else ``None``)."""
     if body.planner not in PLANNERS:
         raise ConfigError(f"unknown planner {body.planner!r}; valid: {', '.join(PLANNERS)}")
     if body.max_samples > config.max_samples:
@@ -114,9 +131,10 @@ def plan_run(body: PlanIn, config: ServeConfig) -> dict:
     problem = problem_of(body.problem, config)
     c_star = resolve_c_star("auto" if body.c_star is None else body.c_star, problem)
     time_limit = min(body.time_limit or config.max_time_s, config.max_time_s)
+    region = _region(body.region, problem)
     kwargs = dict(c_star=c_star, epsilon=body.epsilon, max_samples=body.max_samples,
                   time_limit=time_limit, seed=body.seed, bias=body.bias,
-                  record_tree=body.tree)  # fmt: skip
+                  record_tree=body.tree, region=region)  # fmt: skip
     if body.planner in NEURAL_PLANNERS:
         with _MODEL_LOCK:
             result = plan(problem, body.planner, **kwargs)
@@ -126,8 +144,18 @@ def plan_run(body: PlanIn, config: ServeConfig) -> dict:
     record["c_star"] = c_star
     record["cost_ratio"] = result.cost / c_star if result.solved else None
     record["tree"] = None if result.tree is None else np.round(result.tree, _TREE_DECIMALS).tolist()
-    record["region"] = None if result.region is None else encode_mask(result.region)
+    sampled = result.region if result.region is not None else region
+    record["region"] = None if sampled is None else encode_mask(sampled)
     return record
+
+
+def _region(kind: str, problem: PlanningProblem) -> np.ndarray | None:
+    """The region a run is given: none, or the exact label (free cells near the optimal
+    path, the training target)."""
+    if kind == "none":
+        return None
+    occ = problem.map.occupancy
+    return region_mask(occ, shortest_path(problem).path_xy, default_region_radius(occ.shape))
 
 
 def predict(body: PredictIn, config: ServeConfig) -> dict:

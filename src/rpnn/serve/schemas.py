@@ -4,7 +4,7 @@ them in the OpenAPI schema at ``/docs``). Limits that depend on the server's
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
@@ -53,6 +53,11 @@ class PlanIn(_Strict):
         description="optimal cost if known (from /api/oracle); computed when absent",
     )  # fmt: skip
     tree: bool = Field(default=True, description="return the tree's edges")
+    region: Literal["none", "optimal"] = Field(
+        default="none",
+        description="'optimal': give the planner the exact region label (free cells near the "
+        "optimal path), which region planners need and which replaces a neural prediction",
+    )
 
 
 class PredictIn(_Strict):

@@ -238,7 +238,8 @@ function renderPanel() {
       total: res ? ms(res.total_time_s === undefined ? res.time_s : res.total_time_s) : "",
     };
     for (const [key, text] of Object.entries(cells)) $(`r-${key}-${k}`).textContent = text;
-    const name = res ? res.planner : (k === 0 ? "A" : "B");
+    const given = res && plannerInfo(res.planner).needs_region ? " (optimal region)" : "";
+    const name = res ? res.planner + given : (k === 0 ? "A" : "B");
     $("col-" + k).textContent = name; $("title-" + k).textContent = name;
   }
   $("c-star").textContent = state.cStar ? `c* = ${state.cStar.toFixed(2)} (exact optimum)` : "";
@@ -252,7 +253,7 @@ function chosenPlanners() {
   return names;
 }
 
-function isNeural(name) { return state.planners.some((p) => p.name === name && p.neural); }
+const plannerInfo = (name) => state.planners.find((p) => p.name === name) || {};
 
 async function run() {
   const problem = problemJSON();
@@ -264,12 +265,18 @@ async function run() {
     seed: intValue("seed"), bias: floatValue("bias"), max_samples: intValue("budget"),
     epsilon: floatValue("epsilon"), c_star: oracle.cost,
   };
-  const runs = names.map((name) => name ? api("/api/plan", { problem, planner: name, ...settings }) : null);
-  const heats = names.map((name) => name && isNeural(name) ? api("/api/predict", { problem, planner: name }) : null);
+  // A region planner is given the exact region (the training label); a neural one predicts.
+  const runs = names.map((name) => name && api("/api/plan", {
+    problem, planner: name, ...settings, region: plannerInfo(name).needs_region ? "optimal" : "none",
+  }));
+  const heats = names.map((name) => name && plannerInfo(name).neural
+    ? api("/api/predict", { problem, planner: name }) : null);
   const results = await Promise.all(runs);
   const predictions = await Promise.all(heats);
   state.results = results;
-  state.heat = predictions.map((p) => p && Float32Array.from(fromBase64(p.probabilities.bytes), (v) => v / 255));
+  state.heat = predictions.map((p, k) => p
+    ? Float32Array.from(fromBase64(p.probabilities.bytes), (v) => v / 255)
+    : results[k] && results[k].region ? Float32Array.from(unpackBits(results[k].region)) : null);
   renderPanel(); draw();
 }
 
