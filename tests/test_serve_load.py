@@ -6,13 +6,19 @@ from __future__ import annotations
 
 import http.client
 import json
+import re
+import socket
+import subprocess
+import sys
 import threading
 from urllib.parse import urlsplit
 
 import numpy as np
+import pytest
 
 import rpnn
 from rpnn.maps import GridMap, PlanningProblem
+from rpnn.maps.families import FAMILIES
 from rpnn.oracle import shortest_path
 from rpnn.serve import ServeConfig, background_server
 from rpnn.serve import handlers as serve_handlers
@@ -96,3 +102,29 @@ def test_the_event_loop_answers_while_every_worker_computes(monkeypatch):
         worker.join(30)
     assert status == 200 and families
     assert replies[0].status == 200 and replies[0].body == {"cost": 1.0}
+
+
+def test_rpnn_serve_prints_its_url_and_serves():
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "rpnn.cli", "serve", "--port", "0"],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+    )  # fmt: skip
+    try:
+        line = proc.stdout.readline()
+        match = re.search(r"open (http://127\.0\.0\.1:\d+/)", line)
+        assert match, line + proc.stderr.read()
+        status, families = _get(match.group(1), "/api/families")
+        assert status == 200 and families == list(FAMILIES)
+    finally:
+        proc.terminate()
+        proc.wait(timeout=30)
+
+
+def test_a_busy_port_is_a_config_error():
+    with socket.socket() as taken:
+        taken.bind(("127.0.0.1", 0))
+        taken.listen(1)
+        config = ServeConfig(port=taken.getsockname()[1])
+        with pytest.raises(rpnn.RpnnError, match="choose another --port"):
+            with background_server(config):
+                pass

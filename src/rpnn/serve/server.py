@@ -24,6 +24,7 @@ def _bind(config: ServeConfig) -> socket.socket:
     sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
     try:
         sock.bind((config.host, config.port))
+        sock.listen(128)  # connections queue from now on, before uvicorn accepts them
     except OSError as err:
         sock.close()
         raise ConfigError(
