@@ -54,8 +54,8 @@ def create_app(config: ServeConfig | None = None) -> FastAPI:
     Returns
     -------
     fastapi.FastAPI
-        Wrapped so request bodies are limited; run it with any ASGI server
-        (:func:`rpnn.serve.run_server` uses uvicorn).
+        Without the body limit: :func:`asgi_app` adds it, and is what
+        :func:`rpnn.serve.run_server` runs.
     """
     config = config or ServeConfig()
     app = FastAPI(title="rpnn", version=__version__, description="Plan paths in the browser.")
@@ -80,8 +80,9 @@ def create_app(config: ServeConfig | None = None) -> FastAPI:
     return app
 
 
-def asgi_app(config: ServeConfig | None = None):
-    """:func:`create_app` behind the body limit: what the server runs."""
+def asgi_app(config: ServeConfig | None = None) -> BodyLimit:
+    """:func:`create_app` behind :class:`~rpnn.serve.limits.BodyLimit` (413 beyond
+    ``config.max_body_bytes``): what the server runs, with any ASGI server."""
     config = config or ServeConfig()
     return BodyLimit(create_app(config), config.max_body_bytes)
 
