@@ -44,6 +44,20 @@ def test_evaluate_split_matches_per_sample_metrics(run):
     assert summary["dice_std"] == pytest.approx(np.std(dices))
     for key in ("iou", "precision", "recall", "path_coverage", "connectivity"):
         assert 0.0 <= summary[key] <= 1.0
+    assert 0.9 < summary["ceiling_recall"] <= 1.0 and 0.9 < summary["ceiling_dice"] < 1.0
+
+
+def test_evaluate_split_by_family_splits_the_rows(run):
+    data, out = run
+    predictor = RegionPredictor.load(out)
+    summary = evaluate_split(data, predictor, "test", batch=2, progress=False, by_family=True)
+    ds = CempDataset(data)
+    families = [ds[int(i)].family for i in ds.split_indices("test")]
+    fams = summary["by_family"]
+    assert set(fams) == set(families)
+    assert sum(f["count"] for f in fams.values()) == summary["count"]
+    weighted = sum(f["dice_mean"] * f["count"] for f in fams.values()) / summary["count"]
+    assert weighted == pytest.approx(summary["dice_mean"])
 
 
 def test_evaluate_and_predict_cli(run, tmp_path, capsys):

@@ -1,7 +1,8 @@
 # The general model (issue #12): RPNN at cpu scale (128 px on 256 x 256 maps, width 16)
 # trained on every map family, CEMP's seven and the general six, with augmentation:
 #
-#   rpnn generate --out data/general --families all --count 20800 --workers 2
+#   rpnn generate --out data/general --families all --count 20800 --seed 1 --workers 2
+#   (seed 1: seed 0 would repeat some maps of the CEMP dataset, whose test split scores it)
 #   rpnn train --data data/general --model rpnn --preset general --out runs/rpnn-general
 #   rpnn train --data data/general --model rpnn --preset general --out runs/rpnn-general --resume
 #
@@ -16,7 +17,8 @@ resolution: 128
 encoding: rgb
 label: soft         # area-share labels at the model's resolution (issue #15); max = before
 symmetries: true    # a random rotation/flip per map and epoch
-fresh_pairs: 0.25   # a quarter of the maps get a fresh start/goal pair each epoch
+fresh_pairs: 0.1    # a tenth of the maps get a fresh start/goal pair each epoch (the oracle
+                    # takes ~80 ms on the densest general maps, so more slows training)
 epochs: 30          # cycles of 2, 4, 8, 16 epochs: the bottoms are epochs 2, 6, 14, 30
 batch_size: 8
 lr: 1.0e-3
