@@ -90,6 +90,9 @@ def test_page_static_files_and_openapi(client):
         "/api/maps/upload",
     ):
         assert path in paths
+    api = client.get("/api")  # the offline API page: no CDN script
+    assert api.status_code == 200 and "/openapi.json" in api.text and "https://" not in api.text
+    assert client.get("/docs").status_code == 404
 
 
 @pytest.mark.parametrize(

@@ -1,5 +1,5 @@
 """The ASGI app of ``rpnn serve``: the page (static files of this package) and the JSON
-API, documented at ``/docs`` (OpenAPI).
+API, documented at ``/api`` (a page over the OpenAPI schema, ``/openapi.json``).
 
 Every computation runs in a worker thread (at most ``config.workers`` at once), so the
 event loop keeps answering; a request body is read whole before the app sees it and
@@ -58,7 +58,15 @@ def create_app(config: ServeConfig | None = None) -> FastAPI:
         :func:`rpnn.serve.run_server` runs.
     """
     config = config or ServeConfig()
-    app = FastAPI(title="rpnn", version=__version__, description="Plan paths in the browser.")
+    # The stock /docs and /redoc pages load their scripts from a CDN, which an offline
+    # machine cannot reach: /api is a self-contained page over /openapi.json instead.
+    app = FastAPI(
+        title="rpnn",
+        version=__version__,
+        description="Plan paths in the browser.",
+        docs_url=None,
+        redoc_url=None,
+    )
     limiter = anyio.CapacityLimiter(config.workers)
 
     async def offload(fn: Callable, *args):
@@ -76,6 +84,10 @@ def create_app(config: ServeConfig | None = None) -> FastAPI:
     @app.get("/", include_in_schema=False)
     async def index() -> FileResponse:
         return FileResponse(str(STATIC / "index.html"), media_type="text/html")
+
+    @app.get("/api", include_in_schema=False)
+    async def api_page() -> FileResponse:
+        return FileResponse(str(STATIC / "api.html"), media_type="text/html")
 
     return app
 

@@ -1,6 +1,6 @@
 """Request bodies of the JSON API (pydantic models: FastAPI validates them and documents
-them in the OpenAPI schema at ``/docs``). Limits that depend on the server's
-:class:`~rpnn.serve.config.ServeConfig` are checked by the handlers."""
+them in the OpenAPI schema, ``/openapi.json``, shown at ``/api``). Limits that depend on
+the server's :class:`~rpnn.serve.config.ServeConfig` are checked by the handlers."""
 
 from __future__ import annotations
 

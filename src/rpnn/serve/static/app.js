@@ -1,5 +1,5 @@
 // The rpnn planning page: a map, a start and a goal, one or two planners side by side.
-// Plain JavaScript against the JSON API of rpnn serve (documented at /docs).
+// Plain JavaScript against the JSON API of rpnn serve (documented at /api).
 "use strict";
 
 const COLORS = {
