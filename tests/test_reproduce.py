@@ -113,10 +113,12 @@ def test_torn_last_line_with_newline_and_damage_before_it(tmp_path):
 
 
 def test_quartiles_known_answers():
-    assert quartiles([4, 1, 3, 2]) == {"median": 2.5, "q1": 1.75, "q3": 3.25, "n": 4}
-    assert quartiles([5.0]) == {"median": 5.0, "q1": 5.0, "q3": 5.0, "n": 1}
-    assert quartiles([None, float("inf")])["median"] is None
-    assert quartiles(range(1, 10)) == {"median": 5.0, "q1": 3.0, "q3": 7.0, "n": 9}
+    assert quartiles([4, 1, 3, 2]) == {"mean": 2.5, "median": 2.5, "q1": 1.75, "q3": 3.25, "n": 4}
+    assert quartiles([5.0]) == {"mean": 5.0, "median": 5.0, "q1": 5.0, "q3": 5.0, "n": 1}
+    empty = quartiles([None, float("inf")])
+    assert empty["median"] is None and empty["mean"] is None and empty["n"] == 0
+    assert quartiles(range(1, 10)) == {"mean": 5.0, "median": 5.0, "q1": 3.0, "q3": 7.0, "n": 9}
+    assert quartiles([1, 1, 1, 13])["mean"] == 4.0  # a slow run moves the mean, not the median
 
 
 def test_summarise_runs_known_answers():
@@ -128,7 +130,7 @@ def test_summarise_runs_known_answers():
     ]
     s = summarise_runs(recs)
     assert s["n"] == 4 and s["success_rate"] == 0.5 and s["solved_rate"] == 0.75
-    assert s["vertices"] == {"median": 25.0, "q1": 17.5, "q3": 32.5, "n": 4}
+    assert s["vertices"] == {"mean": 25.0, "median": 25.0, "q1": 17.5, "q3": 32.5, "n": 4}
     assert s["total_time_s"]["median"] == 2.5
     assert s["cost_ratio"]["n"] == 3 and s["cost_ratio"]["median"] == pytest.approx(1.1)
     assert reduction(0.1, 1.0) == pytest.approx(0.9) and reduction(1.0, None) is None
@@ -332,7 +334,7 @@ def test_every_experiment_runs_tiny(experiment, tiny_data, scenario_data, tiny_r
 
 @pytest.mark.parametrize(
     "name",
-    ["config", "records", "stats", "scenarios", "runs"],
+    ["config", "records", "stats", "scenarios", "runs", "report"],
 )
 def test_docstring_examples(name):
     import doctest
@@ -343,24 +345,48 @@ def test_docstring_examples(name):
     assert result.attempted > 0 and result.failed == 0
 
 
-def test_beyond_the_paper_compares_pooled_medians_with_ompl():
-    from rpnn.evaluation.experiments.table4 import _beyond
+def _group(planner, mean, median=None, scenario=None):
+    med = mean if median is None else median
+    t = {"mean": mean, "median": med, "q1": med, "q3": med, "n": 1}
+    g = {"planner": planner, "total_time_s": t, "plan_time_s": t, "success_rate": 1.0}
+    if scenario is not None:
+        g.update(scenario=scenario)
+    return g
 
-    def group(planner, t, scenario=None):
-        g = {"planner": planner, "total_time_s": {"median": t, "q1": t, "q3": t, "n": 1}}
-        if scenario is not None:
-            g.update(scenario=scenario)
-        return g
+
+def test_beyond_the_paper_compares_pooled_means_with_ompl():
+    from rpnn.evaluation.experiments.table4 import _beyond
 
     s = {
         "scenarios": [
-            group("rpnn-rrt-star", 0.02, 1), group("ompl-bit-star", 0.5, 1),
-            group("rpnn-rrt-star", 0.30, 2), group("ompl-bit-star", 0.1, 2),
+            _group("rpnn-rrt-star", 0.02, scenario=1), _group("ompl-bit-star", 0.5, scenario=1),
+            _group("rpnn-rrt-star", 0.30, scenario=2), _group("ompl-bit-star", 0.1, scenario=2),
         ],
-        "overall": [group("rpnn-rrt-star", 0.05), group("ompl-bit-star", 0.2)],
+        # ours has the lower mean but the higher median: the mean decides, as in Table 4
+        "overall": [_group("rpnn-rrt-star", 0.05, 0.3), _group("ompl-bit-star", 0.2, 0.1)],
     }  # fmt: skip
     out = _beyond(s)
     assert list(out) == ["rpnn-rrt-star vs ompl-bit-star"]
     v = out["rpnn-rrt-star vs ompl-bit-star"]
     assert (v["scenarios_faster"], v["scenarios"], v["holds"]) == (1, 2, True)
     assert (v["ours_s"], v["rival_s"]) == (0.05, 0.2)
+    assert (v["ours_median_s"], v["rival_median_s"]) == (0.3, 0.1)
+
+
+def test_table4_cuts_and_targets_use_the_mean_and_keep_the_median():
+    from rpnn.evaluation.experiments.table4 import _reductions, _targets
+
+    s = {
+        "scenarios": [
+            _group("rpnn-rrt-star-paper", 0.1, 0.5, scenario=1),
+            _group("rrt-star", 1.0, 0.5, scenario=1),
+        ],
+        "overall": [_group("rpnn-rrt-star-paper", 0.1, 0.5), _group("rrt-star", 1.0, 0.5)],
+    }
+    s["reductions"] = _reductions(s)
+    median = _reductions(s, stat="median")
+    assert s["reductions"]["rrt-star"]["overall"] == pytest.approx(0.9)
+    assert s["reductions"]["rrt-star"]["per_scenario"]["1"] == pytest.approx(0.9)
+    assert median["rrt-star"]["overall"] == pytest.approx(0.0)
+    target = _targets(s)["cut_vs_rrt_star"]
+    assert target["holds"] and target["statistic"] == "mean"

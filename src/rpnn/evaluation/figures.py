@@ -1,7 +1,8 @@
 """Figures drawn only from stored records and arrays (matplotlib Agg, no pyplot state).
 
 * :func:`fig8_boxplots` -- total time per scenario and planner (paper Fig. 8): box plots
-  on a log axis, whiskers at 1.5 IQR, outliers as dots.
+  on a log axis, whiskers at 1.5 IQR, outliers as dots, the mean (Table 4's statistic) as
+  a white diamond.
 * :func:`problem_grid` -- a grid of map panels (map, region, tree, path) for Figs. 1, 6
   and 7, from the arrays stored beside the records.
 Every PNG is written atomically (:func:`rpnn.fileio.atomic_output`).
@@ -32,6 +33,10 @@ LABELS = {
 }
 
 
+#: How Fig. 8 marks the mean on each box.
+MEAN_MARKER = {"marker": "D", "markerfacecolor": "white", "markeredgecolor": "black", "ms": 4}
+
+
 def label(planner: str) -> str:
     """Display name of a planner."""
     return LABELS.get(planner, planner)
@@ -49,6 +54,10 @@ def save_figure(fig, path: str | Path, dpi: int = 110) -> Path:
 
 def fig8_boxplots(records: list[dict], planners: list[str], path: str | Path) -> Path | None:
     """Box plots of total time per scenario and planner (paper Fig. 8).
+
+    Box q1–q3, the median as a bold line (as in the paper), whiskers at 1.5 IQR, runs
+    beyond as dots, and the mean of the runs (the statistic of the paper's Table 4) as a
+    white diamond.
 
     Parameters
     ----------
@@ -85,6 +94,7 @@ def fig8_boxplots(records: list[dict], planners: list[str], path: str | Path) ->
         bp = ax.boxplot(
             [data[i] for i in keep], whis=1.5, patch_artist=True, widths=0.6,
             medianprops={"color": "black", "lw": 2}, flierprops={"marker": "o", "ms": 3},
+            showmeans=True, meanprops=MEAN_MARKER,
         )  # fmt: skip
         for patch, i in zip(bp["boxes"], keep):
             patch.set_facecolor(colors[i])

@@ -22,6 +22,7 @@ from rpnn.fileio import atomic_write_text
 __all__ = [
     "checkout_root",
     "fmt_iqr",
+    "fmt_mean_iqr",
     "fmt_pct",
     "git_commit",
     "machine",
@@ -152,6 +153,19 @@ def fmt_iqr(q: dict | None, digits: int = 0, scale: float = 1.0) -> str:
         return "–"
     med, q1, q3 = (scale * q[k] for k in ("median", "q1", "q3"))
     return f"{_num(med, digits)} [{_num(q1, digits)}–{_num(q3, digits)}]"
+
+
+def fmt_mean_iqr(q: dict | None, digits: int = 0, scale: float = 1.0) -> str:
+    """``mean / median [q1–q3]`` of a :func:`~rpnn.evaluation.stats.quartiles` dict.
+
+    Examples
+    --------
+    >>> fmt_mean_iqr({"mean": 4.0, "median": 2.5, "q1": 1.75, "q3": 4.75, "n": 4}, 1)
+    '4.0 / 2.5 [1.8–4.8]'
+    """
+    if not q or q.get("mean") is None:
+        return "–"
+    return f"{_num(scale * q['mean'], digits)} / {fmt_iqr(q, digits, scale)}"
 
 
 def fmt_pct(v: float | None, digits: int = 0) -> str:

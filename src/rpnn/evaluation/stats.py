@@ -1,9 +1,11 @@
-"""Summary statistics of planning runs: medians with quartiles (IQR) and success rates.
+"""Summary statistics of planning runs: means, medians with quartiles (IQR), success rates.
 
-Quartiles use numpy's default linear interpolation (``numpy.percentile``, method
-``"linear"``), the same rule as matplotlib's box plots (Fig. 8). Every run counts in the
-vertex and time statistics, a failed run with the time and vertices it spent until it
-stopped; the cost ratio ``cost / c*`` is summarised over the runs that found a path.
+The paper's Table 4 reports means ("the average calculation time", §4.3) and its Fig. 8
+medians with quartiles; every metric here carries both. Quartiles use numpy's default
+linear interpolation (``numpy.percentile``, method ``"linear"``), the same rule as
+matplotlib's box plots (Fig. 8). Every run counts in the vertex and time statistics, a
+failed run with the time and vertices it spent until it stopped; the cost ratio
+``cost / c*`` is summarised over the runs that found a path.
 """
 
 from __future__ import annotations
@@ -14,7 +16,7 @@ import numpy as np
 
 __all__ = ["METRICS", "group_records", "quartiles", "reduction", "summarise_runs"]
 
-#: Record fields summarised by median and quartiles.
+#: Record fields summarised by mean, median and quartiles.
 METRICS: tuple[str, ...] = (
     "vertices",
     "samples",
@@ -26,7 +28,7 @@ METRICS: tuple[str, ...] = (
 
 
 def quartiles(values: Iterable[float | None]) -> dict:
-    """Median and first/third quartiles of the finite values.
+    """Mean, median and first/third quartiles of the finite values.
 
     Parameters
     ----------
@@ -36,19 +38,27 @@ def quartiles(values: Iterable[float | None]) -> dict:
     Returns
     -------
     dict
-        ``median``, ``q1``, ``q3`` (``None`` when no value is left) and ``n``.
+        ``mean``, ``median``, ``q1``, ``q3`` (``None`` when no value is left) and ``n``.
 
     Examples
     --------
-    >>> quartiles([1, 2, 3, 4, None])
-    {'median': 2.5, 'q1': 1.75, 'q3': 3.25, 'n': 4}
+    One slow run pulls the mean up, not the median:
+
+    >>> quartiles([1, 2, 3, 10, None])
+    {'mean': 4.0, 'median': 2.5, 'q1': 1.75, 'q3': 4.75, 'n': 4}
     """
     v = np.array([float(x) for x in values if x is not None], dtype=np.float64)
     v = v[np.isfinite(v)]
     if v.size == 0:
-        return {"median": None, "q1": None, "q3": None, "n": 0}
+        return {"mean": None, "median": None, "q1": None, "q3": None, "n": 0}
     q1, med, q3 = np.percentile(v, [25, 50, 75])
-    return {"median": float(med), "q1": float(q1), "q3": float(q3), "n": int(v.size)}
+    return {
+        "mean": float(v.mean()),
+        "median": float(med),
+        "q1": float(q1),
+        "q3": float(q3),
+        "n": int(v.size),
+    }
 
 
 def summarise_runs(records: Sequence[Mapping]) -> dict:

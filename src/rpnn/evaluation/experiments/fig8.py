@@ -52,7 +52,7 @@ def _planners(ctx: Context, records: list[dict]) -> list[str]:
 
 
 def summarise(records: list[dict]) -> dict:
-    """Total-time statistics per scenario and planner (what the boxes show)."""
+    """Statistics per scenario and planner (the boxes: median and quartiles; the marks: mean)."""
     sc = [r for r in records if r.get("part") == "scenarios"]
     return {
         "groups": [
@@ -70,7 +70,8 @@ def write_report(ctx: Context, records: list[dict], summary: dict, prov: dict) -
         f"# Fig. 8 — calculation time per scenario ({ctx.config.scale} scale)\n",
         "Total time (inference + planning) of every Table 4 scenario run, log scale. Box: "
         "q1–q3 with the median in bold; whiskers: the most extreme runs within 1.5 IQR of "
-        "the box (as in the paper); dots: runs beyond. Drawn from "
+        "the box (as in the paper); dots: runs beyond; white diamond: the mean, the "
+        'statistic of Table 4 ("the average calculation time", §4.3). Drawn from '
         f"`{records_path(ctx)}` ({len(records)} records); the numbers are in its "
         "`report.md` and in `summary.json` here.\n",
         f"![Fig. 8]({fig.name})\n" if fig else "(no scenario records)\n",

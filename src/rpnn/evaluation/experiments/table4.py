@@ -13,6 +13,12 @@ Record
     total_time_s, first_solution_samples, region_cells, backend, precision``. ``c*`` is
     the oracle's exact cost; the stop rule is ``cost <= (1 + epsilon) c*`` or
     ``max_samples`` samples.
+Statistic
+    The paper's Table 4 gives "the average calculation time" (§4.3): its cells, its time
+    cuts and the paper-target checks here use the **mean** over the runs; the median and
+    quartiles stand beside every mean, and the median-based cuts are kept under their own
+    keys (``median_reductions``, ``median_plan_time_reductions``). Fig. 8 shows medians
+    and IQRs, with the mean marked.
 """
 
 from __future__ import annotations
@@ -27,7 +33,7 @@ from rpnn.evaluation.experiments._common import Context, load_predictors, termin
 from rpnn.evaluation.figures import fig8_boxplots
 from rpnn.evaluation.methods import build_planners, model_of, needed_models
 from rpnn.evaluation.report import (
-    fmt_iqr,
+    fmt_mean_iqr,
     fmt_pct,
     markdown_table,
     provenance_section,
@@ -162,8 +168,9 @@ def _stats_by(records, fields):
     ]
 
 
-def _median(stats: dict | None, metric: str = "total_time_s"):
-    return stats[metric]["median"] if stats else None
+def _stat(stats: dict | None, metric: str = "total_time_s", stat: str = "mean"):
+    """``stat`` (``"mean"`` or ``"median"``) of ``metric`` in one group's statistics."""
+    return stats[metric][stat] if stats else None
 
 
 def summarise(records: list[dict]) -> dict:
@@ -175,9 +182,11 @@ def summarise(records: list[dict]) -> dict:
         ``scenarios`` (per scenario and planner), ``overall`` (per planner over all
         scenario runs), ``split`` (per planner, and per family and planner),
         ``bias_sweep`` (per ``b_h``, and per scenario and ``b_h``), ``reductions``
-        (RPNN-RRT*'s median-total-time cut vs each rival, per scenario and overall),
-        ``plan_time_reductions`` (the same for planning time alone, inference left out) and
-        ``targets`` (whether the paper's claims hold).
+        (RPNN-RRT*'s cut of the **mean** total time vs each rival, per scenario and
+        overall, as the paper computes it), ``plan_time_reductions`` (the same for planning
+        time alone, inference left out), ``median_reductions`` and
+        ``median_plan_time_reductions`` (the same cuts of the median), ``targets``
+        (whether the paper's claims hold, on the mean) and ``beyond`` (against OMPL).
     """
     sc = [r for r in records if r["part"] == "scenarios"]
     sp = [r for r in records if r["part"] == "split"]
@@ -196,12 +205,14 @@ def summarise(records: list[dict]) -> dict:
     }
     out["reductions"] = _reductions(out)
     out["plan_time_reductions"] = _reductions(out, "plan_time_s")
+    out["median_reductions"] = _reductions(out, stat="median")
+    out["median_plan_time_reductions"] = _reductions(out, "plan_time_s", stat="median")
     out["targets"] = _targets(out)
     out["beyond"] = _beyond(out)
     return out
 
 
-def _reductions(s: dict, metric: str = "total_time_s") -> dict:
+def _reductions(s: dict, metric: str = "total_time_s", stat: str = "mean") -> dict:
     by = {(g["scenario"], g["planner"]): g for g in s["scenarios"]}
     overall = {g["planner"]: g for g in s["overall"]}
     numbers = sorted({g["scenario"] for g in s["scenarios"]})
@@ -213,14 +224,16 @@ def _reductions(s: dict, metric: str = "total_time_s") -> dict:
             continue
         per = {
             str(k): reduction(
-                _median(by.get((k, OURS)), metric), _median(by.get((k, rival)), metric)
+                _stat(by.get((k, OURS)), metric, stat), _stat(by.get((k, rival)), metric, stat)
             )
             for k in numbers
         }
         vals = [v for v in per.values() if v is not None]
         out[rival] = {
             "per_scenario": per,
-            "overall": reduction(_median(overall[OURS], metric), _median(overall[rival], metric)),
+            "overall": reduction(
+                _stat(overall[OURS], metric, stat), _stat(overall[rival], metric, stat)
+            ),
             "min": min(vals) if vals else None,
             "max": max(vals) if vals else None,
         }
@@ -228,20 +241,22 @@ def _reductions(s: dict, metric: str = "total_time_s") -> dict:
 
 
 def _targets(s: dict) -> dict:
+    """The paper's claims, tested on the mean total time (``reductions``) as it states them."""
     red = s["reductions"]
     t = paper.TARGETS
     out = {}
     if "rrt-star" in red:
         v = red["rrt-star"]["min"]
         out["cut_vs_rrt_star"] = {
-            "paper": "90-91 %", "ours_min": v,
+            "paper": "90-91 %", "statistic": "mean", "ours_min": v,
             "holds": v is not None and v >= t["cut_vs_rrt_star_min"],
         }  # fmt: skip
     for rival in ("need-rrt-star", "mpt-rrt-star"):
         if rival in red:
             v = red[rival]["min"]
             out[f"cut_vs_{rival}"] = {
-                "paper": "29-73 %", "ours_min": v, "ours_max": red[rival]["max"],
+                "paper": "29-73 %", "statistic": "mean", "ours_min": v,
+                "ours_max": red[rival]["max"],
                 "holds": v is not None and v >= t["cut_vs_neural_min"],
             }  # fmt: skip
     for key, planner in (("success_100", OURS), ("success_100_robust", ROBUST)):
@@ -260,9 +275,11 @@ BEYOND_RIVALS = ("ompl-informed-rrt-star", "ompl-bit-star")
 
 
 def _beyond(s: dict) -> dict:
-    """Median total time of each of ours vs each OMPL rival, per scenario and pooled.
+    """Mean total time of each of ours vs each OMPL rival, per scenario and pooled.
 
-    ``holds`` asks for a lower pooled median total time than the rival.
+    ``holds`` asks for a lower pooled mean total time than the rival (the statistic of
+    the paper's Table 4); ``scenarios_faster`` counts the scenarios with a lower mean.
+    The pooled medians stand beside (``ours_median_s``, ``rival_median_s``).
     """
     by = {(g["scenario"], g["planner"]): g for g in s["scenarios"]}
     overall = {g["planner"]: g for g in s["overall"]}
@@ -272,14 +289,16 @@ def _beyond(s: dict) -> dict:
         for rival in BEYOND_RIVALS:
             if ours not in overall or rival not in overall:
                 continue
-            pairs = [(_median(by.get((k, ours))), _median(by.get((k, rival)))) for k in numbers]
+            pairs = [(_stat(by.get((k, ours))), _stat(by.get((k, rival)))) for k in numbers]
             pairs = [(a, b) for a, b in pairs if a is not None and b is not None]
-            a, b = _median(overall[ours]), _median(overall[rival])
+            a, b = _stat(overall[ours]), _stat(overall[rival])
             out[f"{ours} vs {rival}"] = {
                 "scenarios_faster": sum(x < y for x, y in pairs),
                 "scenarios": len(pairs),
                 "ours_s": a,
                 "rival_s": b,
+                "ours_median_s": _stat(overall[ours], stat="median"),
+                "rival_median_s": _stat(overall[rival], stat="median"),
                 "holds": a is not None and b is not None and a < b,
             }
     return out
@@ -293,9 +312,10 @@ def _beyond_md(summary: dict) -> str:
     for key, v in beyond.items():
         verdict = "**holds**" if v["holds"] else "**does not hold**"
         lines.append(
-            f"- {key}, median total time pooled over the scenario runs: {verdict} "
-            f"({v['ours_s']:.4f} s vs {v['rival_s']:.4f} s; faster in "
-            f"{v['scenarios_faster']} of {v['scenarios']} scenarios)"
+            f"- {key}, mean total time pooled over the scenario runs: {verdict} "
+            f"({v['ours_s']:.4f} s vs {v['rival_s']:.4f} s; medians {v['ours_median_s']:.4f} "
+            f"s vs {v['rival_median_s']:.4f} s; lower mean in {v['scenarios_faster']} of "
+            f"{v['scenarios']} scenarios)"
         )
     return "\n".join(lines) + "\n"
 
@@ -318,8 +338,8 @@ def _table4_md(summary: dict, planners: list[str]) -> str:
         label = f"Scenario {k} ({fam[k][0]}, #{fam[k][1]})"
         for j, (what, cell) in enumerate(
             (
-                ("Vertices", lambda g: fmt_iqr(g["vertices"], 0)),
-                ("Time (sec)", lambda g: fmt_iqr(g["total_time_s"], 3)),
+                ("Vertices", lambda g: fmt_mean_iqr(g["vertices"], 0)),
+                ("Time (sec)", lambda g: fmt_mean_iqr(g["total_time_s"], 3)),
                 ("Success Rate", lambda g: fmt_pct(g["success_rate"])),
             )
         ):
@@ -342,12 +362,21 @@ def _overall_md(groups: list[dict], planners: list[str], label: str) -> str:
         g = by.get(p)
         if g:
             rows.append([
-                p, g["n"], fmt_pct(g["success_rate"], 1), fmt_iqr(g["vertices"], 0),
-                fmt_iqr(g["plan_time_s"], 4), fmt_iqr(g["inference_time_s"], 4),
-                fmt_iqr(g["total_time_s"], 4), fmt_iqr(g["cost_ratio"], 3),
+                p, g["n"], fmt_pct(g["success_rate"], 1), fmt_mean_iqr(g["vertices"], 0),
+                fmt_mean_iqr(g["plan_time_s"], 4), fmt_mean_iqr(g["inference_time_s"], 4),
+                fmt_mean_iqr(g["total_time_s"], 4), fmt_mean_iqr(g["cost_ratio"], 3),
             ])  # fmt: skip
     header = [label, "runs", "success", "vertices", "plan s", "inference s", "total s", "cost/c*"]
     return markdown_table(header, rows)
+
+
+#: What each reductions table of the summary cuts, for its header.
+_REDUCTION_LABELS = {
+    "reductions": "mean total time",
+    "plan_time_reductions": "mean planning time",
+    "median_reductions": "median total time",
+    "median_plan_time_reductions": "median planning time",
+}
 
 
 def _reductions_md(summary: dict, key: str = "reductions") -> str:
@@ -355,7 +384,8 @@ def _reductions_md(summary: dict, key: str = "reductions") -> str:
     if not red:
         return f"(no {OURS} records: no time reductions)\n"
     numbers = sorted({g["scenario"] for g in summary["scenarios"]})
-    header = [f"{OURS} vs", *[f"S{k}" for k in numbers], "min", "max", "overall"]
+    header = [f"{_REDUCTION_LABELS[key]}: {OURS} vs", *[f"S{k}" for k in numbers]]
+    header += ["min", "max", "overall"]
     rows = [
         [rival, *[fmt_pct(v["per_scenario"][str(k)]) for k in numbers],
          fmt_pct(v["min"]), fmt_pct(v["max"]), fmt_pct(v["overall"])]
@@ -392,7 +422,7 @@ def _sweep_md(summary: dict) -> str:
         return "(no b_h sweep in this config)\n"
     rows = [
         [g["planner"], f"{g['bias']:g}", g["n"], fmt_pct(g["success_rate"], 1),
-         fmt_iqr(g["vertices"], 0), fmt_iqr(g["total_time_s"], 4)]
+         fmt_mean_iqr(g["vertices"], 0), fmt_mean_iqr(g["total_time_s"], 4)]
         for g in sorted(groups, key=lambda g: g["bias"])
     ]  # fmt: skip
     return markdown_table(["planner", "b_h", "runs", "success", "vertices", "total s"], rows)
@@ -408,9 +438,12 @@ def write_report(ctx: Context, records: list[dict], summary: dict, prov: dict) -
     skipped = res.get("skipped") or {}
     parts = [
         f"# Table 4 — optimal path planning ({cfg.scale} scale)\n",
-        "Cells: median [q1–q3] over the runs (IQR), success rate; in parentheses the paper's "
-        "value for its four methods. Time (sec) is the total time of a run: region inference "
-        "plus planning (the model loads once, before the runs). The stop rule is the paper's: "
+        "Cells: **mean** / median [q1–q3] over the runs (the paper's Table 4 gives \"the "
+        'average calculation time", §4.3: its time cuts and the claims below use the mean; '
+        "the median and IQR stand beside it, as in Fig. 8), success rate; in parentheses the "
+        "paper's value for its four methods. Time (sec) is the total time of a run: region "
+        "inference plus planning (the model loads once, before the runs). The stop rule is "
+        "the paper's: "
         f"cost <= {1 + cfg.epsilon:g} c* (c* = the exact optimal cost from the oracle) or "
         f"{cfg.max_samples} samples; a failed run counts with the time and vertices it "
         "spent. Region planners sample the region with b_h = "
@@ -428,24 +461,29 @@ def write_report(ctx: Context, records: list[dict], summary: dict, prov: dict) -
     parts += [
         f"{cfg.runs} runs per scenario and planner, the same seed for every planner on one run.\n",
         _table4_md(summary, planners),
-        "\n## Time reductions of RPNN-RRT* (median total time)\n",
+        "\n## Time reductions of RPNN-RRT* (mean total time, as the paper)\n",
         _reductions_md(summary),
-        "\nPlanning time alone (inference left out; on a CPU the network's inference can "
-        "outweigh the planning it saves):\n",
+        "\nPlanning time alone (mean; inference left out; on a CPU the network's inference "
+        "can outweigh the planning it saves):\n",
         _reductions_md(summary, "plan_time_reductions"),
-        "\n## The paper's claims\n",
+        "\nThe same cuts of the **median** (total time, then planning time alone; a few slow "
+        "runs move the mean, not the median):\n",
+        _reductions_md(summary, "median_reductions"),
+        "\n",
+        _reductions_md(summary, "median_plan_time_reductions"),
+        "\n## The paper's claims (on the mean total time)\n",
         _targets_md(summary),
         "\n## Beyond the paper: against OMPL\n",
         _beyond_md(summary),
-        "\n## All scenario runs pooled\n",
+        "\n## All scenario runs pooled (mean / median [q1–q3])\n",
         _overall_md(summary["overall"], planners, "planner"),
-        "\n## Many test problems (one run each)\n",
+        "\n## Many test problems (one run each; mean / median [q1–q3])\n",
         (
             _overall_md(summary["split"]["overall"], planners, "planner")
             if summary["split"]["overall"]
             else "(no split part in this config)\n"
         ),  # fmt: skip
-        "\n## b_h sweep (all scenarios pooled)\n",
+        "\n## b_h sweep (all scenarios pooled; mean / median [q1–q3])\n",
         _sweep_md(summary),
         "\n## Figure 8\n",
         (f"![Fig. 8]({fig.name})\n" if fig else "(no records)\n"),
