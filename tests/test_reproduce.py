@@ -255,8 +255,10 @@ def _tiny_config(experiment, tmp, tiny, scenarios, run) -> tuple[dict, int]:
                           "loss": "bce+dice"}]}, 2  # fmt: skip
     if experiment == "table2":
         return {"dataset": tiny, "rows": [{"name": "shared", "checkpoint": run}]}, 2
-    if experiment == "table3":  # a missing checkpoint is skipped and named in the report
-        return {"dataset": tiny, "models": {"rpnn": run, "mpt": str(tmp / "nope")}}, 2
+    if experiment == "table3":  # a missing checkpoint is skipped and named in the report;
+        # the tiny run was trained with the hybrid loss, not the row's declared one
+        return {"dataset": tiny, "models": {"rpnn": {"checkpoint": run, "loss": "wbce+dice"},
+                                            "mpt": str(tmp / "nope")}}, 2  # fmt: skip
     if experiment == "table4":  # 7 scenarios x 2 planners + 7 split problems x 2 + sweep 7
         return {**plan, "runs": 1, "split_problems_per_family": 1, "sweep_biases": [1.0],
                 "sweep_runs": 1}, 14 + 14 + 7  # fmt: skip
@@ -323,6 +325,7 @@ def test_every_experiment_runs_tiny(experiment, tiny_data, scenario_data, tiny_r
         assert (tmp_path / "runs" / "table1-conv-down" / "best.safetensors").is_file()
     if experiment == "table3":
         assert "mpt" in report.split("**Not run**")[1]
+        assert "RPNN (trained with hybrid, its row says wbce+dice)" in report
 
     # --report-only redraws the same summary, report and figure from the stored files.
     before = _outputs(out, figure)
@@ -330,6 +333,55 @@ def test_every_experiment_runs_tiny(experiment, tiny_data, scenario_data, tiny_r
         (out / name).unlink()
     assert main([*argv, "--report-only"]) == 0
     assert _outputs(out, figure) == before
+
+
+@pytest.mark.parametrize("scale", ["cpu", "paper"])
+def test_table1_row5_and_table2_row1_are_one_training(scale):
+    from rpnn.evaluation.resources import train_config
+
+    t1, t2 = load_config("table1", scale=scale), load_config("table2", scale=scale)
+    row5 = next(r for r in t1.rows if r.name == "se-res-conv")
+    row1 = next(r for r in t2.rows if r.name == "bce+dice")
+    assert row5.run_name("table1") == row1.run_name("table2") == "rpnn-bce+dice"
+    assert t1.runs_root == t2.runs_root
+    assert (row5.variant, row5.loss) == (row1.variant, row1.loss) == ("default", "bce+dice")
+    same = train_config(t1, "rpnn", variant=row5.variant, loss=row5.loss)
+    assert not same.differences(train_config(t2, "rpnn", variant=row1.variant, loss=row1.loss))
+    others = [r.run_name(c.experiment) for c in (t1, t2) for r in c.rows]
+    assert len(others) == len(set(others)) + 1  # only that one run is shared
+
+
+@pytest.mark.parametrize("scale", ["cpu", "paper"])
+def test_table3_trains_the_unet_baseline_as_table1_row1(scale):
+    cfg = load_config("table3", scale=scale)
+    assert cfg.models["unet"].loss == "bce+dice"
+    assert load_config("table1", scale=scale).rows[0].loss == "bce+dice"
+
+
+@pytest.mark.slow
+def test_tables_1_and_2_share_a_named_run(tiny_data, dataset_section, tmp_path, monkeypatch):
+    from rpnn.fileio import sha256_file
+
+    monkeypatch.chdir(tmp_path)
+    overrides = {"epochs": 1, "resolution": 32, "batch_size": 8, "device": "cpu"}
+    row = {"variant": "default", "loss": "bce+dice", "run": "shared"}
+    common = {"dataset": dataset_section(tiny_data), "runs_dir": str(tmp_path / "runs"),
+              "train_preset": "cpu", "train_overrides": overrides, "batch": 4}  # fmt: skip
+    shas = {}
+    for experiment, name in (("table1", "se-res-conv"), ("table2", "bce+dice")):
+        path = tmp_path / f"{experiment}.yaml"
+        path.write_text(yaml.safe_dump({**common, "rows": [{"name": name, **row}]}))
+        out = tmp_path / experiment
+        argv = ["reproduce", experiment, "--config", str(path), "--out", str(out), "--no-progress"]
+        assert main(argv) == 0
+        if experiment == "table1":
+            ckpt = tmp_path / "runs" / "shared" / "best.safetensors"
+            before = (ckpt.stat().st_mtime_ns, sha256_file(ckpt))
+        shas[experiment] = json.loads((out / "resources.json").read_text())["checkpoints"]
+        assert "`rpnn-bce+dice`" in (out / "report.md").read_text()  # how we read it
+    assert (ckpt.stat().st_mtime_ns, sha256_file(ckpt)) == before  # Table 2 trained nothing
+    assert shas["table1"]["se-res-conv"]["sha256"] == shas["table2"]["bce+dice"]["sha256"]
+    assert sorted(p.name for p in (tmp_path / "runs").iterdir()) == ["shared"]
 
 
 @pytest.mark.parametrize(

@@ -144,9 +144,15 @@ class ModelSource:
         ``"bundled"`` (the weights shipped in :mod:`rpnn.weights`), ``"train"`` (train it
         with the experiment's ``train_preset`` into ``runs_dir/<model>``, reusing a
         finished run), or the path of a ``.safetensors`` file or run directory.
+    loss : str or None
+        The loss preset (:data:`rpnn.training.losses.LOSS_PRESETS`) the model's row is
+        trained with: what ``"train"`` trains with, and what the report checks a bundled
+        or given checkpoint's recorded loss against. ``None``: the model's default
+        (:func:`rpnn.training.config.default_loss`).
     """
 
     checkpoint: str = "bundled"
+    loss: str | None = None
 
 
 @dataclass(frozen=True)
@@ -156,7 +162,7 @@ class TrainRow:
     Parameters
     ----------
     name : str
-        Row name (also the run directory ``runs_dir/<experiment>-<name>``).
+        Row name.
     variant : str
         RPNN variant (:data:`rpnn.models.rpnn.RECIPES`).
     loss : str
@@ -164,12 +170,30 @@ class TrainRow:
     checkpoint : str
         ``"train"``, ``"bundled"`` (reuse the bundled RPNN, only where it was trained with
         this variant and loss) or a checkpoint path.
+    run : str or None
+        Run directory under ``runs_dir`` that ``"train"`` trains into (default
+        ``<experiment>-<name>``). Rows of Tables 1 and 2 that name the same run (with the
+        same variant, loss and training preset) share one training: the paper's Table 1
+        row 5 and Table 2 row 1 are one model (``rpnn-bce+dice`` in the shipped configs).
     """
 
     name: str
     variant: str = "default"
     loss: str = "hybrid"
     checkpoint: str = "train"
+    run: str | None = None
+
+    def run_name(self, experiment: str) -> str:
+        """The run directory name of this row under ``runs_dir``.
+
+        Examples
+        --------
+        >>> TrainRow("conv-down").run_name("table1")
+        'table1-conv-down'
+        >>> TrainRow("bce+dice", run="rpnn-bce+dice").run_name("table2")
+        'rpnn-bce+dice'
+        """
+        return self.run or f"{experiment}-{self.name}"
 
 
 def _models(value) -> Mapping[str, ModelSource]:
@@ -336,7 +360,8 @@ class ExperimentConfig:
             if f.name == "dataset":
                 v = {**dataclasses.asdict(v), "split": list(v.split)}
             elif f.name == "models":
-                v = {k: s.checkpoint for k, s in v.items()}
+                v = {k: s.checkpoint if s.loss is None else dataclasses.asdict(s)
+                     for k, s in v.items()}  # fmt: skip
             elif f.name == "rows":
                 v = [dataclasses.asdict(r) for r in v]
             elif isinstance(v, Mapping):

@@ -1,8 +1,11 @@
 """Tables 1 and 2: RPNN trained once per row (a variant, a loss), Dice on the test split.
 
 Each row of the config's ``rows`` is trained with ``train_preset`` (plus
-``train_overrides``) into ``runs_dir/<experiment>-<row>/`` by :mod:`rpnn.training`,
-reused when finished and resumed when interrupted, then evaluated like Table 3.
+``train_overrides``) into ``runs_dir/<run>/`` by :mod:`rpnn.training` (``<run>`` is the
+row's ``run``, default ``<experiment>-<row>``), reused when finished and resumed when
+interrupted, then evaluated like Table 3. A row that names the run of a row of the other
+table shares its training: the shipped configs train the model of the paper's Table 1
+row 5 and Table 2 row 1 (both 88.24 %) once, as ``rpnn-bce+dice``.
 """
 
 from __future__ import annotations
@@ -29,7 +32,7 @@ def collect(ctx: Context) -> None:
     for row in cfg.rows:
         try:
             path = resolve_checkpoint(
-                cfg, "rpnn", row.checkpoint, run_name=f"{cfg.experiment}-{row.name}",
+                cfg, "rpnn", row.checkpoint, run_name=row.run_name(cfg.experiment),
                 variant=row.variant, loss=row.loss, dataset=ds, progress=ctx.progress,
             )  # fmt: skip
         except ModelUnavailable as exc:
@@ -42,9 +45,22 @@ def collect(ctx: Context) -> None:
     ctx.save_resources({"checkpoints": prov, "skipped": skipped, "dataset": str(ds.root)})
 
 
+def _runs_md(cfg) -> str:
+    """Which run directory each trained row uses, and which rows share one with another table."""
+    lines = []
+    for r in cfg.rows:
+        if r.checkpoint != "train":
+            continue
+        shared = " (named in the config: shared with any row of Table 1 or 2 that names it)"
+        lines.append(f"- {r.name}: `{cfg.runs_root / r.run_name(cfg.experiment)}`"
+                     + (shared if r.run else ""))  # fmt: skip
+    return ("Runs (reused when finished):\n\n" + "\n".join(lines) + "\n") if lines else ""
+
+
 def write(ctx: Context, records, summary, prov, *, title: str, paper_rows: dict,
-          key: str, label: str) -> None:  # fmt: skip
-    """Report of an ablation table; ``key`` is the row field the paper's numbers are by."""
+          key: str, label: str, reading: str = "") -> None:  # fmt: skip
+    """Report of an ablation table; the paper's number of a row is found by its name, else
+    by its field ``key``; ``reading`` is how we read the paper's table (a paragraph)."""
     cfg = ctx.config
     write_json(ctx.out / "summary.json", {"experiment": cfg.experiment, **summary})
     res = ctx.resources()
@@ -53,7 +69,7 @@ def write(ctx: Context, records, summary, prov, *, title: str, paper_rows: dict,
     rows = []
     for name, r in rows_cfg.items():
         g = by.get(name)
-        p = paper_rows.get(getattr(r, key))
+        p = paper_rows.get(name, paper_rows.get(getattr(r, key)))  # by row name, else key
         rows.append([
             name, r.variant, r.loss,
             _regions.dice_cell(g["dice_mean"], g["dice_std"]) if g else "not run",
@@ -71,6 +87,10 @@ def write(ctx: Context, records, summary, prov, *, title: str, paper_rows: dict,
         + "\n",
         table,
     ]
+    if reading:
+        text.append("\n" + reading + "\n")
+    if _runs_md(cfg):
+        text.append(_runs_md(cfg))
     if res.get("skipped"):
         text.append("**Not run**: " + ", ".join(f"{k} ({v})" for k, v in res["skipped"].items()))
     if summary["methods"]:

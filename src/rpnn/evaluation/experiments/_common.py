@@ -105,8 +105,10 @@ def load_predictors(ctx: Context, models, dataset=None) -> tuple[dict, dict, dic
     for m in models:
         src = ctx.config.models.get(m)
         source = src.checkpoint if src is not None else "bundled"
+        loss = src.loss if src is not None else None
         try:
-            path = resolve_checkpoint(ctx.config, m, source, dataset=dataset, progress=ctx.progress)
+            path = resolve_checkpoint(ctx.config, m, source, loss=loss, dataset=dataset,
+                                      progress=ctx.progress)  # fmt: skip
         except ModelUnavailable as exc:
             log.warning("skipping the %s methods: %s", m, exc)
             missing[m] = str(exc)

@@ -4,7 +4,8 @@
 #   rpnn reproduce table2 --scale cpu       # -> reports/table2-cpu/
 #
 # Training: ~1 h per row on 2 CPU cores (cpu preset: 6 epochs over 12 800 maps),
-# into runs/reproduce-cpu/table2-<row>/ (reused when finished, resumed when interrupted).
+# into runs/reproduce-cpu/table2-<row>/ (reused when finished, resumed when interrupted);
+# row 1 into runs/reproduce-cpu/rpnn-bce+dice/, shared with Table 1's row 5.
 dataset:
   dir: data/cemp
   count: 16000
@@ -14,7 +15,8 @@ dataset:
 train_preset: cpu
 train_overrides: {}
 rows:
-  - {name: bce+dice, variant: default, loss: bce+dice}
+  # Row 1 is the same model as Table 1's row 5 (both 88.24 %): one training, shared.
+  - {name: bce+dice, variant: default, loss: bce+dice, run: rpnn-bce+dice}
   - {name: bce+dice+purity, variant: default, loss: bce+dice+purity}
   - {name: wbce+dice, variant: default, loss: wbce+dice}
   - {name: wbce+dice+purity, variant: default, loss: wbce+dice+purity}

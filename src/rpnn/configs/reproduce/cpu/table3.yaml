@@ -10,7 +10,9 @@ dataset:
   seed: 0
   workers: 2
 models:
-  unet: bundled
+  # the paper's UNet (76.14) is Table 1's row 1: BCE + Dice (the report checks the
+  # checkpoint's recorded loss against this)
+  unet: {checkpoint: bundled, loss: bce+dice}
   need: bundled
   mpt: bundled
   rpnn: bundled

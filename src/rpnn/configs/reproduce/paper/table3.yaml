@@ -10,7 +10,9 @@ dataset:
   seed: 0
   workers: 2
 models:
-  unet: train
+  # the paper's UNet (76.14) is Table 1's row 1: BCE + Dice (the report checks the
+  # checkpoint's recorded loss against this)
+  unet: {checkpoint: train, loss: bce+dice}
   need: train
   mpt: train
   rpnn: train
