@@ -101,7 +101,7 @@ __all__ = [
 #: Network input sides are rounded to a multiple of this (every model's down-sampling).
 NET_MULTIPLE = 16
 
-#: Start/goal disk radius as a fraction of the longer image side (the paper: about 1.5 %).
+#: Start/goal disk radius as a fraction of the longer image side (the paper gives no size).
 MARK_RADIUS_FRACTION = 0.015
 
 START_RGB = (1.0, 0.0, 0.0)

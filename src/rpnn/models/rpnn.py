@@ -16,9 +16,11 @@ variant            Table 1 row (blocks)                             paper Dice (
 =================  ===============================================  =====================
 
 "SE5" is the extra SE block in each of the five decoder layers (the paper: "5 SE blocks
-are added to the model"). Table 1's rows are trained with BCE + Dice and no side-output
-loss, so they have no side outputs here; ``default`` adds the side outputs ``P̂_1 … P̂_4``
-that the deep supervision loss (Eq. 8) needs.
+are added to the model"). Table 1's rows 1-4 are trained with BCE + Dice and no
+side-output loss, so they have no side outputs here; ``default`` adds the side outputs
+``P̂_1 … P̂_4`` that the deep supervision loss (Eq. 8) needs. The reproduce configs train
+Table 1's row 5 as ``default`` with BCE + Dice, the same model as Table 2's row 1 (both
+88.24 %; docs/architecture.md); ``se-res-conv`` is row 5's blocks without side outputs.
 
 Architecture (width ``w``, paper ``w = 64``; stage channels ``c = w × (1, 2, 4, 8)``)::
 
