@@ -113,10 +113,12 @@ def test_torn_last_line_with_newline_and_damage_before_it(tmp_path):
 
 
 def test_quartiles_known_answers():
-    assert quartiles([4, 1, 3, 2]) == {"median": 2.5, "q1": 1.75, "q3": 3.25, "n": 4}
-    assert quartiles([5.0]) == {"median": 5.0, "q1": 5.0, "q3": 5.0, "n": 1}
-    assert quartiles([None, float("inf")])["median"] is None
-    assert quartiles(range(1, 10)) == {"median": 5.0, "q1": 3.0, "q3": 7.0, "n": 9}
+    assert quartiles([4, 1, 3, 2]) == {"mean": 2.5, "median": 2.5, "q1": 1.75, "q3": 3.25, "n": 4}
+    assert quartiles([5.0]) == {"mean": 5.0, "median": 5.0, "q1": 5.0, "q3": 5.0, "n": 1}
+    empty = quartiles([None, float("inf")])
+    assert empty["median"] is None and empty["mean"] is None and empty["n"] == 0
+    assert quartiles(range(1, 10)) == {"mean": 5.0, "median": 5.0, "q1": 3.0, "q3": 7.0, "n": 9}
+    assert quartiles([1, 1, 1, 13])["mean"] == 4.0  # a slow run moves the mean, not the median
 
 
 def test_summarise_runs_known_answers():
@@ -128,7 +130,7 @@ def test_summarise_runs_known_answers():
     ]
     s = summarise_runs(recs)
     assert s["n"] == 4 and s["success_rate"] == 0.5 and s["solved_rate"] == 0.75
-    assert s["vertices"] == {"median": 25.0, "q1": 17.5, "q3": 32.5, "n": 4}
+    assert s["vertices"] == {"mean": 25.0, "median": 25.0, "q1": 17.5, "q3": 32.5, "n": 4}
     assert s["total_time_s"]["median"] == 2.5
     assert s["cost_ratio"]["n"] == 3 and s["cost_ratio"]["median"] == pytest.approx(1.1)
     assert reduction(0.1, 1.0) == pytest.approx(0.9) and reduction(1.0, None) is None
@@ -253,8 +255,10 @@ def _tiny_config(experiment, tmp, tiny, scenarios, run) -> tuple[dict, int]:
                           "loss": "bce+dice"}]}, 2  # fmt: skip
     if experiment == "table2":
         return {"dataset": tiny, "rows": [{"name": "shared", "checkpoint": run}]}, 2
-    if experiment == "table3":  # a missing checkpoint is skipped and named in the report
-        return {"dataset": tiny, "models": {"rpnn": run, "mpt": str(tmp / "nope")}}, 2
+    if experiment == "table3":  # a missing checkpoint is skipped and named in the report;
+        # the tiny run was trained with the hybrid loss, not the row's declared one
+        return {"dataset": tiny, "models": {"rpnn": {"checkpoint": run, "loss": "wbce+dice"},
+                                            "mpt": str(tmp / "nope")}}, 2  # fmt: skip
     if experiment == "table4":  # 7 scenarios x 2 planners + 7 split problems x 2 + sweep 7
         return {**plan, "runs": 1, "split_problems_per_family": 1, "sweep_biases": [1.0],
                 "sweep_runs": 1}, 14 + 14 + 7  # fmt: skip
@@ -321,6 +325,7 @@ def test_every_experiment_runs_tiny(experiment, tiny_data, scenario_data, tiny_r
         assert (tmp_path / "runs" / "table1-conv-down" / "best.safetensors").is_file()
     if experiment == "table3":
         assert "mpt" in report.split("**Not run**")[1]
+        assert "RPNN (trained with hybrid, its row says wbce+dice)" in report
 
     # --report-only redraws the same summary, report and figure from the stored files.
     before = _outputs(out, figure)
@@ -330,9 +335,58 @@ def test_every_experiment_runs_tiny(experiment, tiny_data, scenario_data, tiny_r
     assert _outputs(out, figure) == before
 
 
+@pytest.mark.parametrize("scale", ["cpu", "paper"])
+def test_table1_row5_and_table2_row1_are_one_training(scale):
+    from rpnn.evaluation.resources import train_config
+
+    t1, t2 = load_config("table1", scale=scale), load_config("table2", scale=scale)
+    row5 = next(r for r in t1.rows if r.name == "se-res-conv")
+    row1 = next(r for r in t2.rows if r.name == "bce+dice")
+    assert row5.run_name("table1") == row1.run_name("table2") == "rpnn-bce+dice"
+    assert t1.runs_root == t2.runs_root
+    assert (row5.variant, row5.loss) == (row1.variant, row1.loss) == ("default", "bce+dice")
+    same = train_config(t1, "rpnn", variant=row5.variant, loss=row5.loss)
+    assert not same.differences(train_config(t2, "rpnn", variant=row1.variant, loss=row1.loss))
+    others = [r.run_name(c.experiment) for c in (t1, t2) for r in c.rows]
+    assert len(others) == len(set(others)) + 1  # only that one run is shared
+
+
+@pytest.mark.parametrize("scale", ["cpu", "paper"])
+def test_table3_trains_the_unet_baseline_as_table1_row1(scale):
+    cfg = load_config("table3", scale=scale)
+    assert cfg.models["unet"].loss == "bce+dice"
+    assert load_config("table1", scale=scale).rows[0].loss == "bce+dice"
+
+
+@pytest.mark.slow
+def test_tables_1_and_2_share_a_named_run(tiny_data, dataset_section, tmp_path, monkeypatch):
+    from rpnn.fileio import sha256_file
+
+    monkeypatch.chdir(tmp_path)
+    overrides = {"epochs": 1, "resolution": 32, "batch_size": 8, "device": "cpu"}
+    row = {"variant": "default", "loss": "bce+dice", "run": "shared"}
+    common = {"dataset": dataset_section(tiny_data), "runs_dir": str(tmp_path / "runs"),
+              "train_preset": "cpu", "train_overrides": overrides, "batch": 4}  # fmt: skip
+    shas = {}
+    for experiment, name in (("table1", "se-res-conv"), ("table2", "bce+dice")):
+        path = tmp_path / f"{experiment}.yaml"
+        path.write_text(yaml.safe_dump({**common, "rows": [{"name": name, **row}]}))
+        out = tmp_path / experiment
+        argv = ["reproduce", experiment, "--config", str(path), "--out", str(out), "--no-progress"]
+        assert main(argv) == 0
+        if experiment == "table1":
+            ckpt = tmp_path / "runs" / "shared" / "best.safetensors"
+            before = (ckpt.stat().st_mtime_ns, sha256_file(ckpt))
+        shas[experiment] = json.loads((out / "resources.json").read_text())["checkpoints"]
+        assert "`rpnn-bce+dice`" in (out / "report.md").read_text()  # how we read it
+    assert (ckpt.stat().st_mtime_ns, sha256_file(ckpt)) == before  # Table 2 trained nothing
+    assert shas["table1"]["se-res-conv"]["sha256"] == shas["table2"]["bce+dice"]["sha256"]
+    assert sorted(p.name for p in (tmp_path / "runs").iterdir()) == ["shared"]
+
+
 @pytest.mark.parametrize(
     "name",
-    ["config", "records", "stats", "scenarios", "runs"],
+    ["config", "records", "stats", "scenarios", "runs", "report"],
 )
 def test_docstring_examples(name):
     import doctest
@@ -343,24 +397,48 @@ def test_docstring_examples(name):
     assert result.attempted > 0 and result.failed == 0
 
 
-def test_beyond_the_paper_compares_pooled_medians_with_ompl():
-    from rpnn.evaluation.experiments.table4 import _beyond
+def _group(planner, mean, median=None, scenario=None):
+    med = mean if median is None else median
+    t = {"mean": mean, "median": med, "q1": med, "q3": med, "n": 1}
+    g = {"planner": planner, "total_time_s": t, "plan_time_s": t, "success_rate": 1.0}
+    if scenario is not None:
+        g.update(scenario=scenario)
+    return g
 
-    def group(planner, t, scenario=None):
-        g = {"planner": planner, "total_time_s": {"median": t, "q1": t, "q3": t, "n": 1}}
-        if scenario is not None:
-            g.update(scenario=scenario)
-        return g
+
+def test_beyond_the_paper_compares_pooled_means_with_ompl():
+    from rpnn.evaluation.experiments.table4 import _beyond
 
     s = {
         "scenarios": [
-            group("rpnn-rrt-star", 0.02, 1), group("ompl-bit-star", 0.5, 1),
-            group("rpnn-rrt-star", 0.30, 2), group("ompl-bit-star", 0.1, 2),
+            _group("rpnn-rrt-star", 0.02, scenario=1), _group("ompl-bit-star", 0.5, scenario=1),
+            _group("rpnn-rrt-star", 0.30, scenario=2), _group("ompl-bit-star", 0.1, scenario=2),
         ],
-        "overall": [group("rpnn-rrt-star", 0.05), group("ompl-bit-star", 0.2)],
+        # ours has the lower mean but the higher median: the mean decides, as in Table 4
+        "overall": [_group("rpnn-rrt-star", 0.05, 0.3), _group("ompl-bit-star", 0.2, 0.1)],
     }  # fmt: skip
     out = _beyond(s)
     assert list(out) == ["rpnn-rrt-star vs ompl-bit-star"]
     v = out["rpnn-rrt-star vs ompl-bit-star"]
     assert (v["scenarios_faster"], v["scenarios"], v["holds"]) == (1, 2, True)
     assert (v["ours_s"], v["rival_s"]) == (0.05, 0.2)
+    assert (v["ours_median_s"], v["rival_median_s"]) == (0.3, 0.1)
+
+
+def test_table4_cuts_and_targets_use_the_mean_and_keep_the_median():
+    from rpnn.evaluation.experiments.table4 import _reductions, _targets
+
+    s = {
+        "scenarios": [
+            _group("rpnn-rrt-star-paper", 0.1, 0.5, scenario=1),
+            _group("rrt-star", 1.0, 0.5, scenario=1),
+        ],
+        "overall": [_group("rpnn-rrt-star-paper", 0.1, 0.5), _group("rrt-star", 1.0, 0.5)],
+    }
+    s["reductions"] = _reductions(s)
+    median = _reductions(s, stat="median")
+    assert s["reductions"]["rrt-star"]["overall"] == pytest.approx(0.9)
+    assert s["reductions"]["rrt-star"]["per_scenario"]["1"] == pytest.approx(0.9)
+    assert median["rrt-star"]["overall"] == pytest.approx(0.0)
+    target = _targets(s)["cut_vs_rrt_star"]
+    assert target["holds"] and target["statistic"] == "mean"
