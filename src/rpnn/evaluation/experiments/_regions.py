@@ -1,7 +1,10 @@
 """Region-prediction experiments (Tables 1-3): per-sample records, summaries, tables.
 
 Record: ``experiment, scale, method, model, split, sample_index, family, dice, iou,
-precision, recall, path_coverage, connectivity``; key ``(method, sample_index)``.
+precision, recall, path_coverage, connectivity`` and ``ceiling_dice, ceiling_iou,
+ceiling_precision, ceiling_recall`` (the scores of a perfect prediction at the model's
+resolution under its label rule; records from before issue #15 lack them); key
+``(method, sample_index)``.
 """
 
 from __future__ import annotations
@@ -14,7 +17,8 @@ from rpnn.evaluation.report import fmt_pct, markdown_table
 from rpnn.evaluation.stats import group_records
 
 KEY_FIELDS = ("method", "sample_index")
-METRIC_KEYS = ("dice", "iou", "precision", "recall", "path_coverage", "connectivity")
+METRIC_KEYS = ("dice", "iou", "precision", "recall", "path_coverage", "connectivity",
+               "ceiling_dice", "ceiling_iou", "ceiling_precision", "ceiling_recall")  # fmt: skip
 
 
 def collect_method(ctx: Context, ds, method: str, predictor, model: str) -> None:
@@ -59,18 +63,19 @@ def dice_cell(mean, std) -> str:
 
 
 def methods_table(summary: dict, paper: dict, label: str, names: dict | None = None) -> str:
-    """Dice (ours, paper) and the other metrics per method."""
+    """Dice (ours, its ceiling, the paper's) and the other metrics per method."""
     rows = []
     for g in summary["methods"]:
         m = g["method"]
         p = paper.get(m)
         rows.append([
             (names or {}).get(m, m), dice_cell(g["dice_mean"], g["dice_std"]),
+            fmt_pct(g.get("ceiling_dice"), 2),
             f"{p[0]:.2f} ± {p[1]:.2f}" if p else "–", fmt_pct(g["iou"], 1),
             fmt_pct(g["precision"], 1), fmt_pct(g["recall"], 1),
             fmt_pct(g["path_coverage"], 1), fmt_pct(g["connectivity"], 1), g["count"],
         ])  # fmt: skip
-    header = [label, "Dice % (ours)", "Dice % (paper)", "IoU", "precision", "recall",
+    header = [label, "Dice % (ours)", "ceiling", "Dice % (paper)", "IoU", "precision", "recall",
               "path coverage", "connectivity", "maps"]  # fmt: skip
     return markdown_table(header, rows)
 
@@ -89,8 +94,14 @@ def family_table(summary: dict) -> str:
 
 
 NOTE = (
-    "Dice: mean ± std over the test maps (the network's output upsampled to the map and "
-    "thresholded at {threshold}); the paper's ± is much smaller and presumably over "
+    "Dice: mean ± std over the test maps, at map resolution on free space (the network's "
+    "output upsampled to the map, set to 0 on obstacle cells and thresholded at "
+    "{threshold}; the label holds free cells only). Ceiling: the mean Dice a perfect "
+    "network would score under this protocol, i.e. its own training label (at its "
+    "resolution, by its label rule: max-pooled for the bundled models, area shares for "
+    "runs after issue #15) upsampled, masked and thresholded the same way; the gap to "
+    "100 % is what the resolution and the label rule cost, not the network. The paper's "
+    "± is much smaller and presumably over "
     "repeated trainings. Path coverage: share of the exact optimal path's length inside "
     "the predicted region; connectivity: share of maps whose region joins start and goal."
 )
