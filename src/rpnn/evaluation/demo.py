@@ -107,12 +107,12 @@ def run_demo(out: str | Path, *, seed: int = 2024, runs: int = 5,
         An explicit backend or precision that cannot run here.
     """
     from rpnn.inference import RegionPredictor
-    from rpnn.weights import bundled_checkpoint
+    from rpnn.weights import default_checkpoint
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
-    checkpoint = checkpoint or bundled_checkpoint("rpnn")
+    checkpoint = checkpoint or default_checkpoint("rpnn")
     predictor = RegionPredictor.load(checkpoint, backend=backend, precision=precision,
                                      threads=threads)  # fmt: skip
     problems = _problems(seed)

@@ -313,11 +313,12 @@ def resolve_checkpoint(checkpoint: str | Path | None, model: str = "rpnn") -> Pa
     Parameters
     ----------
     checkpoint : str, path or None
-        A ``.safetensors`` file or run directory; a model name (``"rpnn"``, ``"unet"``,
-        ``"need"``, ``"mpt"``) that is not an existing path means that model's bundled
-        checkpoint; ``None`` means the bundled checkpoint of ``model``.
+        A ``.safetensors`` file or run directory; a bundle name (a key of
+        :data:`rpnn.weights.BUNDLED`: ``"rpnn"``, ``"unet"``, ...) that is not an
+        existing path means that bundled checkpoint; ``None`` means the library's default
+        for ``model`` (:func:`rpnn.weights.default_checkpoint`).
     model : str
-        Model whose bundled checkpoint ``None`` stands for.
+        Model whose default checkpoint ``None`` stands for.
 
     Returns
     -------
@@ -329,11 +330,10 @@ def resolve_checkpoint(checkpoint: str | Path | None, model: str = "rpnn") -> Pa
         If a bundled checkpoint is asked for that does not ship (the message lists those
         that do).
     """
-    from rpnn.models.registry import MODELS
-    from rpnn.weights import bundled_checkpoint
+    from rpnn.weights import BUNDLED, bundled_checkpoint, default_checkpoint
 
     if checkpoint is None:
-        return bundled_checkpoint(model)
-    if isinstance(checkpoint, str) and checkpoint in MODELS and not Path(checkpoint).exists():
+        return default_checkpoint(model)
+    if isinstance(checkpoint, str) and checkpoint in BUNDLED and not Path(checkpoint).exists():
         return bundled_checkpoint(checkpoint)
     return Path(checkpoint)

@@ -33,7 +33,14 @@ from pathlib import Path
 
 from rpnn.errors import CheckpointError
 
-__all__ = ["BUNDLED", "bundled_checkpoint", "provenance", "shipped_graph"]
+__all__ = [
+    "BUNDLED",
+    "DEFAULT_BUNDLE",
+    "bundled_checkpoint",
+    "default_checkpoint",
+    "provenance",
+    "shipped_graph",
+]
 
 _DIR = Path(__file__).resolve().parent
 
@@ -44,6 +51,25 @@ BUNDLED: dict[str, str] = {
     "mpt": "mpt-cpu.safetensors",
     "need": "need-cpu.safetensors",
 }
+
+
+#: Model name -> the bundle the library uses for it when no checkpoint is given
+#: (``rpnn plan``, ``rpnn predict``, ``make demo``, the neural planners). ``rpnn reproduce``
+#: asks for ``"bundled"`` models by their own name instead: the paper's experiments keep
+#: the models trained on CEMP.
+DEFAULT_BUNDLE: dict[str, str] = {"rpnn": "rpnn"}
+
+
+def default_checkpoint(model: str = "rpnn") -> Path:
+    """The bundled checkpoint the library uses for ``model`` when given none
+    (:data:`DEFAULT_BUNDLE`, else ``model``'s own bundle).
+
+    Raises
+    ------
+    CheckpointError
+        If nothing of ``model`` ships.
+    """
+    return bundled_checkpoint(DEFAULT_BUNDLE.get(model, model))
 
 
 def _check_model(model: str) -> None:
