@@ -191,8 +191,12 @@ def _machine() -> dict:
 # ------------------------------------------------------------------------------- planning
 
 
+#: The region model of the neural planners (``--checkpoint``; ``None`` = the library default).
+CHECKPOINT: str | None = None
+
+
 def _planners(names, region=None) -> dict:
-    guidance = Guidance(predictor=load_predictor(None, "rpnn"))
+    guidance = Guidance(predictor=load_predictor(CHECKPOINT, "rpnn"))
     spec = PlannerSpec(region=region)
     return {n: make_planner(n, spec, guidance if is_neural(n) else None) for n in names}
 
@@ -298,7 +302,7 @@ def connectivity(data: Path, split: str, limit: int | None) -> dict:
     from rpnn.planning.repair import RegionRepair, region_connects  # (not on main: per-sample)
 
     ds = CempDataset(data)
-    predictor = load_predictor(None, "rpnn")
+    predictor = load_predictor(CHECKPOINT, "rpnn")
     repair = RegionRepair()
     idx = [int(i) for i in ds.split_indices(split)][:limit]
     before, after, seconds = [], [], []
@@ -334,6 +338,7 @@ def main() -> None:
         p.add_argument("--problems", type=int, default=None)
         p.add_argument("--planners", default=",".join(PLANNERS))
         p.add_argument("--tag", default="", help="suffix of the result file name")
+        p.add_argument("--checkpoint", help="region model (default: the library's)")
         if name == "plan":
             p.add_argument("--set", choices=("cemp", "offdist", "wrong", "detour"), required=True)
             p.add_argument("--seeds", type=int, default=3)
@@ -341,6 +346,8 @@ def main() -> None:
         if name == "per-sample":
             p.add_argument("--max-samples", type=int, default=50000)
     args = ap.parse_args()
+    global CHECKPOINT
+    CHECKPOINT = getattr(args, "checkpoint", None)
     RESULTS.mkdir(parents=True, exist_ok=True)
     if args.command == "make-offdist":
         make_offdist(args.out, args.seed, args.per_kind)
@@ -371,6 +378,7 @@ def main() -> None:
     recs = plan(problems, names, args.seeds, term, args.set)
     rows = summarise(recs, names)
     out = {**_machine(), "set": args.set, "data": str(args.data), "split": args.split,
+           "checkpoint": CHECKPOINT,
            "problems": len(problems), "seeds": args.seeds, "rows": rows,
            "records": recs}  # fmt: skip
     atomic_write_json(RESULTS / f"robust_guidance_plan_{args.set}{args.tag}.json", out, indent=None)
