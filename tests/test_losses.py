@@ -221,6 +221,68 @@ def test_deep_supervision_per_level_values_are_weighted_by_beta():
     assert got == pytest.approx(3.0 + 0.5 * 5.0 + 0.25 * 7.0)
 
 
+def test_deep_supervision_weights_normalised():
+    assert L.deep_supervision_weights(4, normalise=True) == pytest.approx(
+        [8 / 15, 4 / 15, 2 / 15, 1 / 15]
+    )
+
+
+def _level_values(sizes_values):
+    def base(s, t):
+        return torch.tensor(sizes_values[s.shape[-1]])
+
+    return base
+
+
+def test_deep_supervision_normalise_and_min_size_known_values():
+    target = region_target(b=1, h=128, w=128)
+    sides = [torch.zeros(1, 1, 128 >> lv, 128 >> lv) for lv in range(1, 5)]  # 64 ... 8
+    base = _level_values({64: 3.0, 32: 5.0, 16: 7.0, 8: 11.0})
+    plain = 3.0 + 0.5 * 5.0 + 0.25 * 7.0 + 0.125 * 11.0
+    assert L.deep_supervision_loss(sides, target, base).item() == pytest.approx(plain)
+    got = L.deep_supervision_loss(sides, target, base, normalise=True).item()
+    assert got == pytest.approx(plain / 1.875)
+    # 16 px and up: the 8 x 8 level is dropped, the others keep their beta
+    got = L.deep_supervision_loss(sides, target, base, min_size=16).item()
+    assert got == pytest.approx(3.0 + 0.5 * 5.0 + 0.25 * 7.0)
+    got = L.deep_supervision_loss(sides, target, base, normalise=True, min_size=16).item()
+    assert got == pytest.approx((3.0 + 0.5 * 5.0 + 0.25 * 7.0) / 1.75)
+    with pytest.raises(ValueError, match="larger resolution"):
+        L.deep_supervision_loss(sides, target, base, min_size=65)
+
+
+def test_loss_balance_presets_against_hybrid():
+    out, target = rpnn_output(), region_target()  # 32 px input: sides 16, 8, 4, 2
+    _, ref = L.total_loss(out, target, "hybrid")
+    pixel = ref["wbce"] + ref["dice"]
+    cases = {
+        "hybrid-sup-half": (ref["sup"], pixel + ref["purity"] + 0.5 * ref["sup"]),
+        "hybrid-alpha8": (ref["sup"], pixel + 8 * ref["purity"] + ref["sup"]),
+        "hybrid-sup-norm": (ref["sup"] / 1.875, None),
+    }
+    for name, (sup, total) in cases.items():
+        _, terms = L.total_loss(out, target, name)
+        assert terms["sup"] == pytest.approx(sup, rel=1e-5), name
+        assert terms["purity"] == pytest.approx(ref["purity"], rel=1e-5), name
+        want = pixel + ref["purity"] + sup if total is None else total
+        assert terms["total"] == pytest.approx(want, rel=1e-5), name
+    # 16 px and up keeps only the 16 x 16 side output of a 32-px input, with beta 1
+    _, terms = L.total_loss(out, target, "hybrid-sup16")
+    side, label = out.side[0].detach(), F.adaptive_max_pool2d(target, (16, 16))
+    prob = torch.sigmoid(side)
+    want = L.weighted_bce(side, label, L.purity_weights(label, prob)) + L.dice_loss(prob, label)
+    assert terms["sup"] == pytest.approx(want.item(), rel=1e-5)
+
+
+def test_side_min_size_above_every_side_output_is_a_config_error():
+    with pytest.raises(ConfigError, match="larger resolution"):
+        L.total_loss(rpnn_output(), region_target(), L.LossConfig(side_min_size=32))
+    with pytest.raises(ConfigError, match="side_min_size"):
+        L.LossConfig(side_min_size=-1)
+    with pytest.raises(ConfigError, match="sup_weight"):
+        L.LossConfig(sup_weight=-0.5)
+
+
 def test_downsample_label_is_any_pooling():
     t = torch.zeros(1, 1, 16, 16)
     t[0, 0, 5, 6] = 1.0
@@ -246,8 +308,11 @@ TABLE2 = {
 }
 
 
+ABLATIONS = {"hybrid-sup-norm", "hybrid-sup-half", "hybrid-alpha8", "hybrid-sup16"}
+
+
 def test_presets_cover_table2_and_extras():
-    assert set(TABLE2) | {"hybrid", "mpt"} == set(L.LOSS_PRESETS)
+    assert set(TABLE2) | {"hybrid", "mpt"} | ABLATIONS == set(L.LOSS_PRESETS)
     assert L.LOSS_PRESETS["hybrid"] == L.LOSS_PRESETS["wbce+dice+purity"] == L.LossConfig()
 
 

@@ -39,6 +39,13 @@ def _add_arguments(p: argparse.ArgumentParser) -> None:
         "cell in the pixel (the bundled CEMP models)",
     )
     p.add_argument(
+        "--mark-radius",
+        type=positive_float,
+        metavar="PX",
+        help="start/goal disk radius in pixels of the model input (default: 1.5 %% of its "
+        "longer side, about 1.9 px at 128 px); recorded in the run and used by inference",
+    )
+    p.add_argument(
         "--symmetries",
         action="store_true",
         default=None,
@@ -96,6 +103,7 @@ def build_config(args: argparse.Namespace):
         resolution=args.resolution,
         encoding=args.encoding,
         label=args.label,
+        mark_radius_px=args.mark_radius,
         symmetries=args.symmetries,
         fresh_pairs=args.fresh_pairs,
         epochs=args.epochs,

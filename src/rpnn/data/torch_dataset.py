@@ -38,6 +38,7 @@ from rpnn.maps.encoding import (
     check_label_rule,
     encode_input,
     label_at,
+    resolve_mark_radius,
     target_shape,
 )
 
@@ -72,6 +73,9 @@ class RegionDataset(Dataset):
         Augmentation of every item (:mod:`rpnn.data.augment`); ``None`` = none.
     seed : int
         Seed of the augmentation draws (with the epoch and the sample index).
+    mark_radius : float or None
+        Start/goal disk radius in pixels of the input (a run's ``mark_radius_px``);
+        ``None`` = :func:`~rpnn.maps.encoding.default_mark_radius` of ``shape``.
 
     Attributes
     ----------
@@ -82,11 +86,13 @@ class RegionDataset(Dataset):
         ``(H, W)``.
     shape : (int, int)
         ``(H', W')``.
+    mark_radius : float
+        The disk radius the inputs are drawn with, in pixels.
 
     Raises
     ------
     ValueError
-        Unknown ``encoding`` or bad ``resolution``.
+        Unknown ``encoding``, bad ``resolution`` or ``mark_radius``.
     DatasetError
         Not a finished dataset, or unknown ``split``.
 
@@ -115,6 +121,7 @@ class RegionDataset(Dataset):
         label: str = "soft",
         augment: Augmentation | None = None,
         seed: int = 0,
+        mark_radius: float | None = None,
     ):
         check_encoding(encoding)
         self.label = check_label_rule(label)
@@ -131,6 +138,7 @@ class RegionDataset(Dataset):
         self.transform = transform
         self.map_shape: tuple[int, int] = tuple(self.dataset.shape)  # type: ignore[assignment]
         self.shape = target_shape(self.map_shape, resolution)
+        self.mark_radius = resolve_mark_radius(self.shape, mark_radius)
         self._radius = float(self.dataset.manifest.get("params", {}).get("region_radius") or 0)
         if split is None:
             self.indices = np.arange(len(self.dataset), dtype=np.int64)
@@ -171,7 +179,9 @@ class RegionDataset(Dataset):
 
     def __getitem__(self, i: int) -> dict[str, Any]:
         s = self.augmented(i)
-        x = encode_input(s.occupancy, s.start_xy, s.goal_xy, self.shape, self.encoding)
+        x = encode_input(
+            s.occupancy, s.start_xy, s.goal_xy, self.shape, self.encoding, self.mark_radius
+        )
         y = label_at(s.region, self.shape, self.label)
         item = {
             "input": torch.from_numpy(x),

@@ -41,6 +41,9 @@ class RegionPredictor:
         Network input size (``None`` = map size), as in training.
     encoding : str
         Input encoding (``"rgb"`` or ``"channels"``).
+    mark_radius : float or None
+        Start/goal disk radius in pixels of the network input, as in training (the run's
+        ``mark_radius_px``); ``None`` = :func:`rpnn.maps.encoding.default_mark_radius`.
     info : dict
         The checkpoint's run description.
     load_time_s : float
@@ -50,6 +53,7 @@ class RegionPredictor:
     runner: Runner
     resolution: object = None
     encoding: str = "rgb"
+    mark_radius: float | None = None
     info: dict = field(default_factory=dict)
     load_time_s: float = 0.0
 
@@ -83,6 +87,7 @@ class RegionPredictor:
             runner=runner,
             resolution=info.get("resolution"),
             encoding=info.get("encoding", "rgb"),
+            mark_radius=(info.get("train") or {}).get("mark_radius_px"),
             info=info,
             load_time_s=time.perf_counter() - t0,
         )
@@ -134,7 +139,9 @@ class RegionPredictor:
         net_shape = net_input_shape(map_shape, self.resolution)
         x = np.stack(
             [
-                encode_input(p.map.occupancy, p.start, p.goal, net_shape, self.encoding)
+                encode_input(
+                    p.map.occupancy, p.start, p.goal, net_shape, self.encoding, self.mark_radius
+                )
                 for p in problems
             ]
         )

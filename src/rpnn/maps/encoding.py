@@ -23,7 +23,10 @@ Start and goal marks
 A mark is a disk of radius :func:`default_mark_radius` (:data:`MARK_RADIUS_FRACTION`,
 1.5 %, of the longer side of the image it is drawn in, at least 1 pixel) around the
 point: the pixels :func:`disk_mask` gives, i.e. every pixel whose centre lies within the
-radius, or the pixel holding the point if no centre does.
+radius, or the pixel holding the point if no centre does. The encodings take another
+radius in pixels of the encoded image (``mark_radius``; a training run's
+``mark_radius_px``, recorded in its ``config.json`` and used again by inference), e.g. a
+disk that stays visible after the network's down-sampling; ``None`` is the default rule.
 
 Input encodings (:data:`ENCODINGS`)
 -----------------------------------
@@ -94,6 +97,7 @@ __all__ = [
     "label_at",
     "net_input_shape",
     "resample_label",
+    "resolve_mark_radius",
     "rgb_encoding",
     "target_shape",
 ]
@@ -413,10 +417,43 @@ def disk_mask(shape: tuple[int, int], center_xy, radius: float) -> np.ndarray:
     return out
 
 
-def _mark_disks(map_shape, shape, start_xy, goal_xy) -> tuple[np.ndarray, np.ndarray]:
+def resolve_mark_radius(shape: tuple[int, int], radius: float | None = None) -> float:
+    """The start/goal disk radius in pixels of an ``(H, W)`` image.
+
+    Parameters
+    ----------
+    shape : (int, int)
+        ``(H, W)`` of the image the disks are drawn in.
+    radius : float or None
+        ``None``: :func:`default_mark_radius` of ``shape``; else this radius in pixels.
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    ValueError
+        A radius that is not a positive finite number.
+
+    Examples
+    --------
+    >>> resolve_mark_radius((128, 128)), resolve_mark_radius((128, 128), 4)
+    (1.92, 4.0)
+    """
+    if radius is None:
+        return default_mark_radius(shape)
+    if isinstance(radius, (bool, np.bool_)) or not np.isfinite(radius) or not radius > 0:
+        raise ValueError(f"the mark radius must be a positive number of pixels, got {radius!r}")
+    return float(radius)
+
+
+def _mark_disks(
+    map_shape, shape, start_xy, goal_xy, radius: float | None = None
+) -> tuple[np.ndarray, np.ndarray]:
     """Start and goal disks, ``(H', W')`` bool each, of map points drawn at ``shape``."""
     (h, w), (ho, wo) = map_shape, shape
-    radius = default_mark_radius(shape)
+    radius = resolve_mark_radius(shape, radius)
     sx, sy = wo / w, ho / h
     disks = []
     for xy in (start_xy, goal_xy):
@@ -435,7 +472,7 @@ def _occupancy(occupancy) -> np.ndarray:
     return occ
 
 
-def rgb_encoding(occupancy, start_xy, goal_xy, size=None) -> np.ndarray:
+def rgb_encoding(occupancy, start_xy, goal_xy, size=None, mark_radius=None) -> np.ndarray:
     """Encode a planning problem as the paper's RGB image (see the module docstring).
 
     White is free, black is obstacle, a red disk marks the start and a blue disk the
@@ -450,6 +487,8 @@ def rgb_encoding(occupancy, start_xy, goal_xy, size=None) -> np.ndarray:
         Points ``(x, y)`` in map cell units.
     size : None, int or (int, int)
         Target resolution, as ``resolution`` of :func:`target_shape`.
+    mark_radius : float or None
+        Disk radius in pixels of the encoded image; ``None`` = :func:`default_mark_radius`.
 
     Returns
     -------
@@ -469,13 +508,14 @@ def rgb_encoding(occupancy, start_xy, goal_xy, size=None) -> np.ndarray:
     shape = target_shape(occ.shape, size)
     img = np.empty((3, *shape), dtype=np.float32)
     img[:] = 1.0 - area_resample(occ, shape)
-    for disk, rgb in zip(_mark_disks(occ.shape, shape, start_xy, goal_xy), (START_RGB, GOAL_RGB)):
+    disks = _mark_disks(occ.shape, shape, start_xy, goal_xy, mark_radius)
+    for disk, rgb in zip(disks, (START_RGB, GOAL_RGB)):
         for ch in range(3):
             img[ch][disk] = rgb[ch]
     return img
 
 
-def channel_encoding(occupancy, start_xy, goal_xy, size=None) -> np.ndarray:
+def channel_encoding(occupancy, start_xy, goal_xy, size=None, mark_radius=None) -> np.ndarray:
     """Encode a planning problem as obstacle, start and goal channels (module docstring).
 
     Parameters
@@ -486,6 +526,8 @@ def channel_encoding(occupancy, start_xy, goal_xy, size=None) -> np.ndarray:
         Points ``(x, y)`` in map cell units.
     size : None, int or (int, int)
         Target resolution, as ``resolution`` of :func:`target_shape`.
+    mark_radius : float or None
+        Disk radius in pixels of the encoded image; ``None`` = :func:`default_mark_radius`.
 
     Returns
     -------
@@ -497,11 +539,12 @@ def channel_encoding(occupancy, start_xy, goal_xy, size=None) -> np.ndarray:
     shape = target_shape(occ.shape, size)
     out = np.empty((3, *shape), dtype=np.float32)
     out[0] = area_resample(occ, shape)
-    out[1], out[2] = _mark_disks(occ.shape, shape, start_xy, goal_xy)
+    out[1], out[2] = _mark_disks(occ.shape, shape, start_xy, goal_xy, mark_radius)
     return out
 
 
-#: Input encodings by name: ``f(occupancy (H, W), start_xy, goal_xy, (H', W')) -> (3, H', W')``.
+#: Input encodings by name:
+#: ``f(occupancy (H, W), start_xy, goal_xy, (H', W'), mark_radius=None) -> (3, H', W')``.
 ENCODINGS: dict[str, Callable[..., np.ndarray]] = {
     "rgb": rgb_encoding,
     "channels": channel_encoding,
@@ -522,7 +565,12 @@ def check_encoding(encoding: str) -> str:
 
 
 def encode_input(
-    occupancy: np.ndarray, start_xy, goal_xy, shape: tuple[int, int], encoding: str = "rgb"
+    occupancy: np.ndarray,
+    start_xy,
+    goal_xy,
+    shape: tuple[int, int],
+    encoding: str = "rgb",
+    mark_radius: float | None = None,
 ) -> np.ndarray:
     """Encode a planning problem as a model input.
 
@@ -536,6 +584,9 @@ def encode_input(
         Target ``(H', W')`` (see :func:`target_shape`).
     encoding : str
         A key of :data:`ENCODINGS` (``"rgb"`` or ``"channels"``, see the module docstring).
+    mark_radius : float or None
+        Start/goal disk radius in pixels of the input (a run's ``mark_radius_px``);
+        ``None`` = :func:`default_mark_radius` of ``shape``.
 
     Returns
     -------
@@ -545,7 +596,7 @@ def encode_input(
     Raises
     ------
     ValueError
-        If ``encoding`` is unknown.
+        If ``encoding`` is unknown or ``mark_radius`` is not a positive number.
     """
     fn = ENCODINGS[check_encoding(encoding)]
-    return fn(occupancy, start_xy, goal_xy, (int(shape[0]), int(shape[1])))
+    return fn(occupancy, start_xy, goal_xy, (int(shape[0]), int(shape[1])), mark_radius)

@@ -26,7 +26,7 @@ from pathlib import Path
 
 from rpnn.config import check_keys, from_mapping, read_yaml_mapping, shipped_config, shipped_names
 from rpnn.errors import ConfigError
-from rpnn.maps.encoding import LABEL_RULES
+from rpnn.maps.encoding import LABEL_RULES, resolve_mark_radius
 from rpnn.models.base import ModelConfig
 
 __all__ = [
@@ -82,6 +82,12 @@ class TrainConfig:
         or ``"max"`` (any region cell in the pixel: what runs before issue #15 used; a
         ``config.json`` without the field reads as ``"max"``). Deep supervision pools the
         label to each side output by the same rule (mean or max).
+    mark_radius_px : float or None
+        Start/goal disk radius in pixels of the model input (part of the model-input
+        contract: inference encodes with the radius its checkpoint records). ``None``
+        (the default, and what a ``config.json`` without the field means) is
+        :func:`rpnn.maps.encoding.default_mark_radius`: 1.5 % of the input's longer side,
+        about 1.9 px at 128 px.
     symmetries : bool
         Augment training maps with a random one of the eight grid rotations/flips per
         item and epoch (:mod:`rpnn.data.augment`).
@@ -133,6 +139,7 @@ class TrainConfig:
     resolution: int | None = 128
     encoding: str = "rgb"
     label: str = "soft"
+    mark_radius_px: float | None = None
     symmetries: bool = False
     fresh_pairs: float = 0.0
     epochs: int = 30
@@ -174,6 +181,15 @@ class TrainConfig:
             )
         if self.label not in LABEL_RULES:
             raise ConfigError(f"unknown label rule {self.label!r}; valid: {', '.join(LABEL_RULES)}")
+        if self.mark_radius_px is not None:
+            try:
+                radius = resolve_mark_radius((1, 1), self.mark_radius_px)
+            except (TypeError, ValueError):
+                raise ConfigError(
+                    f"mark_radius_px must be a positive number of pixels or null (the "
+                    f"default rule), got {self.mark_radius_px!r}"
+                ) from None
+            object.__setattr__(self, "mark_radius_px", radius)
         if isinstance(self.fresh_pairs, bool) or not 0.0 <= float(self.fresh_pairs) <= 1.0:
             raise ConfigError(f"fresh_pairs must be in [0, 1], got {self.fresh_pairs!r}")
         object.__setattr__(self, "fresh_pairs", float(self.fresh_pairs))

@@ -253,7 +253,12 @@ def _prepare(data_dir: Path, config: TrainConfig, out: Path, resume: bool, mode:
 
     loss_cfg = loss_preset(config.loss)
     cemp = CempDataset(data_dir, in_memory=config.in_memory)
-    kw = {"resolution": config.resolution, "encoding": config.encoding, "label": config.label}
+    kw = {
+        "resolution": config.resolution,
+        "encoding": config.encoding,
+        "label": config.label,
+        "mark_radius": config.mark_radius_px,
+    }
     augment = Augmentation(
         symmetries=config.symmetries,
         fresh_pairs=config.fresh_pairs,

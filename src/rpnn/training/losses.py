@@ -23,7 +23,8 @@ deep supervision (Eq. 8)
 hybrid (Eq. 9)
     :func:`total_loss`: ``L_wBCE + L_Dice + α L_p + L_sup``, or any weighted
     combination given by a :class:`LossConfig`; :data:`LOSS_PRESETS` has one per row of
-    the paper's Table 2, plus MPT's patch loss.
+    the paper's Table 2, MPT's patch loss and the loss-balance ablations of issue #15
+    (``hybrid-sup-norm``, ``hybrid-sup-half``, ``hybrid-alpha8``, ``hybrid-sup16``).
 
 Decisions the paper leaves open
 -------------------------------
@@ -55,8 +56,11 @@ Decisions the paper leaves open
 * **Per-level loss of deep supervision**: the same pixel losses as the row it belongs
   to, without the purity loss: ``wBCE + Dice`` for the ``wbce`` rows (the default),
   ``BCE + Dice`` for the ``bce`` rows. The levels are summed with ``β_l`` as in Eq. 8
-  (``Σ β_l = 1.875``), not renormalised. Models without side outputs simply have no
-  ``sup`` term.
+  (``Σ β_l = 1.875``), not renormalised, with weight 1 in Eq. 9, every side output
+  included (at 128 px input the coarsest is 8 x 8). Models without side outputs simply
+  have no ``sup`` term. The alternatives (β renormalised, ``L_sup`` weighted 0.5, side
+  outputs of at least 16 px only, α = 8) are :class:`LossConfig` fields and presets;
+  their ablation is in BENCHMARKS.md ("Loss balance and marker size").
 * **Table 2 and deep supervision**: every Table 2 row is trained on RPNN, which has the
   deep-supervision module, and Eq. 9 includes ``L_sup``; so every preset keeps it on
   and the rows differ only in the terms the table names.
@@ -269,9 +273,16 @@ def downsample_label(target: Tensor, size: Sequence[int], pooling: str = "max") 
     return POOLINGS[pooling](target, (h, w))
 
 
-def deep_supervision_weights(n: int) -> list[float]:
-    """``β_l = 2^{-(l-1)}`` for ``l = 1 ... n`` (Eq. 8): ``[1, 0.5, 0.25, 0.125]`` for 4."""
-    return [2.0 ** (-(level - 1)) for level in range(1, n + 1)]
+def deep_supervision_weights(n: int, normalise: bool = False) -> list[float]:
+    """``β_l = 2^{-(l-1)}`` for ``l = 1 ... n`` (Eq. 8): ``[1, 0.5, 0.25, 0.125]`` for 4.
+
+    With ``normalise`` the weights are divided by their sum (``[8, 4, 2, 1] / 15`` for 4).
+    """
+    betas = [2.0 ** (-(level - 1)) for level in range(1, n + 1)]
+    if normalise:
+        total = sum(betas)
+        betas = [b / total for b in betas]
+    return betas
 
 
 def deep_supervision_loss(
@@ -279,6 +290,8 @@ def deep_supervision_loss(
     target: Tensor,
     base_loss: Callable[[Tensor, Tensor], Tensor],
     pooling: str = "max",
+    normalise: bool = False,
+    min_size: int = 0,
 ) -> Tensor:
     """Deep supervision (Eq. 8): ``Σ_l β_l · base_loss(P̂_l, Π^l(P))``.
 
@@ -292,17 +305,41 @@ def deep_supervision_loss(
         The per-level loss (e.g. wBCE + Dice at that level).
     pooling : {"max", "mean"}
         ``Π^l`` (:func:`downsample_label`).
+    normalise : bool
+        Divide the ``β_l`` of the levels used by their sum (:func:`deep_supervision_weights`).
+    min_size : int
+        Use only the side outputs whose shorter side has at least this many pixels; each
+        keeps the ``β_l`` of its level ``l`` (before ``normalise``). 0 = all of them.
 
     Returns
     -------
     Tensor, scalar
+
+    Raises
+    ------
+    ValueError
+        No side output, or none of at least ``min_size`` pixels.
     """
     _check_map(target, "target")
     if len(side_logits) == 0:
         raise ValueError("deep supervision needs at least one side output")
+    levels = [
+        (beta, s)
+        for beta, s in zip(deep_supervision_weights(len(side_logits)), side_logits)
+        if min(s.shape[-2:]) >= min_size
+    ]
+    if not levels:
+        raise ValueError(
+            f"no side output has both sides >= {min_size} px (sizes "
+            f"{[tuple(s.shape[-2:]) for s in side_logits]}); train at a larger resolution "
+            "or with a loss preset without a side-output size limit"
+        )
+    if normalise:
+        scale = 1.0 / sum(beta for beta, _ in levels)
+        levels = [(beta * scale, s) for beta, s in levels]
     total = None
     label = target
-    for beta, s in zip(deep_supervision_weights(len(side_logits)), side_logits):
+    for beta, s in levels:
         _check_map(s, "side output")
         if s.shape[0] != target.shape[0]:
             raise ValueError(
@@ -371,9 +408,17 @@ class LossConfig:
     alpha : float
         Weight ``α`` of the purity loss (Eq. 7, 9); default 1 (the paper gives none).
     deep_supervision : bool
-        Add ``L_sup`` (Eq. 8) with weight 1 when the model has side outputs.
+        Add ``L_sup`` (Eq. 8) when the model has side outputs.
     side_terms : tuple of str
         Per-level loss of deep supervision, a sum of terms from :data:`SIDE_TERMS`.
+    sup_weight : float
+        Weight of ``L_sup`` in the total (Eq. 9: 1).
+    sup_normalise : bool
+        Renormalise the ``β_l`` of the levels used to sum to 1 (Eq. 8: ``β_l = 2^{-(l-1)}``
+        as they are, ``Σ β_l = 1.875`` for four levels).
+    side_min_size : int
+        Supervise only the side outputs whose shorter side has at least this many pixels
+        (0 = all, Eq. 8; 16 drops the 8 x 8 output of a 128-px input).
     patch : float
         Weight of MPT's patch BCE (needs ``SegOutput.patch_logits``).
     sigma_smoothing : float
@@ -388,16 +433,22 @@ class LossConfig:
     alpha: float = 1.0
     deep_supervision: bool = True
     side_terms: tuple[str, ...] = ("wbce", "dice")
+    sup_weight: float = 1.0
+    sup_normalise: bool = False
+    side_min_size: int = 0
     patch: float = 0.0
     sigma_smoothing: float = 1.0
     dice_eps: float = 1.0
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "side_terms", tuple(self.side_terms))
-        for name in ("wbce", "bce", "dice", "alpha", "patch", "sigma_smoothing"):
+        for name in ("wbce", "bce", "dice", "alpha", "sup_weight", "patch", "sigma_smoothing"):
             value = getattr(self, name)
             if not float(value) >= 0.0:
                 raise ConfigError(f"loss weight {name} must be >= 0, got {value}")
+        size = self.side_min_size
+        if isinstance(size, bool) or not isinstance(size, int) or size < 0:
+            raise ConfigError(f"loss side_min_size must be an integer >= 0, got {size!r}")
         if not self.dice_eps > 0.0:
             raise ConfigError(f"loss dice_eps must be > 0, got {self.dice_eps}")
         bad = [t for t in self.side_terms if t not in SIDE_TERMS]
@@ -417,7 +468,7 @@ class LossConfig:
             "bce": float(self.bce),
             "dice": float(self.dice),
             "purity": float(self.alpha),
-            "sup": 1.0 if self.deep_supervision else 0.0,
+            "sup": float(self.sup_weight) if self.deep_supervision else 0.0,
             "patch": float(self.patch),
         }
         return {k: v for k, v in w.items() if v > 0.0}
@@ -460,12 +511,20 @@ LOSS_PRESETS: dict[str, LossConfig] = {
     # Table 2, row 4: L_wBCE + L_Dice + L_p (88.90), the hybrid loss of Eq. 9
     "wbce+dice+purity": LossConfig(**_WBCE_ROWS, dice=1.0, alpha=1.0),
     "hybrid": LossConfig(),
+    # Loss-balance ablations of the hybrid loss (issue #15, BENCHMARKS.md): β_l summing to 1,
+    "hybrid-sup-norm": LossConfig(sup_normalise=True),
+    # L_sup at half weight,
+    "hybrid-sup-half": LossConfig(sup_weight=0.5),
+    # a purity weight of 8,
+    "hybrid-alpha8": LossConfig(alpha=8.0),
+    # side outputs of at least 16 x 16 only (the 8 x 8 one of a 128-px input dropped)
+    "hybrid-sup16": LossConfig(side_min_size=16),
     # MPT (Johnson et al. 2021): BCE on patch labels only
     "mpt": LossConfig(wbce=0.0, bce=0.0, dice=0.0, alpha=0.0, deep_supervision=False, patch=1.0),
 }
 """Named loss configurations: one per row of the paper's Table 2 (all with deep
-supervision, see the module notes), ``hybrid`` (= ``wbce+dice+purity``, Eq. 9) and
-``mpt`` (patch BCE)."""
+supervision, see the module notes), ``hybrid`` (= ``wbce+dice+purity``, Eq. 9), its
+loss-balance ablations ``hybrid-*`` and ``mpt`` (patch BCE)."""
 
 
 def loss_preset(name: str | LossConfig) -> LossConfig:
@@ -516,6 +575,15 @@ def _pixel_terms(
     return out
 
 
+def _check_side_sizes(side: Sequence[Tensor], min_size: int) -> None:
+    if not any(min(s.shape[-2:]) >= min_size for s in side):
+        sizes = ", ".join("x".join(map(str, s.shape[-2:])) for s in side)
+        raise ConfigError(
+            f"the loss supervises side outputs of at least {min_size} px but this model's "
+            f"are {sizes}: train at a larger resolution or with another loss preset"
+        )
+
+
 def total_loss(
     output: SegOutput | Tensor,
     target: Tensor,
@@ -549,7 +617,8 @@ def total_loss(
     Raises
     ------
     ConfigError
-        If the patch loss is enabled and the output has no ``patch_logits``.
+        If the patch loss is enabled and the output has no ``patch_logits``, or no side
+        output reaches ``side_min_size``.
     """
     config = loss_preset(config)
     if isinstance(output, Tensor):
@@ -563,12 +632,18 @@ def total_loss(
         pixel = [t for t in ("wbce", "bce", "dice", "purity") if t in weights]
         values = _pixel_terms(logits, target, pixel, config)
         if "sup" in weights and output.side:
+            _check_side_sizes(output.side, config.side_min_size)
 
             def level(s: Tensor, t: Tensor) -> Tensor:
                 return sum(_pixel_terms(s, t, config.side_terms, config).values())
 
             values["sup"] = deep_supervision_loss(
-                [s.float() for s in output.side], target, level, pooling
+                [s.float() for s in output.side],
+                target,
+                level,
+                pooling,
+                normalise=config.sup_normalise,
+                min_size=config.side_min_size,
             )
         if "patch" in weights:
             if output.patch_logits is None:
