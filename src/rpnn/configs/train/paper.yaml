@@ -18,6 +18,7 @@ loss: null          # null = hybrid (Eq. 9); mpt for --model mpt
 resolution: 256
 encoding: rgb
 label: soft         # area-share labels at the model's resolution (issue #15); max = before
+mark_radius_px: null # start/goal disk radius in input pixels; null = 1.5 % of the longer side
 symmetries: false
 fresh_pairs: 0.0
 epochs: 150
