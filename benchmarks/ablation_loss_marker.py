@@ -1,16 +1,19 @@
 """Loss balance and marker size at ``cpu`` scale (issue #15, items 6 and 7).
 
+    rpnn generate --out data/cemp500-s5 --count 500 --seed 5 --workers 1   # held out
     nice -n 15 env RPNN_THREADS=1 OMP_NUM_THREADS=1 .venv/bin/python \\
-        benchmarks/ablation_loss_marker.py --data /work/data/cemp2k --runs /work/abl-runs \\
-        --full-data /work/data/cemp --full-limit 400
+        benchmarks/ablation_loss_marker.py --data data/cemp2k --runs runs/ablation \\
+        --full-data data/cemp500-s5 --full-split train --full-tag heldout
 
 Trains RPNN with the ``cpu`` preset (width 16, 128 px, soft labels, batch 8, 6 epochs,
 T_0 = 2) once per variant below, one run at a time through ``rpnn train``, then scores
 each run's best checkpoint with ``rpnn evaluate --json`` on the subset's test split (and,
-with ``--full-data``, the first ``--full-limit`` test maps of another dataset): Dice, its
-ceiling, IoU, precision, recall, path coverage and connectivity, at map resolution on
-free space. A finished run or evaluation is reused, so the script resumes where it
-stopped. Results: ``benchmarks/results/ablation_loss_marker.json``.
+with ``--full-data``, the first ``--full-limit`` maps of a split of another dataset): Dice,
+its ceiling, IoU, precision, recall, path coverage and connectivity, at map resolution on
+free space. The second set must not share maps with the subset: datasets generated with
+the same seed share their first maps (a 2 000-map and the 16 000-map CEMP of seed 0 do),
+so the held-out set has its own seed. A finished run or evaluation is reused, so the
+script resumes where it stopped. Results: ``benchmarks/results/ablation_loss_marker.json``.
 """
 
 from __future__ import annotations
@@ -69,12 +72,12 @@ def train(run: Path, data: Path, seed: int, extra: list[str], epochs: int | None
     return _finished(run)
 
 
-def evaluate(run: Path, data: Path, tag: str, limit: int | None) -> dict:
+def evaluate(run: Path, data: Path, tag: str, limit: int | None, split: str = "test") -> dict:
     """``rpnn evaluate --json`` of the run's best checkpoint, cached in the run."""
     path = run / f"ablation-{tag}.json"
     if path.is_file():
         return json.loads(path.read_text())
-    cmd = _rpnn("evaluate", "--data", str(data), "--checkpoint", str(run), "--split", "test")
+    cmd = _rpnn("evaluate", "--data", str(data), "--checkpoint", str(run), "--split", split)
     cmd += ["--json", "--no-progress", "--threads", "1"]
     if limit is not None:
         cmd += ["--limit", str(limit)]
@@ -121,7 +124,9 @@ def main() -> None:
     ap.add_argument("--variants", default=",".join(VARIANTS), help="comma-separated names")
     ap.add_argument("--epochs", type=int, help="override the cpu preset's 6 epochs")
     ap.add_argument("--full-data", type=Path, help="a second test set (read only)")
+    ap.add_argument("--full-split", default="test", choices=("train", "val", "test"))
     ap.add_argument("--full-limit", type=int, default=400)
+    ap.add_argument("--full-tag", default="full", help="its name in the results")
     ap.add_argument(
         "--out", type=Path, default=Path("benchmarks/results/ablation_loss_marker.json")
     )
@@ -133,17 +138,21 @@ def main() -> None:
         rec = train(run, args.data, seed, extra, args.epochs)
         scores = {"subset": evaluate(run, args.data, "subset", None)}
         if args.full_data is not None:
-            scores["full"] = evaluate(run, args.full_data, "full", args.full_limit)
+            scores[args.full_tag] = evaluate(
+                run, args.full_data, args.full_tag, args.full_limit, args.full_split
+            )
         rows.append(_row(name, rec, scores))
         result = {
             "data": str(args.data),
             "full_data": None if args.full_data is None else str(args.full_data),
+            "full_split": args.full_split,
             "full_limit": args.full_limit,
+            "full_tag": args.full_tag,
             "rows": rows,
         }
         atomic_write_json(args.out, result)
         print(f"{name}: subset Dice {100 * scores['subset']['dice_mean']:.2f} %", flush=True)
-    for tag in ("subset", "full"):
+    for tag in ("subset", args.full_tag):
         print(f"\n{tag}\n{_table(rows, tag)}")
 
 
