@@ -45,7 +45,8 @@ Decisions the paper leaves open
   predicted perfectly keeps plain BCE's weight 1, the hardest pixels weigh up to 9.
 * ``α = 1`` (the paper gives no value): with the normalisation above the purity loss is
   at most the mean absolute error ``mean |P - P̂|`` (triangle inequality), i.e. of the
-  size of the other terms.
+  size of the other terms. ``α = 8`` (preset ``hybrid-alpha8``) scored about 2 Dice
+  points lower at ``cpu`` scale (BENCHMARKS.md).
 * **Dice smoothing** ``eps = 1`` in numerator and denominator (soft Dice); identical
   masks give exactly 0 and two empty masks give 0, not ``0/0``.
 * **Π^l** follows the run's label rule (:data:`rpnn.maps.encoding.LABEL_RULES`): for
@@ -59,8 +60,9 @@ Decisions the paper leaves open
   (``Σ β_l = 1.875``), not renormalised, with weight 1 in Eq. 9, every side output
   included (at 128 px input the coarsest is 8 x 8). Models without side outputs simply
   have no ``sup`` term. The alternatives (β renormalised, ``L_sup`` weighted 0.5, side
-  outputs of at least 16 px only, α = 8) are :class:`LossConfig` fields and presets;
-  their ablation is in BENCHMARKS.md ("Loss balance and marker size").
+  outputs of at least 16 px only, α = 8) are :class:`LossConfig` fields and presets.
+  In their ablation (BENCHMARKS.md, "Loss balance and marker size") none beat the
+  paper's form by more than the seed noise.
 * **Table 2 and deep supervision**: every Table 2 row is trained on RPNN, which has the
   deep-supervision module, and Eq. 9 includes ``L_sup``; so every preset keeps it on
   and the rows differ only in the terms the table names.
