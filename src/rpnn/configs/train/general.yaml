@@ -17,6 +17,7 @@ resolution: 128
 encoding: rgb
 label: soft         # area-share labels at the model's resolution (issue #15); max = before
 symmetries: true    # a random rotation/flip per map and epoch
+mark_radius_px: null # start/goal disk radius in input pixels; null = 1.5 % of the longer side
 fresh_pairs: 0.1    # a tenth of the maps get a fresh start/goal pair each epoch (the oracle
                     # takes ~80 ms on the densest general maps, so more slows training)
 epochs: 30          # cycles of 2, 4, 8, 16 epochs: the bottoms are epochs 2, 6, 14, 30
