@@ -79,3 +79,23 @@ def test_predictions_are_zero_on_obstacles_and_the_ceiling_follows_the_rule(tiny
     # A soft label survives the trip down and up again better than a fattened one.
     assert np.mean(scores["soft"]) > np.mean(scores["max"])
     assert np.mean(scores["soft"]) > 0.9
+
+
+def test_a_patch_models_ceiling_is_per_patch():
+    from rpnn.models import ModelConfig, build_model
+
+    mpt = build_model(ModelConfig("mpt", width=8)).eval()
+    with torch.no_grad():
+        out = mpt(torch.zeros(1, 3, 64, 64))
+    stride = out.logits.shape[-1] // out.patch_logits.shape[-1]
+    info = {"model": {"name": "mpt", "options": {}}, "train": {"label": "max"}}
+    patch = RegionPredictor(runner=None, resolution=64, info=info)
+    assert patch.output_stride == stride
+    pixel = RegionPredictor(runner=None, resolution=64, info={**info, "model": {"name": "rpnn"}})
+    assert pixel.output_stride == 1
+    occupancy = np.zeros((128, 128), dtype=bool)
+    region = np.zeros((128, 128), dtype=bool)
+    region[60:64, :] = True  # a thin band: patches must fatten it
+    coarse = patch.perfect_probabilities(occupancy, region) >= 0.5
+    fine = pixel.perfect_probabilities(occupancy, region) >= 0.5
+    assert coarse.sum() > fine.sum() and (coarse | ~fine).all()

@@ -24,7 +24,7 @@ import numpy as np
 
 from rpnn.inference.backends import Runner, open_runner
 from rpnn.inference.cpu import requested_threads
-from rpnn.maps.encoding import encode_input, label_at, net_input_shape
+from rpnn.maps.encoding import encode_input, label_at, net_input_shape, resample_label
 from rpnn.maps.grid import PlanningProblem
 from rpnn.models.checkpoint import BEST, load_model
 
@@ -156,9 +156,20 @@ class RegionPredictor:
         ``"max"`` for runs from before the rule was recorded)."""
         return str((self.info.get("train") or {}).get("label", "max"))
 
+    @property
+    def output_stride(self) -> int:
+        """Pixels per output cell of the network: 1 for a per-pixel model, the patch side
+        for MPT (whose logits are constant on each patch)."""
+        model = self.info.get("model") or {}
+        option = _PATCH_OPTION.get(model.get("name"))
+        if option is None:
+            return 1
+        return int((model.get("options") or {}).get(option[0], option[1]))
+
     def perfect_probabilities(self, occupancy: np.ndarray, region: np.ndarray) -> np.ndarray:
         """What this predictor would return if its network predicted its training label
-        exactly: the region resampled to the network's resolution by :attr:`label_rule`,
+        exactly: the region resampled to the network's resolution by :attr:`label_rule`
+        (for a patch model, then "any region pixel in the patch", as MPT is trained),
         then post-processed as a prediction is. Its score is the *ceiling* of the
         evaluation protocol (:mod:`rpnn.evaluation.regions`).
 
@@ -173,6 +184,11 @@ class RegionPredictor:
         """
         occ = np.asarray(occupancy, dtype=bool)
         label = label_at(region, net_input_shape(occ.shape, self.resolution), self.label_rule)
+        stride = self.output_stride
+        if stride > 1:  # a patch model can only say "the patch": its label is per patch
+            h, w = label.shape
+            patches = resample_label(label > 0, (h // stride, w // stride))
+            label = np.repeat(np.repeat(patches, stride, axis=0), stride, axis=1)
         prob = resize_to_map(label[None], occ.shape)[0].copy()
         prob[occ] = 0.0
         return prob
@@ -180,6 +196,11 @@ class RegionPredictor:
     def predict(self, problem: PlanningProblem, threshold: float = 0.5) -> np.ndarray:
         """Region mask of one problem, ndarray of shape (H, W), bool."""
         return self.probabilities([problem])[0] >= threshold
+
+
+#: Model name -> (option, default) of its output stride; ``rpnn.models.mpt`` defines
+#: the default (a test checks the two agree).
+_PATCH_OPTION = {"mpt": ("patch_size", 8)}
 
 
 @lru_cache(maxsize=32)
