@@ -53,15 +53,12 @@ class Augmentation:
     fresh_pairs : float
         Probability, in ``[0, 1]``, of replacing the stored start/goal pair by a fresh
         one on the same map (oracle recomputed).
-    region_radius : float or None
-        Label radius of fresh pairs (cells); ``None`` = the dataset's.
     min_distance_fraction : float
         Start-goal distance rule of fresh pairs (:func:`rpnn.maps.families.sample_problem`).
     """
 
     symmetries: bool = True
     fresh_pairs: float = 0.0
-    region_radius: float | None = None
     min_distance_fraction: float = 0.5
 
     def __post_init__(self) -> None:
@@ -86,8 +83,7 @@ class Augmentation:
         rng : numpy.random.Generator
             The only source of randomness (:func:`item_rng`).
         region_radius : float
-            The dataset's label radius, used for fresh pairs unless
-            :attr:`region_radius` overrides it.
+            The dataset's label radius (cells), for the labels of fresh pairs.
 
         Returns
         -------
@@ -95,7 +91,7 @@ class Augmentation:
             ``occupancy`` and ``region`` of shape ``(H, W)`` or ``(W, H)``.
         """
         if self.fresh_pairs > 0 and rng.random() < self.fresh_pairs:
-            sample = self._fresh_pair(sample, rng, self.region_radius or region_radius)
+            sample = self._fresh_pair(sample, rng, region_radius)
         if self.symmetries:
             h, w = sample.occupancy.shape
             # A transpose would change a non-square map's shape, and a batch needs one.
