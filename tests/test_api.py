@@ -12,7 +12,7 @@ from rpnn.inference import RegionPredictor
 from rpnn.maps import GridMap, PlanningProblem
 from rpnn.oracle import region_mask, shortest_path
 from rpnn.planning import RRTStarConfig
-from rpnn.weights import bundled_checkpoint
+from rpnn.weights import default_checkpoint
 
 
 @pytest.fixture(scope="module")
@@ -74,9 +74,9 @@ def test_plan_caches_the_predictor_and_accepts_a_loaded_one(problem, monkeypatch
         RegionPredictor, "load", classmethod(lambda cls, p, **kw: calls.append(p) or real(cls, p))
     )
     a = rpnn.plan(problem, "rpnn-rrt-star", seed=3)
-    b = rpnn.plan(problem, "rpnn-rrt-star", checkpoint=bundled_checkpoint(), seed=3)
+    b = rpnn.plan(problem, "rpnn-rrt-star", checkpoint=default_checkpoint(), seed=3)
     assert calls == []
-    predictor = real(RegionPredictor, bundled_checkpoint())
+    predictor = real(RegionPredictor, default_checkpoint())
     c = rpnn.plan(problem, "rpnn-rrt-star", checkpoint=predictor, seed=3)
     assert c.extras["load_time_s"] == predictor.load_time_s
     for other in (b, c):
@@ -98,7 +98,7 @@ def test_plan_bad_options_raise_config_error(problem, kwargs, message):
         rpnn.plan(problem, **kwargs)
 
 
-def test_predict_region_none_means_bundled(problem):
+def test_predict_region_none_means_the_default_bundle(problem):
     mask = rpnn.predict_region(problem)
     assert mask.shape == (64, 64) and mask.dtype == bool and mask.any()
-    np.testing.assert_array_equal(mask, rpnn.predict_region(problem, bundled_checkpoint()))
+    np.testing.assert_array_equal(mask, rpnn.predict_region(problem, default_checkpoint()))

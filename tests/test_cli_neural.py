@@ -1,6 +1,7 @@
 """``rpnn plan`` with neural planners and ``rpnn predict`` with the bundled weights."""
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -80,11 +81,20 @@ def _predict(tmp, *extra):
                  "--out", str(tmp / "r.png"), *extra])  # fmt: skip
 
 
-@pytest.mark.parametrize("extra", [[], ["--model", "rpnn"], ["--checkpoint", "rpnn"]])
-def test_predict_defaults_to_bundled_rpnn(maps, capsys, extra):
+@pytest.mark.parametrize(
+    ("extra", "file"),
+    [
+        ([], "rpnn-general-cpu.safetensors"),  # the library's default: the general RPNN
+        (["--model", "rpnn-general"], "rpnn-general-cpu.safetensors"),
+        (["--model", "rpnn"], "rpnn-cpu.safetensors"),  # a bundle by name: CEMP-only
+        (["--checkpoint", "rpnn"], "rpnn-cpu.safetensors"),
+    ],
+)
+def test_predict_defaults_to_the_general_rpnn(maps, capsys, extra, file):
     tmp, _ = maps
     assert _predict(tmp, "--json", *extra) == 0
     rec = json.loads(capsys.readouterr().out)
+    assert Path(rec["checkpoint"]).name == file
     mask = load_mask_png(tmp / "r.png")
     assert mask.shape == (64, 64) and rec["region_cells"] == int(mask.sum()) > 0
 

@@ -27,7 +27,7 @@ from rpnn.maps import GridMap, PlanningProblem
 from rpnn.planners import PLANNERS, make_planner
 from rpnn.planning import PlannerSpec
 from rpnn.planning.repair import region_connects
-from rpnn.weights import BUNDLED, bundled_checkpoint, provenance
+from rpnn.weights import BUNDLED, bundled_checkpoint, default_checkpoint, provenance
 
 NAMES = [
     "rpnn-rrt-star",
@@ -58,7 +58,22 @@ def _solve(planner, name="wall-gap", seed=0, term=DEFAULT_TERM):
 
 
 def test_bundled_rpnn_ships():
-    assert "rpnn" in BUNDLED and set(BUNDLED) <= {"rpnn", "unet", "need", "mpt"}
+    assert {"rpnn", "rpnn-general"} <= set(BUNDLED)
+    assert set(BUNDLED) <= {"rpnn", "rpnn-general", "unet", "need", "mpt"}
+
+
+def test_library_default_is_the_general_rpnn_and_the_paper_keeps_cemp():
+    from rpnn.evaluation.resources import resolve_checkpoint as experiment_checkpoint
+
+    general = bundled_checkpoint("rpnn-general")
+    assert default_checkpoint("rpnn") == general == resolve_checkpoint(None, "rpnn")
+    assert provenance("rpnn-general")["model"]["name"] == "rpnn"
+    assert "--families all" in provenance("rpnn-general")["dataset_command"]
+    # rpnn reproduce asks for "bundled" models by their own name: trained on CEMP
+    cemp = experiment_checkpoint(None, "rpnn", "bundled")
+    assert cemp == bundled_checkpoint("rpnn") != general
+    assert "--families" not in provenance("rpnn")["dataset_command"]
+    assert default_checkpoint("unet") == bundled_checkpoint("unet")
 
 
 @pytest.mark.parametrize("model", list(BUNDLED))
@@ -75,7 +90,7 @@ def test_bundled_file_matches_its_provenance(model):
 @pytest.mark.parametrize("model", list(BUNDLED))
 def test_bundled_checkpoint_loads_and_predicts_map_shape(model):
     pred = RegionPredictor.load(bundled_checkpoint(model))
-    assert pred.info["model"]["name"] == model
+    assert pred.info["model"]["name"] == provenance(model)["model"]["name"]
     assert pred.info["dataset_sha256"] == provenance(model)["dataset_sha256"]
     for shape in ((256, 256), (64, 64), (40, 72)):
         problem = PlanningProblem(GridMap(np.zeros(shape, dtype=bool)), (2.5, 2.5), (30.5, 30.5))
@@ -90,14 +105,15 @@ def test_missing_bundled_model_lists_the_bundled_ones():
         provenance("nope")
 
 
-def test_resolve_checkpoint_and_predict_region_default_to_bundled(predictor):
-    assert resolve_checkpoint(None) == bundled_checkpoint("rpnn")
+def test_resolve_checkpoint_and_predict_region_default_to_the_general_bundle(predictor):
+    assert resolve_checkpoint(None) == bundled_checkpoint("rpnn-general")
     assert resolve_checkpoint("rpnn") == bundled_checkpoint("rpnn")
     assert str(resolve_checkpoint("some/run")) == "some/run"
     problem = case("forest").problem
-    expected = predictor.predict(problem)
-    np.testing.assert_array_equal(predict_region(problem), expected)
-    np.testing.assert_array_equal(predict_region(problem, "rpnn"), expected)
+    general = RegionPredictor.load(bundled_checkpoint("rpnn-general")).predict(problem)
+    np.testing.assert_array_equal(predict_region(problem), general)
+    np.testing.assert_array_equal(predict_region(problem, "rpnn-general"), general)
+    np.testing.assert_array_equal(predict_region(problem, "rpnn"), predictor.predict(problem))
     for name in ("unet", "need", "mpt"):  # every baseline is bundled too
         assert predict_region(problem, name).shape == problem.map.shape
 
@@ -284,7 +300,7 @@ def test_model_loads_once_per_process_and_not_at_all_when_shared(monkeypatch, pr
 
     monkeypatch.setattr(RegionPredictor, "load", classmethod(counting))
     runs = [_solve(make_planner("rpnn-rrt-star"), p) for p in ("wall-gap", "forest", "rooms")]
-    assert [Path(c) for c in calls] == [bundled_checkpoint("rpnn").resolve()]
+    assert [Path(c) for c in calls] == [default_checkpoint("rpnn").resolve()]
     assert len({r.extras["load_time_s"] for r in runs}) == 1
     calls.clear()
     for name in AVAILABLE:

@@ -53,7 +53,7 @@ def plan(
         Map, start and goal.
     planner : str
         Registry name: ``"rrt-star"``, ``"informed-rrt-star"``, ``"rpnn-rrt-star"``
-        (region predicted by the bundled RPNN, robust guidance), ``"rpnn-rrt-star-paper"``
+        (region predicted by the bundled general RPNN, robust guidance), ``"rpnn-rrt-star-paper"``
         (the paper's hard mask and fixed ``b_h``), ``"region-rrt-star"`` (needs
         ``region``), ``"ompl-rrt-star"``, ...
     c_star : "auto", float or None

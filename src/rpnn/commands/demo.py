@@ -18,7 +18,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--out", default="demo", help="output directory (demo)")
     p.add_argument("--seed", type=int, default=2024, help="seed of the unseen problems (2024)")
     p.add_argument("--runs", type=positive_int, default=5, help="runs per planner and map (5)")
-    p.add_argument("--checkpoint", help="region model (default: the bundled RPNN)")
+    p.add_argument(
+        "--checkpoint", help="region model (default: the bundled general RPNN, rpnn-general)"
+    )
     add_inference_args(p)
     p.set_defaults(func=run)
 

@@ -55,7 +55,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--checkpoint",
         help="weights of a neural planner (.safetensors or run directory; default: the "
-        "bundled checkpoint of its model)",
+        "library's bundle of its model: rpnn-general for RPNN; rpnn for the CEMP-only one)",
     )
     p.add_argument(
         "--bias",

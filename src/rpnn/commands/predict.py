@@ -15,7 +15,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--goal", type=point, help="goal X,Y in cell units")
     p.add_argument("--scen", help="Moving AI .scen file (with --index)")
     p.add_argument("--index", type=int, help="scenario index in --scen")
-    from rpnn.weights import BUNDLED
+    from rpnn.weights import BUNDLED, DEFAULT_BUNDLE
 
     weights = p.add_mutually_exclusive_group()
     weights.add_argument(
@@ -23,9 +23,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     )
     weights.add_argument(
         "--model",
-        default="rpnn",
         choices=list(BUNDLED),
-        help=f"bundled model to use without --checkpoint: {', '.join(BUNDLED)} (rpnn)",
+        help=f"bundled model to use without --checkpoint: {', '.join(BUNDLED)} "
+        f"(default {DEFAULT_BUNDLE['rpnn']}; rpnn, unet, need, mpt: trained on CEMP only)",
     )
     p.add_argument("--out", required=True, help="region mask PNG (white = region)")
     p.add_argument("--overlay", help="also write a picture of the map with the region")
@@ -48,9 +48,8 @@ def run(args: argparse.Namespace) -> int:
         args.map, start_xy=args.start, goal_xy=args.goal, scen_path=args.scen,
         scen_index=args.index,
     )  # fmt: skip
-    predictor = RegionPredictor.load(
-        resolve_checkpoint(args.checkpoint, args.model), **inference_kwargs(args)
-    )
+    checkpoint = resolve_checkpoint(args.checkpoint or args.model)
+    predictor = RegionPredictor.load(checkpoint, **inference_kwargs(args))
     predictor.prepare(problem.map.shape)  # compiling for the shape is load time
     t0 = time.perf_counter()
     mask = predictor.predict(problem, args.threshold)
@@ -62,6 +61,7 @@ def run(args: argparse.Namespace) -> int:
         save_problem_figure(args.overlay, problem, region=mask, title="predicted region")
     record = {
         "out": str(args.out),
+        "checkpoint": str(checkpoint),
         "region_cells": int(mask.sum()),
         "load_time_s": predictor.load_time_s,
         "inference_time_s": inference,

@@ -1,8 +1,8 @@
 """The ``rpnn demo`` comparison: RPNN-RRT* against RRT* on unseen CEMP problems, as a report.
 
-One 256 x 256 problem per map family is generated from a seed the bundled model never
-saw; a region model (default: the bundled RPNN) predicts each promising region; RRT* and
-RPNN-RRT* plan with the paper's stopping rule (1.03 c* or 5 000 samples) for a few seeds
+One 256 x 256 problem per map family is generated from a seed the bundled models never
+saw; a region model (default: the bundled general RPNN) predicts each promising region;
+RRT* and RPNN-RRT* plan with the paper's stopping rule (1.03 c* or 5 000 samples) for a few seeds
 each. ``OUT/report.md`` gets a results table and, per family, a figure in the style of
 the paper's Fig. 1 / Fig. 7 (map, predicted region, tree, path) for the first run.
 """
@@ -86,7 +86,7 @@ def run_demo(out: str | Path, *, seed: int = 2024, runs: int = 5,
     runs : int
         Runs per planner and family.
     checkpoint : path, optional
-        Region model for RPNN-RRT* (default: the bundled RPNN).
+        Region model for RPNN-RRT* (default: the library's, ``rpnn-general``).
     command : str
         The command line, quoted in the report.
     on_family : callable, optional

@@ -29,9 +29,10 @@ costs it little and it keeps RRT*'s guarantees whatever the region
 and the baselines (UNet, NEED, MPT) are run the paper's way too.
 
 Where the weights come from (:class:`Guidance`): a loaded ``predictor`` (shared by many
-planners and runs) if given, else ``checkpoint``, else the model's bundled checkpoint
-(:mod:`rpnn.weights`), loaded through :func:`rpnn.inference.load_predictor`, the
-process-wide cache, on the first prediction (so torch loads only then). A ``spec.region``
+planners and runs) if given, else ``checkpoint``, else the library's bundle for the model
+(:func:`rpnn.weights.default_checkpoint`: ``rpnn-general`` for RPNN), loaded through
+:func:`rpnn.inference.load_predictor`, the process-wide cache, on the first prediction (so
+torch loads only then). A ``spec.region``
 (a mask or probabilities) given to a neural planner replaces the prediction (no model is
 loaded, ``inference_time_s`` is 0): the same planner then runs on, e.g., the ground-truth
 region.
@@ -104,8 +105,8 @@ class Guidance:
     Parameters
     ----------
     checkpoint : str or path, optional
-        A ``.safetensors`` file or run directory; ``None`` = the bundled checkpoint of
-        the planner's model (:mod:`rpnn.weights`).
+        A ``.safetensors`` file, run directory or bundle name; ``None`` = the library's
+        bundle for the planner's model (:func:`rpnn.weights.default_checkpoint`).
     predictor : RegionPredictor, optional
         A loaded predictor, shared across many planners and runs so the model loads
         once; takes precedence over ``checkpoint`` (and the three fields below).

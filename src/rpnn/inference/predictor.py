@@ -281,8 +281,8 @@ def predict_region(
     problem : PlanningProblem
     model : RegionPredictor, str, path or None
         A loaded predictor; a checkpoint (``.safetensors`` or run directory); the name of
-        a bundled model (``"rpnn"``, see :data:`rpnn.weights.BUNDLED`); or ``None`` for
-        the bundled RPNN.
+        a bundle (``"rpnn-general"``, ``"rpnn"``, see :data:`rpnn.weights.BUNDLED`); or
+        ``None`` for the library's default, the general RPNN.
     threshold : float
         Probability at or above which a cell is in the region.
     backend, precision, threads

@@ -1,22 +1,28 @@
 """Trained region-prediction weights shipped with the package.
 
-:data:`BUNDLED` maps a model name (as in :data:`rpnn.models.MODELS`) to a pickle-free,
-self-describing ``.safetensors`` checkpoint in this directory; ``provenance.json`` says
-how each one was made (commands, commit, dataset hash, training time, test metrics) and
-holds its SHA-256. Adding a model is one line here, its file, and its provenance entry.
+:data:`BUNDLED` maps a bundle name to a pickle-free, self-describing ``.safetensors``
+checkpoint in this directory. The four named after their model (``rpnn``, ``unet``,
+``mpt``, ``need``, as in :data:`rpnn.models.MODELS`) are trained on CEMP at ``cpu`` scale
+and serve the paper's experiments; ``rpnn-general`` is RPNN trained on every map family,
+the library's default (:data:`DEFAULT_BUNDLE`). ``provenance.json`` says how each one was
+made (commands, commit, dataset hash, training time, test metrics) and holds its SHA-256.
+Adding a bundle is one line here, its file, and its provenance entry.
 
-Beside each checkpoint ships the ONNX *graph* of its architecture (``<name>-cpu.onnx``,
-weights left out: they are bound from the ``.safetensors`` when a model loads, see
-:mod:`rpnn.inference.export`); its entry ``onnx`` in ``provenance.json`` gives its file,
-SHA-256 and graph key, and the entry ``precision`` the reduced-precision runs verified on
-the CEMP test split (:mod:`rpnn.inference.precision`).
+Beside the checkpoints ships the ONNX *graph* of each architecture (``<name>-cpu.onnx``,
+one per architecture, so bundles of one architecture share it). Its weights are left
+out: they are bound from the ``.safetensors`` when a model loads (see
+:mod:`rpnn.inference.export`). The entry ``onnx`` in ``provenance.json`` gives the
+graph's file, SHA-256 and key, and the entry ``precision`` the reduced-precision runs
+verified on the CEMP test split (:mod:`rpnn.inference.precision`).
 
 Examples
 --------
 >>> sorted(BUNDLED)
-['mpt', 'need', 'rpnn', 'unet']
+['mpt', 'need', 'rpnn', 'rpnn-general', 'unet']
 >>> bundled_checkpoint("rpnn").name
 'rpnn-cpu.safetensors'
+>>> default_checkpoint("rpnn").name
+'rpnn-general-cpu.safetensors'
 >>> provenance("rpnn")["dataset_sha256"][:12]
 '8c1fca3fc4f9'
 >>> bundled_checkpoint("nope")
@@ -44,9 +50,10 @@ __all__ = [
 
 _DIR = Path(__file__).resolve().parent
 
-#: Model name -> checkpoint file in this directory (only files that ship).
+#: Bundle name -> checkpoint file in this directory (only files that ship).
 BUNDLED: dict[str, str] = {
     "rpnn": "rpnn-cpu.safetensors",
+    "rpnn-general": "rpnn-general-cpu.safetensors",
     "unet": "unet-cpu.safetensors",
     "mpt": "mpt-cpu.safetensors",
     "need": "need-cpu.safetensors",
@@ -57,7 +64,7 @@ BUNDLED: dict[str, str] = {
 #: (``rpnn plan``, ``rpnn predict``, ``make demo``, the neural planners). ``rpnn reproduce``
 #: asks for ``"bundled"`` models by their own name instead: the paper's experiments keep
 #: the models trained on CEMP.
-DEFAULT_BUNDLE: dict[str, str] = {"rpnn": "rpnn"}
+DEFAULT_BUNDLE: dict[str, str] = {"rpnn": "rpnn-general"}
 
 
 def default_checkpoint(model: str = "rpnn") -> Path:
@@ -87,7 +94,7 @@ def bundled_checkpoint(model: str = "rpnn") -> Path:
     Parameters
     ----------
     model : str
-        A key of :data:`BUNDLED` (``"rpnn"``, ...).
+        A key of :data:`BUNDLED` (``"rpnn"``, ``"rpnn-general"``, ...).
 
     Returns
     -------
