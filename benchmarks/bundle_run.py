@@ -22,20 +22,15 @@ from __future__ import annotations
 import argparse
 import json
 import platform
-import subprocess
 from datetime import date
 from pathlib import Path
 
 import torch
 
+from rpnn.evaluation.report import git_commit
 from rpnn.fileio import atomic_write_bytes, atomic_write_json, sha256_file
 
 WEIGHTS = Path(__file__).resolve().parents[1] / "src" / "rpnn" / "weights"
-
-
-def _commit() -> str:
-    out = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True)
-    return out.stdout.strip() or "unknown"
 
 
 def entry(run: Path, out: Path, args: argparse.Namespace) -> dict:
@@ -57,7 +52,7 @@ def entry(run: Path, out: Path, args: argparse.Namespace) -> dict:
         "dataset_command": args.dataset_command,
         "dataset_sha256": config["dataset_sha256"],
         "training_command": args.training_command,
-        "commit": args.commit or _commit(),
+        "commit": args.commit or git_commit() or "unknown",
         "trained_on": args.trained_on
         or f"{platform.machine()} CPU, torch {torch.__version__}, until {date.today()}",
         "training_time_s": round(config["metrics"]["time_s"], 1),

@@ -2,8 +2,8 @@
 
 One 256 x 256 problem per map family is generated from a seed the bundled models never
 saw; a region model (default: the bundled general RPNN) predicts each promising region;
-RRT* and RPNN-RRT* plan with the paper's stopping rule (1.03 c* or 5 000 samples) for a few seeds
-each. ``OUT/report.md`` gets a results table and, per family, a figure in the style of
+RRT* and RPNN-RRT* plan with the paper's stopping rule (1.03 c* or 5 000 samples) for a
+few seeds each. ``OUT/report.md`` gets a results table and, per family, a figure in the style of
 the paper's Fig. 1 / Fig. 7 (map, predicted region, tree, path) for the first run.
 """
 

@@ -13,7 +13,7 @@ one per architecture, so bundles of one architecture share it). Its weights are 
 out: they are bound from the ``.safetensors`` when a model loads (see
 :mod:`rpnn.inference.export`). The entry ``onnx`` in ``provenance.json`` gives the
 graph's file, SHA-256 and key, and the entry ``precision`` the reduced-precision runs
-verified on the CEMP test split (:mod:`rpnn.inference.precision`).
+verified on the test split of the bundle's own dataset (:mod:`rpnn.inference.precision`).
 
 Examples
 --------
