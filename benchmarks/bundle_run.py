@@ -1,16 +1,21 @@
 """Bundle a training run's best checkpoint into ``src/rpnn/weights/`` with its provenance.
 
     .venv/bin/python benchmarks/bundle_run.py --run reports/training/rpnn-general \
-        --name rpnn-general --evaluation reports/training/rpnn-general/evaluate-test.json \
+        --name rpnn-general --preset general \
+        --evaluation reports/training/rpnn-general/evaluate-test.json \
+        --extra-evaluation cemp_test_metrics=reports/training/rpnn-general/evaluate-cemp-test.json \
         --dataset-command "rpnn generate --out data/general --families all --count 20800 \
 --seed 1 --workers 2" \
         --training-command "rpnn train --data data/general --model rpnn --preset general \
---out runs/rpnn-general"
+--out runs/rpnn-general" \
+        --evaluation-command "rpnn evaluate --data data/general --checkpoint runs/rpnn-general \
+--split test --by-family --json"
 
 Copies ``<run>/best.safetensors`` to ``<name>-cpu.safetensors`` (atomically) and writes the
 bundle's ``provenance.json`` entry: the file's SHA-256, the model, preset, label rule,
 dataset hash, commands, commit, training time, best epoch and validation Dice (read from
-the run), and the test metrics (``--evaluation``: the JSON of ``rpnn evaluate --json``).
+the run), and the test metrics (``--evaluation``: the JSON of ``rpnn evaluate --json``;
+``--extra-evaluation KEY=FILE`` adds another split's, e.g. the general model's CEMP test).
 An entry's ``onnx`` and ``precision`` records are dropped when the file changes. Then add
 the name to :data:`rpnn.weights.BUNDLED` (the registry is explicit) and run
 ``benchmarks/bundle_onnx.py --models NAME`` and
@@ -63,6 +68,13 @@ def entry(run: Path, out: Path, args: argparse.Namespace) -> dict:
         "test_metrics": metrics,
         "source": f"{run}/best.safetensors",
     }
+    for item in args.extra_evaluation:
+        key, _, file = item.partition("=")
+        if not key or not file:
+            raise SystemExit(f"--extra-evaluation takes KEY=FILE, got {item!r}")
+        extra = json.loads(Path(file).read_text())
+        extra.pop("by_family", None)
+        record[key] = extra
     if args.notes:
         record["notes"] = args.notes
     return record
@@ -73,6 +85,11 @@ def main() -> None:
     ap.add_argument("--run", required=True, help="training run directory")
     ap.add_argument("--name", required=True, help="bundle name (key of rpnn.weights.BUNDLED)")
     ap.add_argument("--evaluation", required=True, help="rpnn evaluate --json output file")
+    ap.add_argument(
+        "--extra-evaluation", action="append", default=[], metavar="KEY=FILE",
+        help="another split's rpnn evaluate --json, stored under KEY (e.g. "
+        "cemp_test_metrics=evaluate-cemp-test.json); repeatable",
+    )  # fmt: skip
     ap.add_argument("--preset", required=True)
     ap.add_argument("--dataset-command", required=True)
     ap.add_argument("--training-command", required=True)
