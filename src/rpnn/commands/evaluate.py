@@ -20,9 +20,11 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         ),
     )
     p.add_argument("--data", required=True, help="dataset directory")
+    from rpnn.weights import BUNDLED
+
     p.add_argument(
         "--checkpoint", required=True,
-        help=".safetensors file, run directory or bundled model name (rpnn, unet, need, mpt)",
+        help=f".safetensors file, run directory or bundled model name ({', '.join(BUNDLED)})",
     )  # fmt: skip
     p.add_argument("--split", default="test", choices=["train", "val", "test"])
     p.add_argument("--batch", type=positive_int, default=16, help="samples per forward pass")

@@ -16,11 +16,12 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
             "probability. Batch, height and width stay dynamic, so any map shape works."
         ),
     )
+    from rpnn.weights import BUNDLED
+
     p.add_argument(
-        "--checkpoint",
-        default="rpnn",
-        help=".safetensors file, run directory, or bundled model name (rpnn, unet, need, mpt)",
-    )
+        "--checkpoint", default="rpnn",
+        help=f".safetensors file, run directory or bundled model name ({', '.join(BUNDLED)})",
+    )  # fmt: skip
     p.add_argument("--format", default="onnx", choices=["onnx"], help="output format (onnx)")
     p.add_argument("--out", required=True, help="output .onnx file")
     p.set_defaults(func=run)
