@@ -38,11 +38,23 @@ from rpnn.fileio import atomic_write_bytes, atomic_write_json, sha256_file
 WEIGHTS = Path(__file__).resolve().parents[1] / "src" / "rpnn" / "weights"
 
 
+def _metrics(file: str | Path) -> dict:
+    """An ``rpnn evaluate --json`` record without its per-family breakdown."""
+    metrics = json.loads(Path(file).read_text())
+    metrics.pop("by_family", None)
+    return metrics
+
+
+def _key_file(text: str) -> tuple[str, str]:
+    key, _, file = text.partition("=")
+    if not key or not file:
+        raise argparse.ArgumentTypeError(f"takes KEY=FILE, got {text!r}")
+    return key, file
+
+
 def entry(run: Path, out: Path, args: argparse.Namespace) -> dict:
     """The provenance entry of ``out`` (a copy of ``run``'s best checkpoint)."""
     config = json.loads((run / "config.json").read_text())
-    metrics = json.loads(Path(args.evaluation).read_text())
-    metrics.pop("by_family", None)
     train = config["train"]
     record = {
         "file": out.name,
@@ -65,16 +77,11 @@ def entry(run: Path, out: Path, args: argparse.Namespace) -> dict:
         "epochs_planned": train["epochs"],
         "best_val_dice": config["best"]["val_dice"],
         "evaluation_command": args.evaluation_command,
-        "test_metrics": metrics,
+        "test_metrics": _metrics(args.evaluation),
         "source": f"{run}/best.safetensors",
     }
-    for item in args.extra_evaluation:
-        key, _, file = item.partition("=")
-        if not key or not file:
-            raise SystemExit(f"--extra-evaluation takes KEY=FILE, got {item!r}")
-        extra = json.loads(Path(file).read_text())
-        extra.pop("by_family", None)
-        record[key] = extra
+    for key, file in args.extra_evaluation:
+        record[key] = _metrics(file)
     if args.notes:
         record["notes"] = args.notes
     return record
@@ -86,7 +93,7 @@ def main() -> None:
     ap.add_argument("--name", required=True, help="bundle name (key of rpnn.weights.BUNDLED)")
     ap.add_argument("--evaluation", required=True, help="rpnn evaluate --json output file")
     ap.add_argument(
-        "--extra-evaluation", action="append", default=[], metavar="KEY=FILE",
+        "--extra-evaluation", action="append", default=[], metavar="KEY=FILE", type=_key_file,
         help="another split's rpnn evaluate --json, stored under KEY (e.g. "
         "cemp_test_metrics=evaluate-cemp-test.json); repeatable",
     )  # fmt: skip

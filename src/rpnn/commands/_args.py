@@ -131,3 +131,10 @@ def add_inference_args(p: argparse.ArgumentParser) -> None:
 def inference_kwargs(args: argparse.Namespace) -> dict:
     """``backend``, ``precision`` and ``threads`` from :func:`add_inference_args` options."""
     return {"backend": args.backend, "precision": args.precision, "threads": args.threads}
+
+
+def checkpoint_help() -> str:
+    """Help text of a ``--checkpoint`` that takes a file, a run or any bundle's name."""
+    from rpnn.weights import BUNDLED
+
+    return f".safetensors file, run directory or bundled model name ({', '.join(BUNDLED)})"

@@ -5,7 +5,12 @@ from __future__ import annotations
 import argparse
 import json
 
-from rpnn.commands._args import add_inference_args, inference_kwargs, positive_int
+from rpnn.commands._args import (
+    add_inference_args,
+    checkpoint_help,
+    inference_kwargs,
+    positive_int,
+)
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -20,11 +25,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         ),
     )
     p.add_argument("--data", required=True, help="dataset directory")
-    from rpnn.weights import BUNDLED
-
     p.add_argument(
         "--checkpoint", required=True,
-        help=f".safetensors file, run directory or bundled model name ({', '.join(BUNDLED)})",
+        help=checkpoint_help(),
     )  # fmt: skip
     p.add_argument("--split", default="test", choices=["train", "val", "test"])
     p.add_argument("--batch", type=positive_int, default=16, help="samples per forward pass")

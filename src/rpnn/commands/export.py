@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import argparse
 
+from rpnn.commands._args import checkpoint_help
+
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
@@ -16,11 +18,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
             "probability. Batch, height and width stay dynamic, so any map shape works."
         ),
     )
-    from rpnn.weights import BUNDLED
-
     p.add_argument(
         "--checkpoint", default="rpnn",
-        help=f".safetensors file, run directory or bundled model name ({', '.join(BUNDLED)})",
+        help=checkpoint_help(),
     )  # fmt: skip
     p.add_argument("--format", default="onnx", choices=["onnx"], help="output format (onnx)")
     p.add_argument("--out", required=True, help="output .onnx file")

@@ -219,7 +219,12 @@ def _weights_file(path_or_run_dir: str | Path, which: str) -> Path:
             raise CheckpointError(f"{p} has no {f.name} ({hint}); `rpnn train --out` writes one")
         return f
     if not p.exists():
-        raise CheckpointError(f"checkpoint {p} does not exist (give a .safetensors file or a run)")
+        from rpnn.weights import BUNDLED
+
+        raise CheckpointError(
+            f"checkpoint {p} does not exist (give a .safetensors file, a run directory or a "
+            f"bundled model: {', '.join(BUNDLED)})"
+        )
     return p
 
 
