@@ -109,6 +109,38 @@ def test_maze_corridors_are_a_few_cells_wide(shape):
         assert not ndimage.binary_erosion(occ, np.ones((4, 4)), border_value=0).any()
 
 
+@pytest.mark.parametrize("shape", [(768, 768), (1024, 1024), (1024, 384)], ids=str)
+def test_maze_keeps_its_look_on_large_maps(shape):
+    # Walls grow with the map (3 cells at 256, 3 s / 256 beyond): with a fixed 3-cell cap
+    # they thinned until the free fraction left its bounds and sides >= 768 failed.
+    side = min(shape)
+    t_max = round(3 * side / 256)
+    (occ,) = _maps("maze", shape, 1, seed=11)
+    assert ndimage.label(~occ)[1] == 1
+    assert 0.7 <= 1.0 - occ.mean() <= 0.9  # as at 256 (0.70-0.85 over 40 seeds)
+    assert ndimage.distance_transform_edt(~occ).max() <= 0.06 * side + 2
+    assert ndimage.binary_erosion(occ, np.ones((4, 4)), border_value=0).any()
+    square = np.ones((t_max + 1, t_max + 1))
+    assert not ndimage.binary_erosion(occ, square, border_value=0).any()
+
+
+LARGE = [(1024, 1024), (2048, 2048), (1024, 384), (200, 700)]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", NAMES)
+def test_large_and_non_square_maps_and_their_problems(name):
+    for k, shape in enumerate(LARGE):
+        rng = np.random.default_rng([21, k])
+        grid = generate_map(name, shape, rng)
+        occ = grid.occupancy
+        assert occ.shape == shape
+        assert ndimage.label(~occ)[1] == 1, f"{shape}: free space must be one component"
+        assert 0.35 <= 1.0 - occ.mean() <= 0.9, shape
+        p = sample_problem(grid, rng)
+        assert p.is_reachable() and np.hypot(*(p.goal - p.start)) >= 0.5 * max(shape)
+
+
 def test_rooms_and_spiral_have_narrow_openings():
     # Removing the cells of narrow openings (free cells within 2.6 % of the side of
     # obstacles on opposite sides) must split the free space: passages are narrow.
@@ -148,6 +180,12 @@ def test_unknown_family_lists_valid_names():
 def test_too_small_or_bad_shape(shape):
     with pytest.raises(InvalidMapError):
         FAMILIES["maze"](shape, np.random.default_rng(0))
+
+
+@pytest.mark.parametrize("name", sorted(FAMILIES))
+def test_too_small_a_map_names_the_smallest_side(name):
+    with pytest.raises(InvalidMapError, match=f"H, W >= {MIN_SIDE}, got shape \\(256, 31\\)"):
+        FAMILIES[name]((256, MIN_SIDE - 1), np.random.default_rng(0))
 
 
 def test_unknown_parameter_is_an_error():

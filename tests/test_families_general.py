@@ -120,6 +120,21 @@ def test_any_shape_one_free_component_free_fraction_in_bounds(name, shape):
         assert lo <= 1.0 - occ.mean() <= hi
 
 
+@pytest.mark.slow
+@pytest.mark.parametrize("name", GENERAL_FAMILIES)
+def test_large_and_non_square_maps_and_their_problems(name):
+    lo, hi = FREE_RANGE[name]
+    for k, shape in enumerate([(1024, 1024), (2048, 2048), (1024, 384), (200, 700)]):
+        rng = np.random.default_rng([21, k])
+        grid = generate_map(name, shape, rng)
+        occ = grid.occupancy
+        assert occ.shape == shape
+        assert ndimage.label(~occ)[1] == 1, f"{shape}: free space must be one component"
+        assert lo <= 1.0 - occ.mean() <= hi, shape
+        p = sample_problem(grid, rng)
+        assert p.is_reachable() and np.hypot(*(p.goal - p.start)) >= 0.5 * max(shape)
+
+
 @pytest.mark.parametrize("name", GENERAL_FAMILIES)
 def test_sample_problem_rules_hold_at_paper_size(name):
     rng = np.random.default_rng(3)

@@ -26,7 +26,8 @@ CEMP families (one module each or per small group):
     sometimes a cross wall with its own gap, plus scattered blocks kept clear of the gaps.
 ``maze``
     A random perfect maze (uniform spanning tree) on a coarse lattice, lightly braided,
-    corridors of a few cells, walls 1-3 cells thick.
+    12-24 maze cells along the short side (corridors a few percent of it wide), walls 1-3
+    cells thick at a 256-cell side and up to ``3 s / 256`` on larger maps.
 ``forest``
     Rectangular blocks of varied sizes on a jittered lattice plus small clutter; the gaps
     between neighbouring blocks form narrow passages.

@@ -7,8 +7,12 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import minimum_spanning_tree
 
 from rpnn.maps.families._base import _family
+from rpnn.maps.families._draw import _scaled
 
 __all__ = ["maze"]
+
+_MAX_WALL_AT_256 = 3
+"""Thickest wall in cells at a 256-cell short side; scaled with larger maps."""
 
 
 @_family
@@ -36,7 +40,8 @@ def maze(
         Range of the number of maze cells along the short side (capped so that each
         lattice pitch is at least 3 cells).
     wall_ratio : (float, float)
-        Range of wall thickness as a fraction of the lattice pitch (1-3 cells).
+        Range of wall thickness as a fraction of the lattice pitch, at least 1 cell and
+        at most 3 cells at a 256-cell short side (``3 s / 256`` on larger maps).
     braid : (float, float)
         Range of the share of inner walls removed after the spanning tree.
 
@@ -48,7 +53,12 @@ def maze(
     n_short = int(rng.integers(cells[0], cells[1] + 1))
     n_short = max(2, min(n_short, (s - 1) // 3))
     pitch = s / n_short
-    t = int(np.clip(round(pitch * rng.uniform(*wall_ratio)), 1, 3))
+    # The cap grows with the map: with a fixed 3-cell cap the walls thinned relative to
+    # the pitch, the free fraction passed the 0.9 bound from about 512 cells on and sides
+    # of 768 and more could not be drawn. It stays 3 up to a short side of 298, so maps
+    # of 256 and smaller are unchanged.
+    t_max = max(_MAX_WALL_AT_256, _scaled(_MAX_WALL_AT_256, s))
+    t = int(np.clip(round(pitch * rng.uniform(*wall_ratio)), 1, t_max))
     nr = max(2, min(round(h / pitch), (h - 1) // 3))
     nc = max(2, min(round(w / pitch), (w - 1) // 3))
     pic = _maze_picture(nr, nc, braid, rng)

@@ -23,11 +23,11 @@ def maze_wide(
 ) -> np.ndarray:
     """A random spanning-tree maze with one corridor width and one wall thickness per map.
 
-    Unlike ``maze`` (corridors of a few cells), the corridor width is drawn log-uniformly
-    from ``corridor`` cells and the wall thickness uniformly from ``wall`` cells, both
-    quoted for a 256-cell short side and scaled with the map, so one map may be a dense
-    labyrinth of 1-cell corridors and the next a few wide halls. Room left over by the
-    lattice widens corridors (up to the largest width) and then the outer walls.
+    Unlike ``maze`` (12-24 maze cells along the short side), the corridor width is drawn
+    log-uniformly from ``corridor`` cells and the wall thickness uniformly from ``wall``
+    cells, both quoted for a 256-cell short side and scaled with the map, so one map may
+    be a dense labyrinth of 1-cell corridors and the next a few wide halls. Room left over
+    by the lattice widens corridors (up to the largest width) and then the outer walls.
 
     Parameters
     ----------
