@@ -24,7 +24,7 @@ from rpnn import oracle
 from rpnn.errors import ConfigError, InvalidProblemError
 from rpnn.maps import GridMap, PlanningProblem
 from rpnn.planning._grid import cheapest_path
-from rpnn.planning.repair import RegionRepair, point_cells, region_connects
+from rpnn.planning.repair import RegionRepair, region_connects
 from rpnn.training.metrics import connectivity
 
 
@@ -181,10 +181,3 @@ def test_region_connects_agrees_with_evaluate(seed):
     for a in pts:
         for b in pts:
             assert region_connects(mask, occ, a, b) == connectivity(mask, occ, a, b)
-
-
-def test_point_cells_on_lines_and_corners():
-    assert point_cells((4, 4), 1.5, 2.5).tolist() == [[2, 1]]
-    assert point_cells((4, 4), 1.0, 2.5).tolist() == [[2, 0], [2, 1]]
-    assert point_cells((4, 4), 1.0, 1.0).tolist() == [[0, 0], [0, 1], [1, 0], [1, 1]]
-    assert point_cells((4, 4), 0.0, 4.0).tolist() == [[3, 0]]

@@ -4,24 +4,70 @@ The package implements the method of "Neural-Network-Driven Method for Optimal P
 Planning via High-Accuracy Region Prediction": exact optimal paths (the oracle), region
 labels, the CEMP map families and dataset, the region-prediction networks (with bundled
 weights, :mod:`rpnn.weights`) and the RRT* planners. One call plans a path:
-``rpnn.plan(problem, "rpnn-rrt-star")`` (:func:`rpnn.api.plan`).
+
+>>> import numpy as np
+>>> import rpnn
+>>> occupancy = np.zeros((64, 64), dtype=bool)
+>>> occupancy[10:54, 30:34] = True  # a wall to go round
+>>> problem = rpnn.PlanningProblem(rpnn.GridMap(occupancy), (5.5, 32.5), (60.5, 32.5))
+>>> result = rpnn.plan(problem, "rrt-star", seed=0)
+>>> result.success, round(result.cost / rpnn.shortest_path(problem).cost, 2) <= 1.03
+(True, True)
+
+A map file with its start and goal loads with ``rpnn.load_problem(path, start_xy=...,
+goal_xy=...)``; ``rpnn.plan(problem, "rpnn-rrt-star")`` plans with the bundled model.
+
+Every name below loads on first use, so ``import rpnn`` costs almost nothing and
+``rpnn.plan`` with a planner that needs no model never loads torch.
 """
 
-from rpnn.errors import RpnnError
-from rpnn.maps.grid import GridMap, PlanningProblem
-from rpnn.version import __version__
+from __future__ import annotations
 
-__all__ = ["GridMap", "PlanningProblem", "RpnnError", "__version__", "plan", "predict_region"]
+import importlib
+from typing import TYPE_CHECKING
+
+__all__ = [
+    "GridMap",
+    "PlanningProblem",
+    "RpnnError",
+    "__version__",
+    "load_predictor",
+    "load_problem",
+    "plan",
+    "predict_region",
+    "shortest_path",
+]
+
+# name -> the module that defines it.
+_LAZY = {
+    "GridMap": "rpnn.maps.grid",
+    "PlanningProblem": "rpnn.maps.grid",
+    "RpnnError": "rpnn.errors",
+    "__version__": "rpnn.version",
+    "load_predictor": "rpnn.inference",
+    "load_problem": "rpnn.maps.io",
+    "plan": "rpnn.api",
+    "predict_region": "rpnn.inference",
+    "shortest_path": "rpnn.oracle",
+}
+
+if TYPE_CHECKING:
+    from rpnn.api import plan
+    from rpnn.errors import RpnnError
+    from rpnn.inference import load_predictor, predict_region
+    from rpnn.maps.grid import GridMap, PlanningProblem
+    from rpnn.maps.io import load_problem
+    from rpnn.oracle import shortest_path
+    from rpnn.version import __version__
 
 
 def __getattr__(name: str):
-    # torch loads only when a model is used, so `rpnn plan` and the oracle stay fast.
-    if name == "predict_region":
-        from rpnn.inference import predict_region
+    if name not in _LAZY:
+        raise AttributeError(f"module 'rpnn' has no attribute {name!r}")
+    value = getattr(importlib.import_module(_LAZY[name]), name)
+    globals()[name] = value  # later lookups skip __getattr__
+    return value
 
-        return predict_region
-    if name == "plan":
-        from rpnn.api import plan
 
-        return plan
-    raise AttributeError(f"module 'rpnn' has no attribute {name!r}")
+def __dir__() -> list[str]:
+    return sorted({*globals(), *__all__})

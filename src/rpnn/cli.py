@@ -1,7 +1,9 @@
 """The ``rpnn`` command line: one thin subcommand per module in :mod:`rpnn.commands`.
 
-Each command module exposes ``add_parser(subparsers)`` and ``run(args) -> int``. User
-errors (:class:`rpnn.errors.RpnnError`) become one line on stderr and exit code 2.
+Each command module exposes ``add_parser(subparsers)`` and ``run(args) -> int``; only the
+module of the command that runs is imported (:data:`rpnn.commands.COMMANDS` lists them
+all for the help). User errors (:class:`rpnn.errors.RpnnError`) become one line on stderr
+and exit code 2.
 """
 
 from __future__ import annotations
@@ -10,25 +12,11 @@ import argparse
 import importlib
 import logging
 import sys
+from collections.abc import Collection
 
+from rpnn.commands import COMMANDS
 from rpnn.errors import RpnnError
 from rpnn.version import __version__
-
-# name -> module under rpnn.commands; explicit so the help lists them in this order.
-COMMANDS: dict[str, str] = {
-    "oracle": "rpnn.commands.oracle",
-    "plan": "rpnn.commands.plan",
-    "generate": "rpnn.commands.generate",
-    "dataset": "rpnn.commands.dataset",
-    "train": "rpnn.commands.train",
-    "evaluate": "rpnn.commands.evaluate",
-    "predict": "rpnn.commands.predict",
-    "export": "rpnn.commands.export",
-    "reproduce": "rpnn.commands.reproduce",
-    "bench": "rpnn.commands.bench",
-    "demo": "rpnn.commands.demo",
-    "serve": "rpnn.commands.serve",
-}
 
 
 class _Parser(argparse.ArgumentParser):
@@ -36,7 +24,14 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message}\n")
 
 
-def build_parser() -> argparse.ArgumentParser:
+def build_parser(full: Collection[str] | None = None) -> argparse.ArgumentParser:
+    """The ``rpnn`` parser, with the full sub-parsers of the commands in ``full`` only.
+
+    Every other command gets a stub that shows its one-line help from
+    :data:`rpnn.commands.COMMANDS`, so ``rpnn --help`` and ``rpnn plan ...`` import no
+    other command's module, nor what those import (torch, the web stack, ...).
+    ``full=None`` (the default) builds every sub-parser, for tests and documentation.
+    """
     parser = _Parser(
         prog="rpnn",
         description="Neural-network-guided optimal path planning (RPNN-RRT*): exact oracle, "
@@ -46,15 +41,24 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("-v", "--verbose", action="store_true", help="log progress details")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True
-    for module_name in COMMANDS.values():
-        importlib.import_module(module_name).add_parser(sub)
+    for name, (module_name, help_line) in COMMANDS.items():
+        if full is None or name in full:
+            importlib.import_module(module_name).add_parser(sub)
+        else:
+            sub.add_parser(name, help=help_line, add_help=False)
     return parser
 
 
+def _named_command(argv: list[str]) -> list[str]:
+    """The command ``argv`` names, as a list of at most one: its first word that is not an
+    option (no top-level option takes a value)."""
+    return [a for a in argv if not a.startswith("-")][:1]
+
+
 def main(argv: list[str] | None = None) -> int:
-    parser = build_parser()
-    args = parser.parse_args(argv)
-    args.argv = list(sys.argv[1:] if argv is None else argv)  # for reports' provenance
+    argv = list(sys.argv[1:] if argv is None else argv)
+    args = build_parser(_named_command(argv)).parse_args(argv)
+    args.argv = argv  # for reports' provenance
     logging.basicConfig(
         level=logging.INFO if args.verbose else logging.WARNING,
         format="%(levelname)s %(name)s: %(message)s",

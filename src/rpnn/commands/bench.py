@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import shlex
 
+from rpnn.commands import summary
 from rpnn.commands._args import (
     add_executor_args,
     executor_spec,
@@ -29,7 +30,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     rrt = RRTStarConfig()
     p = sub.add_parser(
         "bench",
-        help="benchmark planners on map sets (records, report, OMPL log, Planner Arena DB)",
+        help=summary("bench"),
         description=(
             "Run every planner on every problem of the map sources with the same seeds and "
             "the exact c* of the oracle. A SOURCE is a Moving AI .map (its .scen beside it) "

@@ -8,11 +8,12 @@ from pathlib import Path
 
 import numpy as np
 
+from rpnn.commands import summary
 from rpnn.errors import ConfigError
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("dataset", help="inspect, render, export or merge a dataset")
+    p = sub.add_parser("dataset", help=summary("dataset"))
     verbs = p.add_subparsers(dest="verb", metavar="VERB", parser_class=type(p))
     verbs.required = True
 

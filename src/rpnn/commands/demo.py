@@ -7,13 +7,14 @@ from __future__ import annotations
 
 import argparse
 
+from rpnn.commands import summary
 from rpnn.commands._args import add_inference_args, inference_kwargs, positive_int
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "demo",
-        help="RPNN-RRT* vs RRT* on unseen CEMP problems: report with table and figures",
+        help=summary("demo"),
     )
     p.add_argument("--out", default="demo", help="output directory (demo)")
     p.add_argument("--seed", type=int, default=2024, help="seed of the unseen problems (2024)")

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 
+from rpnn.commands import summary
 from rpnn.commands._args import (
     add_inference_args,
     checkpoint_help,
@@ -16,7 +17,7 @@ from rpnn.commands._args import (
 def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "evaluate",
-        help="Dice, IoU, precision, recall, path coverage and connectivity of a checkpoint",
+        help=summary("evaluate"),
         description=(
             "Predict the region of every sample of a split at map resolution (the network's "
             "output upsampled, 0 on obstacles, thresholded at 0.5) and compare it with the "

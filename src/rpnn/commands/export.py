@@ -4,13 +4,14 @@ from __future__ import annotations
 
 import argparse
 
+from rpnn.commands import summary
 from rpnn.commands._args import checkpoint_help
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "export",
-        help="write a checkpoint as an ONNX model (dynamic batch, height and width)",
+        help=summary("export"),
         description=(
             "Write the network of a checkpoint (or a bundled model) as one ONNX file: input "
             "'x' of shape (B, 3, H, W), float32 in [0, 1] (the rpnn.maps.encoding input; H, W "

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 
+from rpnn.commands import summary
 from rpnn.commands._args import add_executor_args, executor_spec, map_size, positive_int, shard_spec
 
 
@@ -12,7 +13,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
     p = sub.add_parser(
         "generate",
-        help="generate a dataset (maps, exact optimal paths, region labels; CEMP by default)",
+        help=summary("generate"),
         description=(
             "Generate a deterministic dataset (the CEMP families unless --families says "
             "otherwise). Same options -> byte-identical files, "

@@ -5,13 +5,14 @@ from __future__ import annotations
 import argparse
 import json
 
+from rpnn.commands import summary
 from rpnn.commands._args import point
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "oracle",
-        help="exact Euclidean shortest path (c*) of one problem",
+        help=summary("oracle"),
         description="Compute the exact optimal path of a point robot among occupied cells.",
     )
     p.add_argument("--map", required=True, help="map file: .png (RGB or black/white), .map, .npy")

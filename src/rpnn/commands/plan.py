@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 
+from rpnn.commands import summary
 from rpnn.commands._args import add_inference_args, inference_kwargs, point, positive_int
 
 
@@ -29,7 +30,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     defaults = RRTStarConfig()
     p = sub.add_parser(
         "plan",
-        help="plan a path with an RRT* variant or OMPL",
+        help=summary("plan"),
         description=(
             "Plan from start to goal. By default c* comes from the exact oracle and the run "
             "stops at (1 + epsilon) c* or after --max-samples samples (paper §4.3)."

@@ -5,11 +5,12 @@ from __future__ import annotations
 import argparse
 import json
 
+from rpnn.commands import summary
 from rpnn.commands._args import add_inference_args, inference_kwargs, point
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("predict", help="predict the promising region of one problem")
+    p = sub.add_parser("predict", help=summary("predict"))
     p.add_argument("--map", required=True, help="map file: .png (RGB or black/white), .map, .npy")
     p.add_argument("--start", type=point, help="start X,Y in cell units")
     p.add_argument("--goal", type=point, help="goal X,Y in cell units")

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import logging
 
+from rpnn.commands import summary
 from rpnn.commands._args import add_inference_args, inference_kwargs
 from rpnn.evaluation.config import EXPERIMENTS, SCALES
 
@@ -14,7 +15,7 @@ log = logging.getLogger(__name__)
 def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "reproduce",
-        help="reproduce a table or figure of the paper (records, summary, report, figures)",
+        help=summary("reproduce"),
         description=(
             "Run one experiment of the paper (or `all`, in order) from the config "
             "rpnn/configs/reproduce/SCALE/EXPERIMENT.yaml shipped in the package, appending "

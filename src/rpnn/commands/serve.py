@@ -4,20 +4,21 @@ from __future__ import annotations
 
 import argparse
 
+from rpnn.commands import summary
 from rpnn.commands._args import positive_float, positive_int
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
-    from rpnn.serve.config import ServeConfig
+    from rpnn.serve.config import ServeConfig  # a plain dataclass: needs no web framework
 
     d = ServeConfig()
     p = sub.add_parser(
         "serve",
-        help="interactive planning page in the browser, with a JSON API",
+        help=summary("serve"),
         description=(
             "Serve a page to draw, generate or upload a map, place a start and a goal, and "
             "run one or two planners side by side (region, tree, path, optimal path). The "
-            "JSON API is documented at /docs. Binds to this machine only by default."
+            "JSON API is documented at /api. Binds to this machine only by default."
         ),
     )
     p.add_argument("--host", default=d.host, help=f"interface to bind ({d.host})")
@@ -65,7 +66,8 @@ def run(args: argparse.Namespace) -> int:
     from rpnn.errors import ConfigError
 
     try:
-        from rpnn.serve import ServeConfig, run_server
+        from rpnn.serve.config import ServeConfig
+        from rpnn.serve.server import run_server
     except ImportError as err:  # the web framework is the optional extra `serve`
         raise ConfigError(
             f"rpnn serve needs {err.name or 'its web framework'}: pip install 'rpnn[serve]'"
@@ -83,7 +85,7 @@ def run(args: argparse.Namespace) -> int:
     )
 
     def ready(url: str) -> None:
-        print(f"rpnn serve: open {url} (API docs: {url}docs); Ctrl+C stops", flush=True)
+        print(f"rpnn serve: open {url} (API docs: {url}api); Ctrl+C stops", flush=True)
 
     try:
         run_server(config, on_ready=ready)

@@ -10,6 +10,7 @@ import argparse
 import sys
 from pathlib import Path
 
+from rpnn.commands import summary
 from rpnn.commands._args import non_negative_int, positive_float, positive_int
 
 
@@ -80,7 +81,7 @@ def _add_arguments(p: argparse.ArgumentParser) -> None:
 def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "train",
-        help="train a region-prediction model (rpnn, unet, need, mpt)",
+        help=summary("train"),
         description=(
             "Train a region-prediction model on a dataset's train split (validation Dice "
             "on its val split every epoch). RUN gets best.safetensors, last.safetensors, "

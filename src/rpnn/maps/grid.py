@@ -10,9 +10,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy import ndimage
 
 from rpnn.errors import InvalidMapError, InvalidProblemError, UnreachableGoalError
+from rpnn.geometry.cells import label_components
 from rpnn.geometry.collision import point_is_free
 
 
@@ -89,8 +89,7 @@ class GridMap:
             0 on obstacles, ``1..K`` on the free cells of each component.
         """
         if self._components is None:
-            labels, _ = ndimage.label(~self.occupancy)
-            labels = labels.astype(np.int32)
+            labels, _ = label_components(~self.occupancy)
             labels.setflags(write=False)
             object.__setattr__(self, "_components", labels)
         return self._components  # type: ignore[return-value]

@@ -23,30 +23,15 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import ndimage
 
 from rpnn.errors import ConfigError, InvalidProblemError
+from rpnn.geometry.cells import cells_connect, point_cells
 from rpnn.maps.grid import PlanningProblem
 from rpnn.oracle import default_region_radius, region_mask
 from rpnn.planning._grid import cheapest_path
 from rpnn.planning.samplers import REGION_THRESHOLD
 
-__all__ = ["RegionRepair", "RepairedRegion", "point_cells", "region_connects"]
-
-_FOUR = ndimage.generate_binary_structure(2, 1)
-
-
-def point_cells(shape: tuple[int, int], x: float, y: float) -> np.ndarray:
-    """The cells whose closed square holds ``(x, y)`` (up to four), ndarray (k, 2) of
-    ``(row, col)``."""
-    h, w = shape
-
-    def spans(v: float, size: int) -> list[int]:
-        i = math.floor(v)
-        out = [i - 1, i] if v == i else [i]
-        return [j for j in out if 0 <= j < size]
-
-    return np.array([(r, c) for r in spans(y, h) for c in spans(x, w)], dtype=np.int64)
+__all__ = ["RegionRepair", "RepairedRegion", "region_connects"]
 
 
 def _free_cells(occupancy: np.ndarray, xy) -> np.ndarray:
@@ -74,13 +59,7 @@ def region_connects(mask, occupancy, start_xy, goal_xy) -> bool:
     False
     """
     occ = np.asarray(occupancy, dtype=bool)
-    labels, _ = ndimage.label(np.asarray(mask, dtype=bool) & ~occ, structure=_FOUR)
-
-    def components(xy) -> set[int]:
-        cells = point_cells(occ.shape, float(xy[0]), float(xy[1]))
-        return {int(labels[r, c]) for r, c in cells} - {0}
-
-    return bool(components(start_xy) & components(goal_xy))
+    return cells_connect(np.asarray(mask, dtype=bool) & ~occ, start_xy, goal_xy)
 
 
 @dataclass(frozen=True, eq=False)

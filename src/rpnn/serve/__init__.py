@@ -12,6 +12,7 @@ Limits are a :class:`ServeConfig`.
 Examples
 --------
 >>> from fastapi.testclient import TestClient
+>>> from rpnn.serve import create_app
 >>> client = TestClient(create_app())
 >>> "rrt-star" in [p["name"] for p in client.get("/api/planners").json()]
 True
@@ -19,8 +20,27 @@ True
 
 from __future__ import annotations
 
-from rpnn.serve.app import STATIC, asgi_app, create_app
-from rpnn.serve.config import ServeConfig
-from rpnn.serve.server import background_server, run_server
+import importlib
 
 __all__ = ["STATIC", "ServeConfig", "asgi_app", "background_server", "create_app", "run_server"]
+
+# name -> module. Loaded on first use: the package itself imports nothing, so
+# `rpnn serve --help` (which reads ServeConfig's defaults) works without the `serve` extra.
+_LAZY = {
+    "STATIC": "rpnn.serve.app",
+    "asgi_app": "rpnn.serve.app",
+    "create_app": "rpnn.serve.app",
+    "ServeConfig": "rpnn.serve.config",
+    "background_server": "rpnn.serve.server",
+    "run_server": "rpnn.serve.server",
+}
+
+
+def __getattr__(name: str):
+    if name not in _LAZY:
+        raise AttributeError(f"module 'rpnn.serve' has no attribute {name!r}")
+    return getattr(importlib.import_module(_LAZY[name]), name)
+
+
+def __dir__() -> list[str]:
+    return sorted([*globals(), *__all__])

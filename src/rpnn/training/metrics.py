@@ -31,7 +31,8 @@ import math
 from collections.abc import Iterable, Mapping
 
 import numpy as np
-from scipy import ndimage
+
+from rpnn.geometry.cells import cells_connect, point_cells
 
 __all__ = [
     "METRICS",
@@ -44,8 +45,6 @@ __all__ = [
     "recall",
     "summarise",
 ]
-
-_FOUR = ndimage.generate_binary_structure(2, 1)
 
 
 def _masks(pred, target) -> tuple[np.ndarray, np.ndarray]:
@@ -119,18 +118,6 @@ def _cell(mask: np.ndarray, r, c) -> np.ndarray:
     out = np.zeros(np.broadcast(r, c).shape, dtype=bool)
     out[ok] = mask[np.broadcast_to(r, out.shape)[ok], np.broadcast_to(c, out.shape)[ok]]
     return out
-
-
-def _containing(v: float, n: int) -> list[int]:
-    """Indices ``k`` in ``[0, n)`` with ``k <= v <= k + 1``."""
-    f = math.floor(v)
-    ks = [f - 1, f] if f == v else [f]
-    return [k for k in ks if 0 <= k < n]
-
-
-def _cells_holding(mask: np.ndarray, x: float, y: float) -> list[tuple[int, int]]:
-    h, w = mask.shape
-    return [(r, c) for r in _containing(y, h) for c in _containing(x, w)]
 
 
 def _inside_length(mask: np.ndarray, x0: float, y0: float, x1: float, y1: float) -> float:
@@ -211,7 +198,7 @@ def path_coverage(pred_mask, path_xy) -> float:
         inside += _inside_length(mask, float(x0), float(y0), float(x1), float(y1))
     if total == 0.0:
         x, y = float(path[0, 0]), float(path[0, 1])
-        return 1.0 if any(mask[r, c] for r, c in _cells_holding(mask, x, y)) else 0.0
+        return 1.0 if any(mask[r, c] for r, c in point_cells(mask.shape, x, y)) else 0.0
     return min(1.0, inside / total)
 
 
@@ -255,13 +242,7 @@ def connectivity(pred_mask, occupancy, start_xy, goal_xy) -> bool:
     for name, (x, y) in (("start_xy", start_xy), ("goal_xy", goal_xy)):
         if not (0.0 <= x <= w and 0.0 <= y <= h):
             raise ValueError(f"{name} = ({x}, {y}) is outside the map [0, {w}] x [0, {h}]")
-    region = pred & ~occ
-    labels, _ = ndimage.label(region, structure=_FOUR)
-
-    def components(x, y) -> set[int]:
-        return {int(labels[r, c]) for r, c in _cells_holding(region, float(x), float(y))} - {0}
-
-    return bool(components(*start_xy) & components(*goal_xy))
+    return cells_connect(pred & ~occ, start_xy, goal_xy)
 
 
 def evaluate_sample(pred_mask, target_mask, occupancy, path_xy, start_xy, goal_xy) -> dict:

@@ -15,9 +15,9 @@ import os
 
 import numpy as np
 from PIL import Image
-from scipy import ndimage
 
 from rpnn.errors import ConfigError, InvalidMapError, InvalidProblemError, MapFormatError
+from rpnn.geometry.cells import label_components
 from rpnn.geometry.coords import cell_center_xy
 from rpnn.maps.encoding import default_mark_radius, disk_mask
 from rpnn.maps.grid import GridMap, PlanningProblem
@@ -62,7 +62,7 @@ def _finish_mark(cells: np.ndarray, xy: tuple[float, float], seed: tuple[int, in
         cells = np.zeros_like(cells)
         cells[rr[keep], cc[keep]] = True
         cells[seed] = True
-    labels, _ = ndimage.label(cells)  # edge-connected, like free space
+    labels, _ = label_components(cells)  # edge-connected, like free space
     return labels == labels[seed]
 
 
@@ -128,6 +128,8 @@ def render_problem_rgb(problem: PlanningProblem, radius: float | None = None) ->
 
 def _mark_point(mark: np.ndarray, gridmap: GridMap) -> tuple[float, float]:
     """Centroid of the largest blob of ``mark``; snapped into the blob if not usable."""
+    from scipy import ndimage  # here: it costs ~0.4 s to import, and only RGB problems need it
+
     labels, n = ndimage.label(mark, structure=np.ones((3, 3), dtype=bool))
     if n > 1:
         sizes = np.bincount(labels.ravel())[1:]
