@@ -11,16 +11,15 @@ from __future__ import annotations
 import json
 import os
 import platform
-import subprocess
 from datetime import datetime, timezone
 from pathlib import Path
 
 import yaml
 
 from rpnn.fileio import atomic_write_text
+from rpnn.provenance import cpu_info, git_state
 
 __all__ = [
-    "checkout_root",
     "fmt_iqr",
     "fmt_mean_iqr",
     "fmt_pct",
@@ -31,14 +30,6 @@ __all__ = [
     "provenance_section",
     "write_json",
 ]
-
-
-def checkout_root() -> Path | None:
-    """The source checkout rpnn runs from (``src/rpnn`` under it), ``None`` when installed."""
-    import rpnn
-
-    root = Path(rpnn.__file__).resolve().parents[2]
-    return root if (root / "pyproject.toml").is_file() else None
 
 
 def write_json(path: str | Path, obj) -> Path:
@@ -53,26 +44,17 @@ def git_commit() -> str | None:
 
     ``None`` for an installed package (no checkout) or where git is unavailable.
     """
-    root = checkout_root()
-    if root is None:
-        return None
-    try:
-        run = lambda *a: subprocess.run(  # noqa: E731
-            ["git", *a], cwd=root, capture_output=True, text=True, timeout=10, check=True
-        ).stdout.strip()
-        commit = run("rev-parse", "--short", "HEAD")
-        dirty = run("status", "--porcelain", "--untracked-files=no")
-        return commit + ("+dirty" if dirty else "")
-    except (OSError, subprocess.SubprocessError):
-        return None
+    g = git_state()
+    return None if g["commit"] is None else g["commit"] + ("+dirty" if g["dirty"] else "")
 
 
 def machine() -> dict:
-    """Platform, processor, CPU count, Python and torch versions."""
+    """Platform, processor, CPU count, CPU model and flags, Python and torch versions."""
     d = {
         "platform": platform.platform(),
         "processor": platform.processor() or platform.machine(),
         "cpu_count": os.cpu_count(),
+        "cpu": cpu_info(),
         "python": platform.python_version(),
     }
     try:
@@ -100,6 +82,15 @@ def provenance(command: str, config: dict) -> dict:
     }
 
 
+def _cpu_text(m: dict) -> str:
+    """The CPU of a ``machine()`` dict; records written before it had ``cpu`` name the
+    processor only."""
+    cpu = m.get("cpu")
+    if not cpu:
+        return str(m.get("processor"))
+    return f"{cpu['model']} ({cpu['class']}: {' '.join(cpu['flags']) or 'no vector flags'})"
+
+
 def provenance_section(prov: dict, checkpoints: dict | None = None) -> str:
     """The markdown "How this was made" section of a report."""
     m = prov["machine"]
@@ -109,7 +100,7 @@ def provenance_section(prov: dict, checkpoints: dict | None = None) -> str:
         f"- command: `{prov['command']}`",
         f"- date: {prov['date']}; rpnn {prov['rpnn_version']}, "
         f"git commit {prov.get('git_commit') or 'unknown'}",
-        f"- machine: {m.get('platform')}, {m.get('processor')}, {m.get('cpu_count')} CPUs, "
+        f"- machine: {m.get('platform')}, {_cpu_text(m)}, {m.get('cpu_count')} CPUs, "
         f"Python {m.get('python')}, torch {m.get('torch')} ({m.get('torch_threads')} threads)"
         + (f", GPU {m['cuda']}" if m.get("cuda") else ""),
     ]

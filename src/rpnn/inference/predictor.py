@@ -46,6 +46,9 @@ class RegionPredictor:
         ``mark_radius_px``); ``None`` = :func:`rpnn.maps.encoding.default_mark_radius`.
     info : dict
         The checkpoint's run description.
+    path : Path or None
+        The ``.safetensors`` file the weights came from (``None`` for a model built in
+        memory); :func:`rpnn.provenance.stamp` records its SHA-256.
     load_time_s : float
         Time spent loading the checkpoint and making input shapes ready (compiling).
     """
@@ -55,6 +58,7 @@ class RegionPredictor:
     encoding: str = "rgb"
     mark_radius: float | None = None
     info: dict = field(default_factory=dict)
+    path: Path | None = None
     load_time_s: float = 0.0
 
     @classmethod
@@ -89,6 +93,7 @@ class RegionPredictor:
             encoding=info.get("encoding", "rgb"),
             mark_radius=(info.get("train") or {}).get("mark_radius_px"),
             info=info,
+            path=path,
             load_time_s=time.perf_counter() - t0,
         )
 
