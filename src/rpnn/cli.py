@@ -9,6 +9,7 @@ and exit code 2.
 from __future__ import annotations
 
 import argparse
+import gc
 import importlib
 import logging
 import sys
@@ -16,12 +17,20 @@ from collections.abc import Collection
 
 from rpnn.commands import COMMANDS
 from rpnn.errors import RpnnError
-from rpnn.version import __version__
 
 
 class _Parser(argparse.ArgumentParser):
     def error(self, message: str) -> None:  # one line, exit 2, like every other user error
         self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+class _Version(argparse.Action):
+    # argparse's "version" action needs the string up front; reading the installed
+    # version (importlib.metadata, ~50 ms) is left to the one call that prints it.
+    def __call__(self, parser, namespace, values, option_string=None) -> None:
+        from rpnn.version import __version__
+
+        parser.exit(0, f"rpnn {__version__}\n")
 
 
 def build_parser(full: Collection[str] | None = None) -> argparse.ArgumentParser:
@@ -37,7 +46,7 @@ def build_parser(full: Collection[str] | None = None) -> argparse.ArgumentParser
         description="Neural-network-guided optimal path planning (RPNN-RRT*): exact oracle, "
         "CEMP dataset, region prediction and planners. `rpnn COMMAND -h` for details.",
     )
-    parser.add_argument("--version", action="version", version=f"rpnn {__version__}")
+    parser.add_argument("--version", action=_Version, nargs=0, help="print the version and exit")
     parser.add_argument("-v", "--verbose", action="store_true", help="log progress details")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True
@@ -75,5 +84,15 @@ def main(argv: list[str] | None = None) -> int:
         return 130
 
 
+def console() -> None:
+    """The ``rpnn`` console script: :func:`main`, then exit with its code."""
+    code = main()
+    # The interpreter's last garbage collections walk every object that numba and the
+    # planners made (about 0.5 s after `rpnn plan`), only to free memory the exit frees
+    # anyway. Frozen objects are skipped; atexit handlers and flushing still run.
+    gc.freeze()
+    sys.exit(code)
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    console()
