@@ -25,7 +25,9 @@ import sys
 import time
 from pathlib import Path
 
-from rpnn.fileio import atomic_write_json
+from rpnn.fileio import atomic_write_json, sha256_file
+from rpnn.models.checkpoint import BEST
+from rpnn.provenance import stamp
 from rpnn.training.resume import LAST_STATE
 
 #: name -> (seed, extra ``rpnn train`` arguments). ``hybrid`` is the paper's form (Eq. 9).
@@ -40,7 +42,7 @@ VARIANTS: dict[str, tuple[int, list[str]]] = {
 }
 
 KEYS = ("dice_mean", "dice_std", "ceiling_dice", "iou", "precision", "recall")
-KEYS += ("path_coverage", "connectivity", "count")
+KEYS += ("path_coverage", "connectivity", "count", "inference")
 
 
 def _rpnn(*args: str) -> list[str]:
@@ -87,10 +89,11 @@ def evaluate(run: Path, data: Path, tag: str, limit: int | None, split: str = "t
     return result
 
 
-def _row(name: str, rec: dict, scores: dict) -> dict:
+def _row(name: str, run: Path, rec: dict, scores: dict) -> dict:
     train = rec["train"]
     row = {
         "variant": name,
+        "checkpoint_sha256": sha256_file(run / BEST),
         "loss": train["loss"],
         "seed": train["seed"],
         "mark_radius_px": train.get("mark_radius_px"),
@@ -141,8 +144,9 @@ def main() -> None:
             scores[args.full_tag] = evaluate(
                 run, args.full_data, args.full_tag, args.full_limit, args.full_split
             )
-        rows.append(_row(name, rec, scores))
+        rows.append(_row(name, run, rec, scores))
         result = {
+            "provenance": stamp(),
             "data": str(args.data),
             "full_data": None if args.full_data is None else str(args.full_data),
             "full_split": args.full_split,

@@ -28,10 +28,7 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
-import platform
 import time
-from datetime import date
 from pathlib import Path
 
 import numpy as np
@@ -39,15 +36,7 @@ import torch
 
 from rpnn.models import MODELS, ModelConfig, build_model
 from rpnn.models.registry import count_parameters
-
-
-def _meta() -> dict:
-    return {
-        "date": date.today().isoformat(),
-        "machine": f"{platform.machine()}, {os.cpu_count()} cores",
-        "torch": torch.__version__,
-        "threads": torch.get_num_threads(),
-    }
+from rpnn.provenance import stamp
 
 
 def _stats(times: list[float]) -> dict:
@@ -107,11 +96,14 @@ def bench_backends(args) -> None:
     for k, pred in runs.items():
         rows.append({"run": k, **pred.runtime(), "load_time_s": pred.load_time_s,
                      "full": _stats(full[k]), "network": _stats(net[k])})  # fmt: skip
-    meta = {**_meta(), "onnxruntime": onnxruntime.__version__, "openvino": openvino.__version__,
-            "model": args.model, "maps": len(problems), "map_shape": list(shape),
-            "net_shape": list(net_shape), "rounds": args.rounds,
+    meta = {"torch": torch.__version__, "onnxruntime": onnxruntime.__version__,
+            "openvino": openvino.__version__, "model": args.model, "maps": len(problems),
+            "map_shape": list(shape), "net_shape": list(net_shape), "rounds": args.rounds,
             "glue": {k: _stats(v) for k, v in glue.items()}}  # fmt: skip
-    Path(args.out_backends).write_text(json.dumps({"meta": meta, "rows": rows}, indent=1) + "\n")
+    # One checkpoint, several runs: each row carries its backend, precision and threads.
+    out = {"provenance": stamp(checkpoint=bundled_checkpoint(args.model)), "meta": meta,
+           "rows": rows}  # fmt: skip
+    Path(args.out_backends).write_text(json.dumps(out, indent=1) + "\n")
     print(f"{args.model}, {shape[0]}x{shape[1]} maps at {net_shape[0]}x{net_shape[1]} px, "
           f"{len(problems)} maps x {args.rounds} rounds, {args.threads} threads")  # fmt: skip
     print("| run | backend | precision | full path median (ms) | p95 (ms) | network median (ms) "
@@ -151,7 +143,11 @@ def bench_models(args) -> None:
                     }
                 )
                 print(rows[-1])
-    Path(args.out).write_text(json.dumps({"meta": _meta(), "rows": rows}, indent=1) + "\n")
+    # Random weights (no checkpoint), torch eager float32 with all of torch's threads.
+    prov = {**stamp(), "backend": "torch", "precision": "f32", "threads": torch.get_num_threads()}
+    meta = {"torch": torch.__version__}
+    out = {"provenance": prov, "meta": meta, "rows": rows}
+    Path(args.out).write_text(json.dumps(out, indent=1) + "\n")
     print("| model | width | params | 128 px ms | 256 px ms |")
     print("|---|---:|---:|---:|---:|")
     for name in args.models.split(","):

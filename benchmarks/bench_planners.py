@@ -15,9 +15,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
-import platform
-from datetime import date
 from pathlib import Path
 
 import numpy as np
@@ -26,6 +23,7 @@ from tqdm import tqdm
 from _problems import cemp_problems
 from rpnn.planners import make_planner
 from rpnn.planning import PlannerSpec, Termination
+from rpnn.provenance import stamp
 
 PAIRS = (("rrt-star", "ompl-rrt-star"), ("informed-rrt-star", "ompl-informed-rrt-star"))
 
@@ -75,14 +73,13 @@ def main() -> None:
                 )
     summary = _summary(records, names)
     meta = {
-        "date": date.today().isoformat(),
-        "machine": f"{platform.machine()}, {os.cpu_count()} cores, {platform.python_version()}",
         "problems": len(problems),
         "seeds": args.seeds,
         "max_samples": args.max_samples,
     }
     Path(args.out).write_text(
-        json.dumps({"meta": meta, "summary": summary, "records": records}) + "\n"
+        json.dumps({"provenance": stamp(), "meta": meta, "summary": summary, "records": records})
+        + "\n"
     )
     _print(summary)
 

@@ -15,10 +15,7 @@ for its request (plain RRT* may end its budget without a path: counted). Results
 from __future__ import annotations
 
 import argparse
-import os
-import platform
 import time
-from datetime import date
 from pathlib import Path
 
 import numpy as np
@@ -26,6 +23,8 @@ import numpy as np
 from rpnn.fileio import atomic_write_json
 from rpnn.maps.families import FAMILIES, generate_map, sample_problem
 from rpnn.oracle import shortest_path
+from rpnn.planners import is_neural, make_planner
+from rpnn.provenance import stamp
 from rpnn.serve import ServeConfig, background_server
 from rpnn.serve.codec import encode_map
 from rpnn.serve.load import post_all
@@ -48,6 +47,13 @@ def bodies(planners: list[str], n: int, max_samples: int, side: int) -> list[dic
         out.append({"problem": p, "planner": planners[i % len(planners)], "seed": i,
                     "max_samples": max_samples, "c_star": c_star, "tree": False})  # fmt: skip
     return out
+
+
+def _predictor(planners: list[str]):
+    """The model the server's neural planners ran (the process-wide cache: the server runs
+    in this process), or ``None`` when no planner predicts."""
+    neural = [n for n in planners if is_neural(n)]
+    return make_planner(neural[0]).load() if neural else None
 
 
 def main() -> None:
@@ -93,8 +99,7 @@ def main() -> None:
               f"{1e3 * r['latency_median_s']:.0f} ms, p95 {1e3 * r['latency_p95_s']:.0f} ms "
               f"({r['requests']} requests, all 200, {r['solved']} with a path)")  # fmt: skip
     result = {
-        "date": date.today().isoformat(),
-        "machine": f"{platform.machine()}, {os.cpu_count()} cores, {platform.python_version()}",
+        "provenance": stamp(_predictor(args.planners.split(","))),
         "args": vars(args),
         "rows": rows,
     }

@@ -33,16 +33,16 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import platform
 import subprocess
 import sys
 import tempfile
 import time
-from datetime import date
 from pathlib import Path
 
 import numpy as np
 import torch
+
+from rpnn.provenance import stamp
 
 OUT = Path("benchmarks/results/bench_training.json")
 MODES = {
@@ -55,8 +55,6 @@ MODES = {
 
 def _meta() -> dict:
     return {
-        "date": date.today().isoformat(),
-        "machine": f"{platform.machine()}, {os.cpu_count()} cores",
         "torch": torch.__version__,
         "threads": torch.get_num_threads(),
         "cpu_bf16": _bf16(),
@@ -71,7 +69,7 @@ def _bf16() -> bool:
 
 def _save(section: str, payload: dict) -> None:
     data = json.loads(OUT.read_text()) if OUT.exists() else {}
-    data[section] = {"meta": _meta(), **payload}
+    data[section] = {"provenance": stamp(), "meta": _meta(), **payload}
     OUT.write_text(json.dumps(data, indent=1) + "\n")
 
 

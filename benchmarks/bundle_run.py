@@ -13,8 +13,10 @@
 
 Copies ``<run>/best.safetensors`` to ``<name>-cpu.safetensors`` (atomically) and writes the
 bundle's ``provenance.json`` entry: the file's SHA-256, the model, preset, label rule,
-dataset hash, commands, commit, training time, best epoch and validation Dice (read from
-the run), and the test metrics (``--evaluation``: the JSON of ``rpnn evaluate --json``;
+dataset hash, commands, training time, best epoch and validation Dice (read from the
+run), the commit and machine it trained at (``--commit``, ``--trained-on``; ``"unknown"``
+unless given), ``bundled`` (the date, commit and dirty flag of this bundling), and the test
+metrics (``--evaluation``: the JSON of ``rpnn evaluate --json``;
 ``--extra-evaluation KEY=FILE`` adds another split's, e.g. the general model's CEMP test).
 An entry's ``onnx`` and ``precision`` records are dropped when the file changes. Then add
 the name to :data:`rpnn.weights.BUNDLED` (the registry is explicit) and run
@@ -26,14 +28,11 @@ from __future__ import annotations
 
 import argparse
 import json
-import platform
-from datetime import date
+from datetime import datetime, timezone
 from pathlib import Path
 
-import torch
-
-from rpnn.evaluation.report import git_commit
 from rpnn.fileio import atomic_write_bytes, atomic_write_json, sha256_file
+from rpnn.provenance import UNKNOWN, git_state
 
 WEIGHTS = Path(__file__).resolve().parents[1] / "src" / "rpnn" / "weights"
 
@@ -69,9 +68,10 @@ def entry(run: Path, out: Path, args: argparse.Namespace) -> dict:
         "dataset_command": args.dataset_command,
         "dataset_sha256": config["dataset_sha256"],
         "training_command": args.training_command,
-        "commit": args.commit or git_commit() or "unknown",
-        "trained_on": args.trained_on
-        or f"{platform.machine()} CPU, torch {torch.__version__}, until {date.today()}",
+        # Where and at which commit the run trained is known only if told: this machine
+        # and HEAD are where it is bundled (``bundled``), not necessarily where it trained.
+        "commit": args.commit or UNKNOWN,
+        "trained_on": args.trained_on or UNKNOWN,
         "training_time_s": round(config["metrics"]["time_s"], 1),
         "epochs": config["best"]["epoch"],
         "epochs_planned": train["epochs"],
@@ -79,6 +79,10 @@ def entry(run: Path, out: Path, args: argparse.Namespace) -> dict:
         "evaluation_command": args.evaluation_command,
         "test_metrics": _metrics(args.evaluation),
         "source": f"{run}/best.safetensors",
+        "bundled": {
+            "date": datetime.now(timezone.utc).isoformat(timespec="seconds"),
+            **git_state(),
+        },
     }
     for key, file in args.extra_evaluation:
         record[key] = _metrics(file)
@@ -101,8 +105,8 @@ def main() -> None:
     ap.add_argument("--dataset-command", required=True)
     ap.add_argument("--training-command", required=True)
     ap.add_argument("--evaluation-command", required=True)
-    ap.add_argument("--commit", help="commit the run was trained at (default: HEAD)")
-    ap.add_argument("--trained-on", help="machine and dates, in words")
+    ap.add_argument("--commit", help="commit the run was trained at (default: unknown)")
+    ap.add_argument("--trained-on", help="machine and dates, in words (default: unknown)")
     ap.add_argument("--notes")
     args = ap.parse_args()
     run = Path(args.run)

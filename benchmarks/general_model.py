@@ -9,11 +9,13 @@
         --out docs/images/general-regions.png
 
 ``table`` runs :func:`rpnn.evaluation.regions.evaluate_checkpoint` with ``by_family`` on
-each dataset's test split for each checkpoint, writes the JSON and prints a markdown
-table (Dice, path coverage, connectivity and the Dice ceiling per family). ``grid``
-draws the first ``--per-family`` test problems of every family, each checkpoint's
-predicted region (p >= 0.5) over the map with the optimal path, one column per
-checkpoint and problem.
+each dataset's test split for each checkpoint, writes the JSON (``provenance``: the
+:func:`rpnn.provenance.stamp` of the run; ``results``: one entry per dataset and
+checkpoint, with the weights file, its SHA-256 and the backend, precision and threads it
+ran on) and prints a markdown table (Dice, path coverage, connectivity and the Dice
+ceiling per family). ``grid`` draws the first ``--per-family`` test problems of every
+family, each checkpoint's predicted region (p >= 0.5) over the map with the optimal path,
+one column per checkpoint and problem.
 """
 
 from __future__ import annotations
@@ -28,18 +30,32 @@ def _label(checkpoint: str) -> str:
     return Path(checkpoint).name if "/" in checkpoint else f"bundled {checkpoint}"
 
 
+def _weights_file(checkpoint: str) -> Path:
+    """The ``.safetensors`` file a checkpoint argument names (a run directory's best)."""
+    from rpnn.inference import resolve_checkpoint
+    from rpnn.models.checkpoint import BEST
+
+    path = resolve_checkpoint(checkpoint)
+    return path / BEST if path.is_dir() else path
+
+
 def table(args: argparse.Namespace) -> None:
     from rpnn.evaluation.regions import evaluate_checkpoint
-    from rpnn.fileio import atomic_write_json
+    from rpnn.fileio import atomic_write_json, sha256_file
+    from rpnn.provenance import stamp
 
     results = []
     for data in args.data:
         for ckpt in args.checkpoint:
             r = evaluate_checkpoint(data, ckpt, "test", limit=args.limit, by_family=True,
                                     progress=not args.no_progress)  # fmt: skip
-            results.append({"data": data, "checkpoint": ckpt, **r.to_dict()})
+            weights = _weights_file(ckpt)
+            results.append({"data": data, "checkpoint": ckpt, "checkpoint_file": str(weights),
+                            "checkpoint_sha256": sha256_file(weights), **r.to_dict()})  # fmt: skip
     if args.out:
-        atomic_write_json(Path(args.out), results, indent=1, sort_keys=True)
+        # Several checkpoints: each entry names its own (and its ``inference`` runtime).
+        out = {"provenance": stamp(), "results": results}
+        atomic_write_json(Path(args.out), out, indent=1, sort_keys=True)
     print("| data | family | model | n | Dice | ceiling | coverage | connectivity |")
     print("|---|---|---|---:|---:|---:|---:|---:|")
     for r in results:

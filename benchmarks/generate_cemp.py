@@ -13,17 +13,15 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
-import platform
 import shutil
 import tempfile
 import time
-from datetime import date
 from pathlib import Path
 
 import numpy as np
 
 from rpnn.data import CempDataset, GenerationConfig, generate_dataset
+from rpnn.provenance import stamp
 
 
 def main() -> None:
@@ -57,8 +55,7 @@ def main() -> None:
         }
     size_mb = sum(f.stat().st_size for f in (out / "cemp").rglob("*.npz")) / 1e6
     record = {
-        "date": date.today().isoformat(),
-        "machine": f"{platform.machine()}, {os.cpu_count()} cores, {platform.python_version()}",
+        "provenance": stamp(),
         "count": args.count,
         "size": args.size,
         "workers": args.workers,

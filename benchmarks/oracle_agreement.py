@@ -23,7 +23,6 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import platform
 import sys
 import time
 from pathlib import Path
@@ -38,6 +37,7 @@ from reference import lattice, visgraph_slow  # noqa: E402
 from rpnn.geometry import path_is_free  # noqa: E402
 from rpnn.maps import GridMap, PlanningProblem  # noqa: E402
 from rpnn.oracle import shortest_path  # noqa: E402
+from rpnn.provenance import stamp  # noqa: E402
 
 try:
     from rpnn.maps.families import CEMP_FAMILIES as FAMILIES
@@ -194,9 +194,8 @@ def main(argv: list[str] | None = None) -> int:
             "k": args.k,
             "radius": args.radius,
             "map_source": "rpnn.maps.families" if FAMILIES is not None else "random_blocks",
-            "machine": platform.platform(),
-            "python": platform.python_version(),
         },
+        "provenance": stamp(),
         "summary": summary,
         "per_family": per_family,
         "records": records,

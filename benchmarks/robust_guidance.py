@@ -38,9 +38,7 @@ from __future__ import annotations
 
 import argparse
 import json
-import platform
 import time
-from datetime import date
 from pathlib import Path
 
 import numpy as np
@@ -56,6 +54,7 @@ from rpnn.maps.families import CEMP_FAMILIES, generate_map, sample_problem
 from rpnn.oracle import default_region_radius, region_mask, shortest_path
 from rpnn.planners import is_neural, make_planner
 from rpnn.planning import PlannerSpec, Termination
+from rpnn.provenance import stamp
 
 RESULTS = Path("benchmarks/results")
 PLANNERS = ("rrt-star", "informed-rrt-star", "rpnn-rrt-star-paper", "rpnn-rrt-star")
@@ -176,18 +175,6 @@ def _offdist(data: Path) -> list[tuple[str, PlanningProblem, float, np.ndarray]]
     ]
 
 
-def _machine() -> dict:
-    import torch
-
-    return {
-        "date": date.today().isoformat(),
-        "machine": platform.processor() or platform.machine(),
-        "python": platform.python_version(),
-        "torch": torch.__version__,
-        "threads": torch.get_num_threads(),
-    }
-
-
 # ------------------------------------------------------------------------------- planning
 
 
@@ -195,8 +182,15 @@ def _machine() -> dict:
 CHECKPOINT: str | None = None
 
 
+def _predictor():
+    """The region model of every command (loaded once: the process-wide cache), stamped
+    into each result's ``provenance`` (the ``wrong`` and ``detour`` sets and
+    ``per-sample`` give the neural planners a region instead: it does not run there)."""
+    return load_predictor(CHECKPOINT, "rpnn")
+
+
 def _planners(names, region=None) -> dict:
-    guidance = Guidance(predictor=load_predictor(CHECKPOINT, "rpnn"))
+    guidance = Guidance(predictor=_predictor())
     spec = PlannerSpec(region=region)
     return {n: make_planner(n, spec, guidance if is_neural(n) else None) for n in names}
 
@@ -302,7 +296,7 @@ def connectivity(data: Path, split: str, limit: int | None) -> dict:
     from rpnn.planning.repair import RegionRepair, region_connects  # (not on main: per-sample)
 
     ds = CempDataset(data)
-    predictor = load_predictor(CHECKPOINT, "rpnn")
+    predictor = _predictor()
     repair = RegionRepair()
     idx = [int(i) for i in ds.split_indices(split)][:limit]
     before, after, seconds = [], [], []
@@ -353,7 +347,8 @@ def main() -> None:
         make_offdist(args.out, args.seed, args.per_kind)
         return
     if args.command == "connectivity":
-        out = {**_machine(), **connectivity(args.data, args.split, args.problems)}
+        out = {"provenance": stamp(_predictor()),
+               **connectivity(args.data, args.split, args.problems)}  # fmt: skip
         atomic_write_json(RESULTS / "robust_guidance_connectivity.json", out, indent=1)
         print(json.dumps(out, indent=1))
         return
@@ -365,7 +360,8 @@ def main() -> None:
                  "median_us_per_sample": float(np.median(
                      [r["us_per_sample"] for r in recs if r["planner"] == n]))}
                 for n in names]  # fmt: skip
-        out = {**_machine(), "max_samples": args.max_samples, "rows": rows, "records": recs}
+        out = {"provenance": stamp(_predictor()), "max_samples": args.max_samples,
+               "rows": rows, "records": recs}  # fmt: skip
         atomic_write_json(RESULTS / f"robust_guidance_per_sample{args.tag}.json", out, indent=None)
         for r in rows:
             print(f"| {r['planner']} | {r['runs']} | {r['median_us_per_sample']:.1f} |")
@@ -377,8 +373,8 @@ def main() -> None:
     term = Termination(max_samples=args.max_samples)
     recs = plan(problems, names, args.seeds, term, args.set)
     rows = summarise(recs, names)
-    out = {**_machine(), "set": args.set, "data": str(args.data), "split": args.split,
-           "checkpoint": CHECKPOINT,
+    out = {"provenance": stamp(_predictor()), "set": args.set, "data": str(args.data),
+           "split": args.split, "checkpoint": CHECKPOINT,
            "problems": len(problems), "seeds": args.seeds, "rows": rows,
            "records": recs}  # fmt: skip
     atomic_write_json(RESULTS / f"robust_guidance_plan_{args.set}{args.tag}.json", out, indent=None)

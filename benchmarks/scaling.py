@@ -31,9 +31,7 @@ import ctypes
 import gc
 import json
 import os
-import platform
 import time
-from datetime import date
 from pathlib import Path
 
 import numpy as np
@@ -44,6 +42,7 @@ from rpnn.maps.grid import GridMap, PlanningProblem
 from rpnn.oracle import shortest_path
 from rpnn.planners import make_planner
 from rpnn.planning import Termination
+from rpnn.provenance import stamp
 
 PLANNERS = ("rrt-star", "informed-rrt-star", "rpnn-rrt-star")
 
@@ -242,8 +241,7 @@ def main() -> None:
         print(f"{kind:9s} {side:5d} {fam:8s} {line}", flush=True)
     summary = series(records, sides)
     out = {
-        "date": date.today().isoformat(),
-        "machine": f"{platform.processor() or platform.machine()}, {os.cpu_count()} CPUs",
+        "provenance": stamp(predictor),
         "command": "benchmarks/scaling.py "
         + " ".join(f"--{k.replace('_', '-')} {v}" for k, v in vars(args).items()),
         "wall_s": time.perf_counter() - t_start,

@@ -22,6 +22,7 @@ from tqdm import tqdm
 from _problems import cemp_problems
 from rpnn.planners import make_planner
 from rpnn.planning import PlannerSpec, Termination
+from rpnn.provenance import stamp
 
 PLANNERS = ("region-rrt-star", "region-informed-rrt-star")
 
@@ -71,7 +72,7 @@ def main() -> None:
                     "median_vertices": float(np.median([r[5] for r in sel])),
                 }
             )
-    Path(args.out).write_text(json.dumps(rows, indent=1) + "\n")
+    Path(args.out).write_text(json.dumps({"provenance": stamp(), "rows": rows}, indent=1) + "\n")
     print("| planner | b_h | runs | success | median ms | median vertices |")
     print("|---|---:|---:|---:|---:|---:|")
     for r in rows:

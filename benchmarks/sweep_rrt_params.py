@@ -15,9 +15,6 @@ import argparse
 import itertools
 import json
 import multiprocessing as mp
-import os
-import platform
-from datetime import date
 from pathlib import Path
 
 import numpy as np
@@ -26,6 +23,7 @@ from tqdm import tqdm
 from _problems import cemp_problems
 from rpnn.planners import make_planner
 from rpnn.planning import PlannerSpec, RRTStarConfig, Termination
+from rpnn.provenance import stamp
 
 PLANNERS = ("rrt-star", "region-rrt-star")
 
@@ -113,13 +111,12 @@ def main() -> None:
             records += out
     rows = summarise(records)
     meta = {
-        "date": date.today().isoformat(),
-        "machine": f"{platform.machine()}, {os.cpu_count()} cores",
         "problems": len(problems),
         "seeds": args.seeds,
         "termination": "1.03 c* or 5000 samples",
     }
-    Path(args.out).write_text(json.dumps({"meta": meta, "rows": rows}, indent=1) + "\n")
+    out = {"provenance": stamp(), "meta": meta, "rows": rows}
+    Path(args.out).write_text(json.dumps(out, indent=1) + "\n")
     print("| planner | step | goal r / step | rewire | success | median ms | median samples |")
     print("|---|---:|---:|---:|---:|---:|---:|")
     for r in sorted(rows, key=lambda r: (r["planner"], -r["success"], r["median_time_ms"])):

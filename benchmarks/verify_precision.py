@@ -16,14 +16,13 @@ from __future__ import annotations
 
 import argparse
 import json
-import platform
-from datetime import date
 from pathlib import Path
 
 from rpnn.data.reader import CempDataset
 from rpnn.evaluation.regions import compare_backends
 from rpnn.fileio import atomic_write_json
 from rpnn.inference.precision import MAX_DICE_DELTA_POINTS, MIN_MASK_AGREEMENT, record_key
+from rpnn.provenance import stamp
 from rpnn.weights import BUNDLED, bundled_checkpoint, provenance
 
 PROVENANCE = Path(__file__).resolve().parents[1] / "src" / "rpnn" / "weights" / "provenance.json"
@@ -36,13 +35,6 @@ def _versions() -> dict:
 
     return {"torch": torch.__version__, "onnxruntime": onnxruntime.__version__,
             "openvino": openvino.__version__}  # fmt: skip
-
-
-def _cpu() -> str:
-    for line in Path("/proc/cpuinfo").read_text().splitlines():
-        if line.startswith("model name"):
-            return line.split(":", 1)[1].strip()
-    return platform.processor() or platform.machine()
 
 
 def main() -> None:
@@ -70,6 +62,8 @@ def main() -> None:
             raise SystemExit(f"{args.data} is not the dataset {name} was trained on")
         results = compare_backends(ds, bundled_checkpoint(name), runs, args.split,
                                    limit=args.limit, threads=args.threads)  # fmt: skip
+        # The checkpoint, commit and CPU once per model; each record its backend and precision.
+        made = stamp(checkpoint=bundled_checkpoint(name))
         records = {}
         for r in results:
             print(f"| {name} | {r.backend} | {r.precision} | {r.count} | "
@@ -90,8 +84,8 @@ def main() -> None:
                 "dataset_sha256": prov["dataset_sha256"],
                 "graph_sha256": prov.get("onnx", {}).get("sha256"),
                 "runtime": f"{r.backend} {versions[r.backend]}",
-                "cpu": _cpu(),
-                "date": date.today().isoformat(),
+                "threads": args.threads,
+                "provenance": made,
                 "command": "python benchmarks/verify_precision.py --data DATA --write-provenance",
             }
         table[name]["precision"] = records
