@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import functools
 import math
+import sys
 
 import numpy as np
 import pytest
@@ -298,9 +299,13 @@ def test_errors():
 
 
 def test_missing_bindings_say_how_to_install(monkeypatch):
-    monkeypatch.setattr(adapter, "ob", None)
-    with pytest.raises(ConfigError, match=r"pip install 'rpnn\[ompl\]'"):
-        OmplPlanner("ompl-rrt-star")
+    monkeypatch.setitem(sys.modules, "ompl", None)  # an import of it now fails
+    adapter._bindings.cache_clear()
+    try:
+        with pytest.raises(ConfigError, match=r"pip install 'rpnn\[ompl\]'"):
+            OmplPlanner("ompl-rrt-star")
+    finally:
+        adapter._bindings.cache_clear()
 
 
 def test_ompl_log_level_is_restored():

@@ -89,8 +89,10 @@ def console() -> None:
     code = main()
     # The interpreter's last garbage collections walk every object that numba and the
     # planners made (about 0.5 s after `rpnn plan`), only to free memory the exit frees
-    # anyway. Frozen objects are skipped; atexit handlers and flushing still run.
-    gc.freeze()
+    # anyway. Frozen objects are skipped; atexit handlers and flushing still run. Not
+    # after OMPL ran: its nanobind bindings report objects still alive at exit as leaks.
+    if "ompl" not in sys.modules:
+        gc.freeze()
     sys.exit(code)
 
 

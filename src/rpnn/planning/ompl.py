@@ -111,13 +111,6 @@ from rpnn.planning.result import PlanResult
 from rpnn.planning.spec import PlannerSpec
 from rpnn.planning.termination import Termination
 
-try:  # the optional extra
-    from ompl import base as ob
-    from ompl import geometric as og
-    from ompl import util as ou
-except ImportError:  # pragma: no cover - exercised only without the extra
-    ob = og = ou = None
-
 #: The OMPL planners by registry name.
 OMPL_PLANNERS = (
     "ompl-rrt-star",
@@ -152,12 +145,28 @@ def ompl_rewire_factor(rewire_factor: float, free_fraction: float, dim: int = 2)
     return float(rewire_factor * (2.0 ** (dim - 1) * free_fraction) ** (1.0 / dim))
 
 
-def _require_ompl() -> None:
-    if ob is None:
+@functools.cache
+def _bindings():
+    """OMPL's ``base``, ``geometric`` and ``util`` modules, imported on first use.
+
+    Not at import time: the optional extra costs nothing to a run that plans without it,
+    and a process that never builds an OMPL planner never loads its bindings.
+
+    Raises
+    ------
+    ConfigError
+        If the bindings are not installed (the message names the extra).
+    """
+    try:
+        from ompl import base as ob
+        from ompl import geometric as og
+        from ompl import util as ou
+    except ImportError:
         raise ConfigError(
             "the OMPL planners need the OMPL Python bindings (package 'ompl'); "
             "install the optional extra: pip install 'rpnn[ompl]'"
-        )
+        ) from None
+    return ob, og, ou
 
 
 @dataclass
@@ -173,6 +182,7 @@ class _Stats:
 
 @functools.cache
 def _classes():
+    ob, _, _ = _bindings()
     """The OMPL subclasses (built once, when the bindings are there)."""
 
     class SegmentMotionValidator(ob.MotionValidator):
@@ -328,7 +338,7 @@ class OmplPlanner:
             )
         if self.name == "ompl-region-rrt-star":
             self.spec.need_region(self.name)
-        _require_ompl()
+        _bindings()
 
     @property
     def _is_bit(self) -> bool:
@@ -366,7 +376,7 @@ class OmplPlanner:
         PlanResult
             ``extras`` holds ``callback_time_s`` and call counts (see the module notes).
         """
-        _require_ompl()
+        _, _, ou = _bindings()
         term = termination or Termination()
         ompl_seed = int(rng.integers(1, 2**31))
         log_level = ou.getLogLevel()
@@ -379,6 +389,7 @@ class OmplPlanner:
     # ------------------------------------------------------------------ internals
 
     def _solve(self, problem, term, c_star, record_tree, seed, ompl_seed) -> PlanResult:
+        ob, _, ou = _bindings()
         cfg = self.spec.rrt
         occ = problem.map.occupancy
         if self.name == "ompl-region-rrt-star":
@@ -525,6 +536,7 @@ class OmplPlanner:
         return min(BIT_SAMPLES_PER_BATCH, term.max_samples)
 
     def _make_planner(self, si, cfg, rewire: float, term: Termination, k_nearest: bool):
+        _, og, _ = _bindings()
         if self._is_bit:
             planner = og.BITstar(si, "BITstar")
             planner.setUseKNearest(False)
@@ -618,6 +630,7 @@ class _Tracker:
 
     def _best_goal_path(self) -> np.ndarray | None:
         """Root-to-goal-vertex path of RRT*'s best goal vertex, plus the exact goal."""
+        ob, _, _ = _bindings()
         pd = ob.PlannerData(self.si)
         self.planner.getPlannerData(pd)
         if pd.numGoalVertices() == 0:
