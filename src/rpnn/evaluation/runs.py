@@ -54,7 +54,7 @@ def plan_record(planner, problem, c_star: float, seed: int, termination: Termina
     record : dict
         ``success, cost (None without a path), c_star, cost_ratio, vertices, samples,
         plan_time_s, inference_time_s (0 for non-neural planners), total_time_s,
-        first_solution_samples, region_cells, backend, precision`` (the last three
+        first_solution_samples, region_cells, backend, precision, threads`` (the last four
         ``None`` for non-neural planners).
     result : PlanResult
     """
@@ -80,4 +80,5 @@ def plan_record(planner, problem, c_star: float, seed: int, termination: Termina
         "region_cells": res.extras.get("region_cells"),
         "backend": res.extras.get("backend"),
         "precision": res.extras.get("precision"),
+        "threads": res.extras.get("threads"),
     }, res

@@ -303,17 +303,17 @@ class NeuralPlanner:
         PlanResult
             ``time_s`` is planning only (repair included); ``extras`` has
             ``inference_time_s``, ``total_time_s``, ``load_time_s``, ``region_cells``,
-            ``model``, ``backend`` and ``precision`` (``None`` both for a given region),
+            ``model``, ``backend``, ``precision`` and ``threads`` (``None`` for a given region),
             and the repair's figures; ``region`` is the mask sampled from.
         """
-        runtime = {"backend": None, "precision": None}
+        runtime = {"backend": None, "precision": None, "threads": None}
         if self.spec.region is not None:
             prob, inference, load = np.asarray(self.spec.region), 0.0, 0.0
         else:
             prob, inference = self.predict_probabilities(problem)
             predictor = self.load()
             load = float(predictor.load_time_s)
-            runtime = {"backend": predictor.backend, "precision": predictor.precision}
+            runtime = predictor.runtime()
         t0 = time.perf_counter()
         prob, repair_extras = self._repair(problem, prob)
         repair_time = time.perf_counter() - t0

@@ -195,6 +195,28 @@ def _check_planners(config: BenchConfig) -> None:
             resolve_checkpoint(ckpts.get(model_of(name)), model_of(name))
 
 
+def _provenance(command: str, config: BenchConfig) -> dict:
+    """The bench's provenance, with the file, SHA-256 and training description of each
+    model its neural planners load (the runtime each run used is in its record)."""
+    from rpnn.evaluation.resources import checkpoint_provenance
+    from rpnn.guided import model_of
+    from rpnn.planners import is_neural
+
+    prov = provenance(command, config.to_dict())
+    models = sorted({model_of(n) for n in config.planners if is_neural(n)})
+    if models:
+        from rpnn.inference import resolve_checkpoint
+        from rpnn.models.checkpoint import BEST, read_info
+
+        ckpts = dict(config.checkpoints)
+        prov["checkpoints"] = {}
+        for m in models:
+            path = resolve_checkpoint(ckpts.get(m), m)
+            path = path / BEST if path.is_dir() else path
+            prov["checkpoints"][m] = checkpoint_provenance(path, read_info(path))
+    return prov
+
+
 def _check_claim(state: dict, config: BenchConfig, resolved: Resolved, out: Path) -> None:
     if state.get("format") != _FORMAT:
         raise ConfigError(f"{out / BENCH_FILE} is not an rpnn bench (format {_FORMAT})")
@@ -350,7 +372,7 @@ def run_bench(
             state = _grow(state, config)
             out.mkdir(parents=True, exist_ok=True)
             write_json(out / BENCH_FILE, state)
-            write_json(out / PROVENANCE, provenance(command, config.to_dict()))
+            write_json(out / PROVENANCE, _provenance(command, config))
             _collect(ex, config, state, resolved.problems, handles, out, progress)
     records = read_records(out / RECORDS)
     return write_outputs(out, state, records, ompl_log=ompl_log, arena_db=arena_db)
