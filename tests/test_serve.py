@@ -7,6 +7,7 @@ from __future__ import annotations
 import asyncio
 import base64
 import io
+import re
 import time
 
 import numpy as np
@@ -160,6 +161,7 @@ def test_plan_is_rpnn_plan(client):
     assert body["cost"] == direct.cost and body["samples"] == direct.samples
     assert body["path"] == direct.path_xy.tolist() and body["success"] == direct.success
     assert body["c_star"] == c_star and body["cost_ratio"] == direct.cost / c_star
+    assert body["epsilon"] == 0.05 and body["target_cost"] == pytest.approx(1.05 * c_star)
     assert len(body["tree"]) == body["vertices"] - 1 and body["region"] is None
     assert body["path"][0] == list(problem.start_xy) and body["path"][-1] == list(problem.goal_xy)
 
@@ -352,7 +354,44 @@ def test_config_and_command_line(capsys):
     assert "--port must be in 0..65535" in capsys.readouterr().err
     with pytest.raises(SystemExit):
         main(["serve", "--help"])
-    assert "--max-samples" in capsys.readouterr().out
+    out = capsys.readouterr().out
+    assert "--max-samples" in out and "/api" in out and "/docs" not in out
+
+
+def test_the_ready_line_points_at_the_api_page(monkeypatch, capsys):
+    import rpnn.serve.server
+
+    def fake_server(config, on_ready):
+        on_ready("http://127.0.0.1:8123/")
+
+    monkeypatch.setattr(rpnn.serve.server, "run_server", fake_server)
+    assert main(["serve", "--port", "8123"]) == 0
+    line = capsys.readouterr().out
+    assert "open http://127.0.0.1:8123/ (API docs: http://127.0.0.1:8123/api)" in line
+
+
+def test_the_first_view_example_shows_what_guidance_does():
+    """The page opens on app.js's EXAMPLE run with its default settings (index.html): RRT*
+    ends above 1.03 c*, RPNN-RRT* meets it in fewer samples (the browser test checks the
+    page; this, the example itself, without a browser)."""
+    script = (STATIC / "app.js").read_text()
+    found = re.search(
+        r'const EXAMPLE = \{ family: "(\w+)", width: (\d+), height: (\d+), seed: (\d+),\s*'
+        r'planners: \["([\w-]+)", "([\w-]+)"\] \};',
+        script,
+    )
+    assert found, "app.js's EXAMPLE is not in the form this test reads"
+    family, width, height, seed, a, b = found.groups()
+    assert (a, b) == ("rrt-star", "rpnn-rrt-star") and family in FAMILIES
+    page = (STATIC / "index.html").read_text()
+    for field, value in (("seed", "0"), ("budget", "5000"), ("epsilon", "0.03")):
+        assert re.search(rf'id="{field}" [^>]*value="{re.escape(value)}"', page), field
+    rng = np.random.default_rng(int(seed))
+    problem = sample_problem(generate_map(family, (int(height), int(width)), rng), rng)
+    c_star = shortest_path(problem).cost
+    rrt, ours = (rpnn.plan(problem, n, seed=0, max_samples=5000, c_star=c_star) for n in (a, b))
+    assert rrt.solved and not rrt.success, "RRT* should end above 1.03 c* on the example"
+    assert ours.success and ours.samples < rrt.samples / 2
 
 
 def test_region_planners_take_the_optimal_region(client):

@@ -1,10 +1,11 @@
 """The planning page in a real browser: Playwright drives Debian's ``chromium`` headless
 against ``rpnn serve`` on 127.0.0.1 (Playwright's own browser downloads are not used).
 
-Generate a map, place a start and a goal by clicking, run two planners, check the panel's
-numbers against the library's result and the path's pixels on the canvas, take a
-screenshot (also written to ``$RPNN_SERVE_SCREENSHOT`` when set: README's image), then
-put the start in an obstacle and read the error on the page.
+The first view is the page's example problem with both planners run, checked against the
+library and photographed (the screenshot is also written to ``$RPNN_SERVE_SCREENSHOT``
+when set: README's image). Then generate a map, place a start and a goal by clicking, run
+two planners, check the panel's numbers against the library's result and the path's pixels
+on the canvas, then put the start in an obstacle and read the error on the page.
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ import numpy as np
 import pytest
 
 import rpnn
-from rpnn.maps.families import FAMILIES, generate_map
+from rpnn.maps.families import FAMILIES, generate_map, sample_problem
 from rpnn.oracle import shortest_path
 from rpnn.serve import ServeConfig, background_server
 
@@ -36,11 +37,15 @@ FLAGS = [
 ]
 PATH_RGB = (230, 0, 126)  # COLORS.path of app.js
 SIDE, MAP_SEED, RUN_SEED, BUDGET = 64, 1, 2, 3000
+# The page's run settings as it opens (index.html): the example runs with them.
+DEFAULT_SEED, DEFAULT_BUDGET, DEFAULT_EPSILON = 0, 5000, 0.03
+FIRST_VIEW_S = 120  # a cold start: numba's cached kernels and the model load once
 JS_ERRORS: list[str] = []  # uncaught errors of the page's script
 
 
 @pytest.fixture(scope="module")
-def page(tmp_path_factory):
+def site(tmp_path_factory):
+    """A browser (one profile) and the URL of a running server."""
     if not Path(CHROMIUM).exists():
         pytest.skip(
             "Debian's chromium is not installed (make test installs it with apt-get when it "
@@ -55,12 +60,23 @@ def page(tmp_path_factory):
             args=FLAGS,
             viewport={"width": 1280, "height": 800},
         )
-        page = context.new_page()
-        page.on("pageerror", lambda err: JS_ERRORS.append(str(err)))
-        page.goto(url)
-        page.wait_for_function("document.querySelectorAll('#family option').length > 0")
-        yield page
+        yield context, url
         context.close()
+
+
+def open_page(site):
+    context, url = site
+    page = context.new_page()
+    page.on("pageerror", lambda err: JS_ERRORS.append(str(err)))
+    page.goto(url)
+    page.wait_for_function("document.querySelectorAll('#family option').length > 0")
+    return page
+
+
+@pytest.fixture(scope="module")
+def page(site):
+    """A page the tests below drive in turn (its example may still be running)."""
+    return open_page(site)
 
 
 def click_cell(page, canvas: str, xy, side: int) -> None:
@@ -89,7 +105,112 @@ def path_probe(path) -> tuple[float, float]:
     return tuple((pts[k] + pts[k + 1]) / 2)
 
 
-def test_generate_place_run_two_planners_and_read_the_panel(page, tmp_path):
+def verdict(res, c_star: float, epsilon: float = DEFAULT_EPSILON) -> str:
+    """The panel's words for a run of the library (app.js's ``verdict``)."""
+    if not res.solved:
+        return f"no path within the budget ({res.samples} sample{'' if res.samples == 1 else 's'})"
+    cost, ratio = f"cost {res.cost:.2f}", f"ratio {res.cost / c_star:.4f}"
+    target = f"{1 + epsilon:g} c*"
+    if res.success:
+        return f"met {target} ({cost}, c* {c_star:.2f}, {ratio})"
+    return f"path found, but above {target} ({cost}, {ratio})"
+
+
+def test_first_view_is_the_example_with_both_planners_run(site, tmp_path):
+    page = open_page(site)
+    both_run = "rpnnState.results[0] && rpnnState.results[1]"
+    page.wait_for_function(both_run, timeout=FIRST_VIEW_S * 1000)
+    page.wait_for_selector("#intro:not([hidden])")
+    assert page.locator("#error").is_hidden() and page.text_content("#status") == ""
+    ex = page.evaluate("rpnnExample")
+    assert ex["planners"] == ["rrt-star", "rpnn-rrt-star"]
+    shape = (ex["height"], ex["width"])
+
+    # The example is the generate endpoint's map and problem, and the form says which.
+    rng = np.random.default_rng(ex["seed"])
+    gridmap = generate_map(ex["family"], shape, rng)
+    problem = sample_problem(gridmap, rng)
+    occ = np.array(page.evaluate("Array.from(rpnnState.occ)"), dtype=bool).reshape(shape)
+    np.testing.assert_array_equal(occ, gridmap.occupancy)
+    points = page.evaluate("[rpnnState.start, rpnnState.goal]")
+    assert points == [list(problem.start_xy), list(problem.goal_xy)]
+    form = {"#family": ex["family"], "#map-seed": str(ex["seed"]), "#map-width": str(shape[1]),
+            "#map-height": str(shape[0]), "#planner-a": "rrt-star", "#planner-b": "rpnn-rrt-star",
+            "#seed": str(DEFAULT_SEED), "#budget": str(DEFAULT_BUDGET),
+            "#epsilon": str(DEFAULT_EPSILON)}  # fmt: skip
+    assert {sel: page.input_value(sel) for sel in form} == form
+    assert ex["family"] in page.text_content("#intro")
+
+    # Both runs are drawn and in the panel, in the same words, as the library has them.
+    c_star = shortest_path(problem).cost
+    assert page.text_content("#c-star").startswith(f"c* = {c_star:.2f}")
+    results = page.evaluate("rpnnState.results")
+    want = {}
+    for k, name in enumerate(ex["planners"]):
+        want[name] = rpnn.plan(
+            problem, name, seed=DEFAULT_SEED, max_samples=DEFAULT_BUDGET, c_star=c_star
+        )
+        assert page.text_content(f"#col-{k}") == name == page.text_content(f"#title-{k}")
+        assert page.text_content(f"#r-samples-{k}") == str(want[name].samples)
+        assert page.text_content(f"#r-vertices-{k}") == str(want[name].vertices)
+        assert page.text_content(f"#r-result-{k}") == verdict(want[name], c_star)
+        assert len(results[k]["tree"]) == results[k]["vertices"] - 1
+        side = shape[1]
+        assert canvas_rgb(page, f"canvas-{k}", path_probe(results[k]["path"]), side) == PATH_RGB
+    assert page.evaluate("rpnnState.heat[1] !== null && rpnnState.heat[0] === null")
+    assert page.evaluate("rpnnState.optimal.length") >= 2
+
+    # The point of the example: the region planner meets 1.03 c* in fewer samples, RRT*
+    # does not within the budget.
+    rrt, ours = want["rrt-star"], want["rpnn-rrt-star"]
+    assert rrt.solved and not rrt.success and ours.success and ours.samples < rrt.samples
+    assert page.get_attribute("#r-result-0", "class") == "above"
+    assert page.get_attribute("#r-result-1", "class") == "met"
+    assert page.text_content("#r-result-0").startswith("path found, but above 1.03 c* (")
+    assert page.text_content("#r-result-1").startswith("met 1.03 c* (")
+
+    shot = tmp_path / "first-view.png"
+    page.screenshot(path=str(shot))
+    assert shot.stat().st_size > 10_000
+    if os.environ.get("RPNN_SERVE_SCREENSHOT"):
+        shutil.copy(shot, os.environ["RPNN_SERVE_SCREENSHOT"])
+
+    # No path at all reads as such, in both columns; the problem is still the example's.
+    page.fill("#budget", "1")
+    page.click("#run")
+    page.wait_for_function("rpnnState.results[0] && rpnnState.results[1]", timeout=60_000)
+    for k, name in enumerate(ex["planners"]):
+        got = rpnn.plan(problem, name, seed=DEFAULT_SEED, max_samples=1, c_star=c_star)
+        assert page.text_content(f"#r-result-{k}") == verdict(got, c_star)
+    assert page.text_content("#r-result-0") == "no path within the budget (1 sample)"
+    assert page.get_attribute("#r-result-0", "class") == "none"
+    assert page.locator("#intro").is_visible()
+    page.close()
+    assert not JS_ERRORS
+
+
+def test_the_panels_words_for_each_outcome(page):
+    words = page.evaluate(
+        """() => [
+          {success: true, cost: 103.0, c_star: 100.0, epsilon: 0.03, samples: 700},
+          {success: false, cost: 104.5, c_star: 100.0, epsilon: 0.03, samples: 5000},
+          {success: false, cost: null, c_star: 100.0, epsilon: 0.03, samples: 5000},
+          {success: true, cost: 109.0, c_star: 100.0, epsilon: 0.1, samples: 9},
+          {success: true, cost: 100.0, c_star: 100.0, epsilon: 0, samples: 9},
+          {success: false, cost: 104.0, c_star: 100.0, target_cost: 103.0, samples: 9},
+        ].map((r) => [rpnnVerdict(r).text, rpnnVerdict(r).kind])"""
+    )
+    assert words == [
+        ["met 1.03 c* (cost 103.00, c* 100.00, ratio 1.0300)", "met"],
+        ["path found, but above 1.03 c* (cost 104.50, ratio 1.0450)", "above"],
+        ["no path within the budget (5000 samples)", "none"],
+        ["met 1.1 c* (cost 109.00, c* 100.00, ratio 1.0900)", "met"],
+        ["met c* (cost 100.00, c* 100.00, ratio 1.0000)", "met"],
+        ["path found, but above 1.03 c* (cost 104.00, ratio 1.0400)", "above"],
+    ]
+
+
+def test_generate_place_run_two_planners_and_read_the_panel(page):
     family = list(FAMILIES)[0]
     page.fill("#map-width", str(SIDE))
     page.fill("#map-height", str(SIDE))
@@ -129,18 +250,12 @@ def test_generate_place_run_two_planners_and_read_the_panel(page, tmp_path):
             assert page.text_content(f"#r-cost-{k}") == f"{want.cost:.2f}"
             assert page.text_content(f"#r-ratio-{k}") == f"{want.cost / c_star:.4f}"
             assert canvas_rgb(page, f"canvas-{k}", path_probe(results[k]["path"]), SIDE) == PATH_RGB
-        assert page.text_content(f"#r-success-{k}") == (
-            "yes" if want.success else "solved" if want.solved else "no"
-        )
+        assert page.text_content(f"#r-result-{k}") == verdict(want, c_star)
     assert float(page.text_content("#r-inference-1")) > 0  # the neural planner's column
     assert page.text_content("#r-inference-0") == "–"
     assert page.evaluate("rpnnState.heat[1] !== null && rpnnState.heat[0] === null")
 
-    shot = tmp_path / "serve.png"
-    page.screenshot(path=str(shot))
-    assert shot.stat().st_size > 10_000
-    if os.environ.get("RPNN_SERVE_SCREENSHOT"):
-        shutil.copy(shot, os.environ["RPNN_SERVE_SCREENSHOT"])
+    assert page.locator("#intro").is_hidden()  # the example's words went with its map
 
     # Hiding the path takes it off the canvas.
     solved = [k for k in (0, 1) if results[k]["cost"] is not None]

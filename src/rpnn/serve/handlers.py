@@ -118,7 +118,8 @@ def oracle(body: OracleIn, config: ServeConfig) -> dict:
 
 def plan_run(body: PlanIn, config: ServeConfig) -> dict:
     """One run of :func:`rpnn.api.plan`: :meth:`PlanResult.to_dict`'s keys, plus
-    ``c_star``, ``cost_ratio``, ``tree`` (``[[[x0, y0], [x1, y1]], ...]`` or ``None``),
+    ``c_star``, ``epsilon`` (the run met ``(1 + epsilon) c*`` when ``success``),
+    ``cost_ratio``, ``tree`` (``[[[x0, y0], [x1, y1]], ...]`` or ``None``),
     ``region`` (the mask sampled from, as a map: a neural planner's, or the one given by
     ``body.region``; else ``None``)."""
     if body.planner not in PLANNERS:
@@ -142,6 +143,7 @@ def plan_run(body: PlanIn, config: ServeConfig) -> dict:
         result = plan(problem, body.planner, **kwargs)
     record = result.to_dict()
     record["c_star"] = c_star
+    record["epsilon"] = body.epsilon
     record["cost_ratio"] = result.cost / c_star if result.solved else None
     record["tree"] = None if result.tree is None else np.round(result.tree, _TREE_DECIMALS).tolist()
     sampled = result.region if result.region is not None else region

@@ -9,6 +9,13 @@ const COLORS = {
 };
 const DISPLAY_PX = 448;  // canvas side on the page (CSS pixels)
 
+// The first view: a generated problem where the predicted region visibly helps, with both
+// planners already run on the page's default settings (seed 0, 5 000 samples, 1.03 c*). On
+// this city map RRT* ends above 1.03 c* (for every seed 0-9) while RPNN-RRT* meets it in a
+// fraction of the samples; tests/test_serve_browser.py checks it against the library.
+const EXAMPLE = { family: "city", width: 128, height: 128, seed: 5,
+                  planners: ["rrt-star", "rpnn-rrt-star"] };
+
 const state = {
   width: 0, height: 0, occ: null,  // occ: Uint8Array (H * W), 1 = obstacle, row-major
   start: null, goal: null,         // [x, y] in cell units
@@ -17,8 +24,11 @@ const state = {
   heat: [null, null],              // Float32Array (H * W) of region probabilities
   planners: [],
   painting: false,
+  epoch: 0,                        // bumped when the problem changes: older answers are dropped
+  mapTicket: 0,                    // bumped by each map request and edit: older maps are dropped
 };
 window.rpnnState = state;  // for the browser test and the curious
+window.rpnnExample = EXAMPLE;
 
 const $ = (id) => document.getElementById(id);
 
@@ -86,6 +96,7 @@ function problemJSON() {
 // ------------------------------------------------------------------------ the state
 
 function clearResults() {
+  state.epoch += 1;
   state.cStar = null; state.optimal = null;
   state.results = [null, null]; state.heat = [null, null];
   renderPanel();
@@ -94,6 +105,7 @@ function clearResults() {
 function setMap(m, start, goal) {
   state.width = m.width; state.height = m.height; state.occ = unpackBits(m);
   state.start = start; state.goal = goal;
+  $("intro").hidden = true;
   const scale = Math.max(1, Math.floor(DISPLAY_PX / Math.max(m.width, m.height)));
   for (const k of [0, 1]) {
     const c = $("canvas-" + k);
@@ -105,6 +117,7 @@ function setMap(m, start, goal) {
 }
 
 function blankMap() {
+  state.mapTicket += 1;
   const w = intValue("map-width"), h = intValue("map-height");
   setMap({ width: w, height: h, bits: toBase64(new Uint8Array((w * h + 7) >> 3)) }, null, null);
 }
@@ -174,7 +187,7 @@ function drawView(k, mapImg) {
   }
   if (state.optimal && $("show-optimal").checked) polyline(ctx, toPx(state.optimal), COLORS.optimal, 2, [6, 4]);
   if (res && res.path.length && $("show-path").checked) polyline(ctx, toPx(res.path), COLORS.path, 3);
-  const r = Math.max(4, 1.2 * s);
+  const r = Math.max(6, 1.2 * s);
   marker(ctx, state.start && toPx([state.start])[0], COLORS.start, r);
   marker(ctx, state.goal && toPx([state.goal])[0], COLORS.goal, r);
 }
@@ -205,6 +218,7 @@ function onPointer(ev) {
   const canvas = ev.currentTarget;
   const p = cellPoint(ev, canvas);
   const t = tool();
+  if (ev.type === "pointerdown") { $("intro").hidden = true; state.mapTicket += 1; }  // an edit
   if (ev.type === "pointerdown" && (t === "start" || t === "goal")) {
     const snapped = [Math.floor(p[0]) + 0.5, Math.floor(p[1]) + 0.5];  // a cell centre
     state[t] = snapped;
@@ -224,11 +238,35 @@ function onPointer(ev) {
 
 const ms = (s) => (s === null || s === undefined ? "–" : (1000 * s).toFixed(1));
 
+// What a run achieved, in the same words for every planner: whether its cost met the
+// target (1 + epsilon) c*, is a path above it, or whether there is no path at all.
+function verdict(res) {
+  if (!res) return { text: "", kind: "" };
+  if (res.cost === null) {
+    const samples = `${res.samples} sample${res.samples === 1 ? "" : "s"}`;
+    return { text: `no path within the budget (${samples})`, kind: "none" };
+  }
+  const cost = `cost ${res.cost.toFixed(2)}`;
+  if (res.c_star === null || res.c_star === undefined) {
+    return { text: `path found (${cost}; no c* to compare with)`, kind: "above" };
+  }
+  const eps = res.epsilon !== undefined ? res.epsilon : res.target_cost / res.c_star - 1;
+  const factor = Number((1 + eps).toFixed(3));
+  const target = factor === 1 ? "c*" : `${factor} c*`;
+  const ratio = `ratio ${(res.cost / res.c_star).toFixed(4)}`;
+  return res.success
+    ? { text: `met ${target} (${cost}, c* ${res.c_star.toFixed(2)}, ${ratio})`, kind: "met" }
+    : { text: `path found, but above ${target} (${cost}, ${ratio})`, kind: "above" };
+}
+window.rpnnVerdict = verdict;  // for the browser test
+
 function renderPanel() {
   for (const k of [0, 1]) {
     const res = state.results[k];
+    const v = verdict(res);
+    $(`r-result-${k}`).className = v.kind;
     const cells = {
-      success: res ? (res.success ? "yes" : (res.cost !== null ? "solved" : "no")) : "",
+      result: v.text,
       cost: res ? (res.cost === null ? "no path" : res.cost.toFixed(2)) : "",
       ratio: res && res.cost_ratio !== null ? res.cost_ratio.toFixed(4) : "",
       samples: res ? String(res.samples) : "",
@@ -255,29 +293,38 @@ function chosenPlanners() {
 
 const plannerInfo = (name) => state.planners.find((p) => p.name === name) || {};
 
+// Runs the chosen planners; true when their answers are shown (false when the problem
+// changed while they ran: those answers are dropped).
 async function run() {
   const problem = problemJSON();
   const names = chosenPlanners();
   clearResults(); draw();
+  const epoch = state.epoch;
   const oracle = await api("/api/oracle", { problem });
+  if (epoch !== state.epoch) return false;
   state.cStar = oracle.cost; state.optimal = oracle.path;
   const settings = {
     seed: intValue("seed"), bias: floatValue("bias"), max_samples: intValue("budget"),
     epsilon: floatValue("epsilon"), c_star: oracle.cost,
   };
   // A region planner is given the exact region (the training label); a neural one predicts.
-  const runs = names.map((name) => name && api("/api/plan", {
-    problem, planner: name, ...settings, region: plannerInfo(name).needs_region ? "optimal" : "none",
-  }));
-  const heats = names.map((name) => name && plannerInfo(name).neural
-    ? api("/api/predict", { problem, planner: name }) : null);
-  const results = await Promise.all(runs);
-  const predictions = await Promise.all(heats);
+  // One request at a time, so that no run's timings include another's work (or the first
+  // loading of a model).
+  const results = [], predictions = [];
+  for (const name of names) {
+    const info = plannerInfo(name);
+    results.push(name ? await api("/api/plan", {
+      problem, planner: name, ...settings, region: info.needs_region ? "optimal" : "none",
+    }) : null);
+    predictions.push(name && info.neural ? await api("/api/predict", { problem, planner: name }) : null);
+    if (epoch !== state.epoch) return false;
+  }
   state.results = results;
   state.heat = predictions.map((p, k) => p
     ? Float32Array.from(fromBase64(p.probabilities.bytes), (v) => v / 255)
     : results[k] && results[k].region ? Float32Array.from(unpackBits(results[k].region)) : null);
   renderPanel(); draw();
+  return true;
 }
 
 // ----------------------------------------------------------------------- downloads
@@ -306,16 +353,23 @@ async function upload() {
   form.append("map", file);
   const scen = $("upload-scen").files[0];
   if (scen) { form.append("scen", scen); form.append("index", String(intValue("upload-index"))); }
+  const ticket = ++state.mapTicket;
   const res = await api("/api/maps/upload", form);
+  if (ticket !== state.mapTicket) return false;  // another map came after it
   setMap(res.map, res.start, res.goal);
+  return true;
 }
 
+// True when the map is shown (false when another map or an edit came after it).
 async function generate() {
+  const ticket = ++state.mapTicket;
   const res = await api("/api/maps/generate", {
     family: $("family").value, width: intValue("map-width"), height: intValue("map-height"),
     seed: intValue("map-seed"),
   });
+  if (ticket !== state.mapTicket) return false;
   setMap(res.map, res.start, res.goal);
+  return true;
 }
 
 function fill(select, names, withNone) {
@@ -332,8 +386,33 @@ async function init() {
   fill($("planner-a"), names, false);
   fill($("planner-b"), names, true);
   if (names.includes("rpnn-rrt-star")) $("planner-b").value = "rpnn-rrt-star";
+  if (!families.includes(EXAMPLE.family) || !EXAMPLE.planners.every((n) => names.includes(n))) {
+    chosenPlanners(); blankMap();
+    return;
+  }
+  await showExample();
+}
+
+// The example problem, generated and run as if the user had pressed Generate and Run.
+async function showExample() {
+  const [a, b] = EXAMPLE.planners;
+  $("family").value = EXAMPLE.family; $("map-seed").value = String(EXAMPLE.seed);
+  $("map-width").value = String(EXAMPLE.width); $("map-height").value = String(EXAMPLE.height);
+  $("planner-a").value = a; $("planner-b").value = b;
   chosenPlanners();
-  blankMap();
+  status(`example: generating a ${EXAMPLE.family} map…`);
+  let shown;
+  try { shown = await generate(); } catch (err) { if (!state.occ) blankMap(); throw err; }
+  if (!shown) return;  // the user moved on meanwhile
+  status(`example: running ${a} and ${b}…`);
+  if (!(await run())) return;  // the user moved on meanwhile
+  $("intro").textContent =
+    `An example to start from: a ${EXAMPLE.family} map (${EXAMPLE.width} × ${EXAMPLE.height}, ` +
+    `seed ${EXAMPLE.seed}) with both planners already run. ${b} samples mostly inside the ` +
+    `region its network predicts (orange), ${a} the whole map; the table says whether each ` +
+    "met the target cost. Generate, upload or draw your own map, click a start and a goal, " +
+    "and Run.";
+  $("intro").hidden = false;
 }
 
 function wire() {
