@@ -23,7 +23,7 @@ import numpy as np
 from rpnn.fileio import atomic_write_json
 from rpnn.maps.families import FAMILIES, generate_map, sample_problem
 from rpnn.oracle import shortest_path
-from rpnn.planners import is_neural, make_planner
+from rpnn.planners import make_planner, planner_entry
 from rpnn.provenance import stamp
 from rpnn.serve import ServeConfig, background_server
 from rpnn.serve.codec import encode_map
@@ -52,7 +52,7 @@ def bodies(planners: list[str], n: int, max_samples: int, side: int) -> list[dic
 def _predictor(planners: list[str]):
     """The model the server's neural planners ran (the process-wide cache: the server runs
     in this process), or ``None`` when no planner predicts."""
-    neural = [n for n in planners if is_neural(n)]
+    neural = [n for n in planners if planner_entry(n).needs_model]
     return make_planner(neural[0]).load() if neural else None
 
 

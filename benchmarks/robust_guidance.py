@@ -52,7 +52,7 @@ from rpnn.inference import load_predictor
 from rpnn.maps import GridMap, PlanningProblem
 from rpnn.maps.families import CEMP_FAMILIES, generate_map, sample_problem
 from rpnn.oracle import default_region_radius, region_mask, shortest_path
-from rpnn.planners import is_neural, make_planner
+from rpnn.planners import make_planner, planner_entry
 from rpnn.planning import PlannerSpec, Termination
 from rpnn.provenance import stamp
 
@@ -192,7 +192,11 @@ def _predictor():
 def _planners(names, region=None) -> dict:
     guidance = Guidance(predictor=_predictor())
     spec = PlannerSpec(region=region)
-    return {n: make_planner(n, spec, guidance if is_neural(n) else None) for n in names}
+    return {n: make_planner(n, spec, guidance if _neural(n) else None) for n in names}
+
+
+def _neural(name: str) -> bool:
+    return planner_entry(name).needs_model
 
 
 def _record(res, kind: str, seed: int) -> dict:
@@ -222,13 +226,13 @@ def _given(which: str, problem, region, index: int):
 def plan(problems, names, seeds: int, term: Termination, which: str) -> list[dict]:
     records = []
     given = which in ("wrong", "detour")
-    base = _planners([n for n in names if not (given and is_neural(n))])
+    base = _planners([n for n in names if not (given and _neural(n))])
     warm = problems[0][1]
     for index, (kind, problem, c_star, region) in enumerate(tqdm(problems, unit="problem")):
         planners = dict(base)
         if given:
             wrong = _given(which, problem, region, index)
-            planners.update(_planners([n for n in names if is_neural(n)], wrong))
+            planners.update(_planners([n for n in names if _neural(n)], wrong))
         if warm is not None:  # compile and start torch outside the measurements
             for p in planners.values():
                 p.solve(warm, np.random.default_rng(0), c_star=c_star, termination=term)
@@ -276,8 +280,8 @@ def per_sample(problems, names, samples: int) -> list[dict]:
     out = []
     for kind, problem, _, region in tqdm(problems, unit="problem"):
         wrong = region[:, ::-1].copy()
-        planners = {**_planners([n for n in names if not is_neural(n)]),
-                    **_planners([n for n in names if is_neural(n)], wrong)}  # fmt: skip
+        planners = {**_planners([n for n in names if not _neural(n)]),
+                    **_planners([n for n in names if _neural(n)], wrong)}  # fmt: skip
         for name in names:
             planners[name].solve(
                 problem, np.random.default_rng(0), termination=Termination(max_samples=200)

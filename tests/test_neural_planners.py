@@ -21,7 +21,7 @@ except ImportError:  # pragma: no cover - run from the repository root as a pack
     from tests.test_planners import DEFAULT_TERM, PROBLEMS, case, check_contract
 
 from rpnn.errors import CheckpointError, InvalidProblemError
-from rpnn.guided import NEURAL_PLANNERS, Guidance, NeuralPlanner, model_of
+from rpnn.guided import NEURAL_PLANNERS, Guidance, NeuralPlanner
 from rpnn.inference import RegionPredictor, load_predictor, predict_region, resolve_checkpoint
 from rpnn.maps import GridMap, PlanningProblem
 from rpnn.planners import PLANNERS, make_planner
@@ -38,7 +38,7 @@ NAMES = [
     "mpt-rrt-star",
 ]
 #: Neural planners whose model ships with weights.
-AVAILABLE = [n for n in NAMES if model_of(n) in BUNDLED]
+AVAILABLE = [n for n in NAMES if NEURAL_PLANNERS[n].model in BUNDLED]
 TIMING_KEYS = {"inference_time_s", "total_time_s", "load_time_s", "region_cells", "model"}
 
 
@@ -165,7 +165,7 @@ def test_contract_with_predicted_region(name, problem, predictor):
 def test_timings_add_up(name):
     res = _solve(make_planner(name))
     x = res.extras
-    assert x["model"] == model_of(name)
+    assert x["model"] == NEURAL_PLANNERS[name].model
     assert x["inference_time_s"] > 0 and x["load_time_s"] > 0 and res.time_s > 0
     assert x["total_time_s"] == pytest.approx(x["inference_time_s"] + res.time_s, abs=1e-12)
     d = res.to_dict()
@@ -234,7 +234,7 @@ class _EmptyPredictor:
     """Duck-typed predictor whose region is empty."""
 
     load_time_s = 0.25
-    backend, precision = "stub", "f32"
+    backend, precision, threads = "stub", "f32", 1
 
     def prepare(self, map_shape, batch=1):
         pass

@@ -1,51 +1,105 @@
 """Every planner by name: the one registry that ``rpnn plan --planner`` accepts.
 
-It joins the planners of :mod:`rpnn.planning` (RRT* with each sampler, OMPL's planners:
+:data:`PLANNERS` maps each name to a :class:`~rpnn.planning.entry.PlannerEntry`, which
+says what the planner needs (nothing, a region, a model), what it samples, the settings it
+takes with their defaults and ranges, and the optional extra it needs. It joins the
+planners of :mod:`rpnn.planning` (RRT* with each sampler, OMPL's planners:
 :data:`rpnn.planning.registry.BASE_PLANNERS`) and the neural planners of
-:mod:`rpnn.guided` (:data:`rpnn.guided.NEURAL_PLANNERS`). Build a planner with
-:func:`make_planner`; add a planner by adding a row to one of those two tables.
+:mod:`rpnn.guided` (one entry per row of :data:`rpnn.guided.NEURAL_PLANNERS`). Callers
+ask the entry (:func:`planner_entry`) rather than testing names. Build a planner with
+:func:`make_planner`; add one with :func:`register`, and ``rpnn plan``, ``rpnn bench``,
+``rpnn serve`` and the experiment configs all see it.
+
+Examples
+--------
+>>> planner_entry("region-rrt-star").needs, planner_entry("rpnn-rrt-star").model
+('region', 'rpnn')
+>>> make_planner("rrt-star", step=10.0).config.step
+10.0
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
+import dataclasses
+from collections.abc import Iterable
 
 from rpnn.errors import ConfigError
-from rpnn.guided import NEURAL_PLANNERS, Guidance, NeuralPlanner
+from rpnn.guided import NEURAL_PLANNERS, Guidance, NeuralKind, NeuralPlanner
 from rpnn.planning import Planner, PlannerSpec
+from rpnn.planning.entry import BIAS, RRT_PARAMS, PlannerEntry
 from rpnn.planning.registry import BASE_PLANNERS
 
-__all__ = ["PLANNERS", "is_neural", "make_planner"]
+__all__ = [
+    "GUIDANCE_SETTINGS",
+    "PLANNERS",
+    "PlannerEntry",
+    "make_planner",
+    "needed_models",
+    "planner_entry",
+    "register",
+]
+
+#: The settings of :func:`make_planner` that say where a neural planner's model comes from.
+GUIDANCE_SETTINGS = tuple(f.name for f in dataclasses.fields(Guidance))
 
 
-def _neural(name: str) -> Callable[[PlannerSpec, Guidance], Planner]:
-    def build(spec: PlannerSpec, guidance: Guidance) -> Planner:
-        return NeuralPlanner(name, spec, guidance)
+def _neural_entry(name: str, kind: NeuralKind) -> PlannerEntry:
+    def build(spec: PlannerSpec, guidance: Guidance | None) -> Planner:
+        return NeuralPlanner(name, spec, guidance or Guidance())
 
-    return build
-
-
-def _base(name: str) -> Callable[[PlannerSpec, Guidance], Planner]:
-    def build(spec: PlannerSpec, guidance: Guidance) -> Planner:
-        return BASE_PLANNERS[name](spec)
-
-    return build
+    return PlannerEntry(
+        name, "model", kind.samples, build, (*RRT_PARAMS, BIAS), model=kind.model,
+        summary=kind.summary,
+    )  # fmt: skip
 
 
-#: ``name -> build(spec, guidance) -> Planner`` for every planner.
-PLANNERS: dict[str, Callable[[PlannerSpec, Guidance], Planner]] = {
-    **{name: _base(name) for name in BASE_PLANNERS},
-    **{name: _neural(name) for name in NEURAL_PLANNERS},
+#: ``name -> PlannerEntry`` for every planner, in the order the CLI lists them.
+PLANNERS: dict[str, PlannerEntry] = {
+    **BASE_PLANNERS,
+    **{name: _neural_entry(name, kind) for name, kind in NEURAL_PLANNERS.items()},
 }
 
 
-def is_neural(name: str) -> bool:
-    """Whether planner ``name`` predicts its region with a model."""
-    return name in NEURAL_PLANNERS
+def register(entry: PlannerEntry, *, replace: bool = False) -> PlannerEntry:
+    """Add ``entry`` to :data:`PLANNERS` (its one row); returns it.
+
+    Raises
+    ------
+    ConfigError
+        If the name is taken and ``replace`` is false.
+    """
+    if entry.name in PLANNERS and not replace:
+        raise ConfigError(f"a planner named {entry.name!r} is registered already")
+    PLANNERS[entry.name] = entry
+    return entry
+
+
+def planner_entry(name: str) -> PlannerEntry:
+    """The entry of planner ``name``.
+
+    Raises
+    ------
+    ConfigError
+        Unknown name; the message lists the valid ones.
+    """
+    try:
+        return PLANNERS[name]
+    except KeyError:
+        raise ConfigError(f"unknown planner {name!r}; valid: {', '.join(PLANNERS)}") from None
+
+
+def needed_models(planners: Iterable[str]) -> list[str]:
+    """The models the given planners predict with, in first-use order."""
+    out: list[str] = []
+    for name in planners:
+        model = planner_entry(name).model
+        if model is not None and model not in out:
+            out.append(model)
+    return out
 
 
 def make_planner(
-    name: str, spec: PlannerSpec | None = None, guidance: Guidance | None = None
+    name: str, spec: PlannerSpec | None = None, guidance: Guidance | None = None, **settings
 ) -> Planner:
     """Build planner ``name`` of :data:`PLANNERS`.
 
@@ -57,23 +111,40 @@ def make_planner(
         Region, ``b_h`` and RRT* parameters (defaults: :class:`~rpnn.planning.PlannerSpec`).
     guidance : Guidance, optional
         Checkpoint or loaded predictor of a neural planner (default: its bundled model).
+    **settings
+        Override single fields: ``region``, any setting of the entry's ``params``
+        (``bias``, ``step``, ``goal_radius``, ``rewire_factor``; each checked against its
+        range), and for a planner that needs a model any field of
+        :class:`~rpnn.guided.Guidance` (``checkpoint``, ``predictor``, ``backend``,
+        ``precision``, ``threads``; a planner that uses no model ignores the last three).
 
     Raises
     ------
     ConfigError
-        Unknown name (the message lists the valid ones), a checkpoint or predictor given
-        to a planner that uses no model, or a region planner without a region.
+        Unknown name (the message lists the valid ones), a setting it does not take or out
+        of its range, a checkpoint or predictor for a planner that uses no model, or a
+        region planner without a region.
 
     Examples
     --------
     >>> make_planner("rrt-star").name, make_planner("rpnn-rrt-star").model
     ('rrt-star', 'rpnn')
     """
-    if name not in PLANNERS:
-        raise ConfigError(f"unknown planner {name!r}; valid: {', '.join(PLANNERS)}")
+    entry = planner_entry(name)
+    spec = spec or PlannerSpec()
     guidance = guidance or Guidance()
-    if not is_neural(name) and (guidance.checkpoint is not None or guidance.predictor):
-        raise ConfigError(
-            f"a checkpoint is for the neural planners ({', '.join(NEURAL_PLANNERS)}), not {name}"
-        )
-    return PLANNERS[name](spec or PlannerSpec(), guidance)
+    model_settings = {k: settings.pop(k) for k in GUIDANCE_SETTINGS if k in settings}
+    if "region" in settings:
+        spec = dataclasses.replace(spec, region=settings.pop("region"))
+    values = {k: entry.param(k).check(v) for k, v in settings.items()}
+    if "bias" in values:
+        spec = dataclasses.replace(spec, bias=values.pop("bias"))
+    if values:
+        spec = dataclasses.replace(spec, rrt=dataclasses.replace(spec.rrt, **values))
+    if model_settings:
+        guidance = dataclasses.replace(guidance, **model_settings)
+    uses_model = guidance.checkpoint is not None or guidance.predictor is not None
+    if not entry.needs_model and uses_model:
+        neural = ", ".join(n for n, e in PLANNERS.items() if e.needs_model)
+        raise ConfigError(f"a checkpoint is for the neural planners ({neural}), not {name}")
+    return entry.build(spec, guidance if entry.needs_model else None)

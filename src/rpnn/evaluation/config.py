@@ -328,6 +328,14 @@ class ExperimentConfig:
                 raise ConfigError(f"{self.experiment} config: a bias must lie in [0, 1], got {b}")
         if not self.epsilon >= 0:
             raise ConfigError(f"{self.experiment} config: epsilon must be >= 0")
+        if self.planners or self.sweep_biases:
+            from rpnn.planners import planner_entry  # the registry, loaded only when asked
+
+            for name in (*self.planners, *((self.sweep_planner,) if self.sweep_biases else ())):
+                try:
+                    planner_entry(name)
+                except ConfigError as err:
+                    raise ConfigError(f"{self.experiment} config: {err}") from None
 
     @classmethod
     def from_dict(cls, experiment: str, d: Mapping | None, *, scale: str = "cpu"):

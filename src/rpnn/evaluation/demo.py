@@ -142,16 +142,15 @@ def _problems(seed: int) -> list:
 
 
 def _plan_family(family, problem, predictor, runs: int, seed: int) -> FamilyResult:
-    from rpnn.guided import Guidance
     from rpnn.oracle import shortest_path
-    from rpnn.planners import is_neural, make_planner
-    from rpnn.planning import PlannerSpec, Termination
+    from rpnn.planners import make_planner, planner_entry
+    from rpnn.planning import Termination
 
     c_star = shortest_path(problem).cost
     results = {}
     for name in PLANNERS:
-        guidance = Guidance(predictor=predictor) if is_neural(name) else None
-        planner = make_planner(name, PlannerSpec(), guidance)
+        model = {"predictor": predictor} if planner_entry(name).needs_model else {}
+        planner = make_planner(name, **model)
         results[name] = [
             planner.solve(
                 problem,

@@ -2,7 +2,7 @@
 
 Planners that use no model (``rrt-star``, ``informed-rrt-star``, ``ompl-*``) come straight
 from :func:`rpnn.planners.make_planner`. A neural planner (``rpnn-rrt-star``,
-``need-rrt-star``, ...; :data:`rpnn.guided.NEURAL_PLANNERS`) gets the experiment's loaded
+``need-rrt-star``, ...: the registry entries that need a model) gets the experiment's loaded
 :class:`~rpnn.inference.RegionPredictor` as ``Guidance(predictor=...)``: the model loads
 once per experiment, and the region is still predicted inside every run, so every run's
 total time includes its inference.
@@ -12,11 +12,11 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
-from rpnn.guided import Guidance, model_of, needed_models
-from rpnn.planners import make_planner
+from rpnn.guided import Guidance
+from rpnn.planners import make_planner, needed_models, planner_entry
 from rpnn.planning import DEFAULT_BIAS, PlannerSpec
 
-__all__ = ["build_planners", "model_of", "needed_models"]
+__all__ = ["build_planners", "needed_models"]
 
 
 def build_planners(names, predictors: Mapping[str, object], bias: float | None = None) -> dict:
@@ -44,7 +44,7 @@ def build_planners(names, predictors: Mapping[str, object], bias: float | None =
     spec = PlannerSpec(bias=DEFAULT_BIAS if bias is None else float(bias))
     out = {}
     for name in names:
-        model = model_of(name)
+        model = planner_entry(name).model
         if model is None:
             out[name] = make_planner(name, spec)
         elif model in predictors:

@@ -3,7 +3,8 @@
 This layer composes the two below it: the inference layer (:mod:`rpnn.inference`, which
 turns a problem into a region) and the planning layer (:mod:`rpnn.planning`, which takes a
 region). :data:`NEURAL_PLANNERS` is the one table of neural planners; the planner registry
-(:mod:`rpnn.planners`), the API, the CLI and the experiments all read it.
+(:mod:`rpnn.planners`) makes one entry of each row, and the API, the CLI and the
+experiments ask those entries.
 """
 
 from rpnn.guided.planner import (
@@ -11,8 +12,6 @@ from rpnn.guided.planner import (
     Guidance,
     NeuralKind,
     NeuralPlanner,
-    model_of,
-    needed_models,
     robust_sampler,
 )
 
@@ -21,7 +20,5 @@ __all__ = [
     "Guidance",
     "NeuralKind",
     "NeuralPlanner",
-    "model_of",
-    "needed_models",
     "robust_sampler",
 ]

@@ -53,7 +53,7 @@ from __future__ import annotations
 import dataclasses
 import logging
 import time
-from collections.abc import Callable, Iterable
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -90,7 +90,6 @@ __all__ = [
     "Guidance",
     "NeuralKind",
     "NeuralPlanner",
-    "model_of",
     "robust_sampler",
 ]
 
@@ -159,41 +158,39 @@ class NeuralKind:
         sampler's non-region share on its own, so the planner stays complete).
     repair : RegionRepair or None
         Joins a region that does not connect start and goal before sampling.
+    samples : str
+        What it samples, in a few words (the registry entry's ``sampler``).
+    summary : str
+        One line saying what it is.
     """
 
     model: str
     sampler: Callable[[np.ndarray, float], Sampler] = _thresholded(RegionSampler)
     fallback: Callable[[], Sampler] = UniformSampler
     repair: RegionRepair | None = None
+    samples: str = "the predicted mask (p >= 0.5) with share b_h, else uniform"
+    summary: str = ""
 
 
 #: The neural planners by registry name.
 NEURAL_PLANNERS: dict[str, NeuralKind] = {
-    "rpnn-rrt-star": NeuralKind("rpnn", robust_sampler, InformedSampler, RegionRepair()),
-    "rpnn-rrt-star-paper": NeuralKind("rpnn"),
-    "rpnn-informed-rrt-star": NeuralKind(
-        "rpnn", _thresholded(RegionInformedSampler), InformedSampler
+    "rpnn-rrt-star": NeuralKind(
+        "rpnn", robust_sampler, InformedSampler, RegionRepair(),
+        samples="p^2 of the repaired region, adaptive share from b_h, else informed",
+        summary="robust RPNN guidance: repair, probability sampling, adaptive share",
     ),
-    "unet-rrt-star": NeuralKind("unet"),
-    "need-rrt-star": NeuralKind("need"),
-    "mpt-rrt-star": NeuralKind("mpt"),
-}
-
-
-def model_of(planner: str) -> str | None:
-    """The model a planner needs (``None`` for a planner of :mod:`rpnn.planning`)."""
-    kind = NEURAL_PLANNERS.get(planner)
-    return None if kind is None else kind.model
-
-
-def needed_models(planners: Iterable[str]) -> list[str]:
-    """Models the given planners need, in first-use order."""
-    out: list[str] = []
-    for p in planners:
-        m = model_of(p)
-        if m is not None and m not in out:
-            out.append(m)
-    return out
+    "rpnn-rrt-star-paper": NeuralKind(
+        "rpnn", summary="the paper's RPNN-RRT*: hard mask, fixed b_h"
+    ),
+    "rpnn-informed-rrt-star": NeuralKind(
+        "rpnn", _thresholded(RegionInformedSampler), InformedSampler,
+        samples="the predicted mask with share b_h, else informed; the ellipse once solved",
+        summary="Informed RRT* sampling RPNN's mask",
+    ),
+    "unet-rrt-star": NeuralKind("unet", summary="the paper's UNet baseline as guidance"),
+    "need-rrt-star": NeuralKind("need", summary="NEED's region as guidance"),
+    "mpt-rrt-star": NeuralKind("mpt", summary="MPT's patches as guidance"),
+}  # fmt: skip
 
 
 @dataclass(frozen=True, eq=False)
@@ -313,7 +310,7 @@ class NeuralPlanner:
             prob, inference = self.predict_probabilities(problem)
             predictor = self.load()
             load = float(predictor.load_time_s)
-            runtime = predictor.runtime()
+            runtime = {k: getattr(predictor, k) for k in ("backend", "precision", "threads")}
         t0 = time.perf_counter()
         prob, repair_extras = self._repair(problem, prob)
         repair_time = time.perf_counter() - t0

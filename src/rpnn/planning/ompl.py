@@ -111,13 +111,42 @@ from rpnn.planning.result import PlanResult
 from rpnn.planning.spec import PlannerSpec
 from rpnn.planning.termination import Termination
 
+
+@dataclass(frozen=True)
+class OmplKind:
+    """One OMPL planner as data: which class runs, how it is configured, what it samples.
+
+    Parameters
+    ----------
+    ompl_class : str
+        The class of ``ompl.geometric``: ``"RRTstar"``, ``"InformedRRTstar"`` or
+        ``"BITstar"``.
+    batched : bool
+        Whether it samples in batches (BIT*): the budget counts batches, the goal is the
+        exact goal state, the radius rule is used whatever the config, no ``range``.
+    region : bool
+        Whether it may only use ``spec.region`` (plans on ``occupancy | ~region``).
+    sampler : str
+        What it samples, for the registry.
+    """
+
+    ompl_class: str
+    batched: bool = False
+    region: bool = False
+    sampler: str = "uniform"
+
+
 #: The OMPL planners by registry name.
-OMPL_PLANNERS = (
-    "ompl-rrt-star",
-    "ompl-informed-rrt-star",
-    "ompl-bit-star",
-    "ompl-region-rrt-star",
-)
+OMPL_PLANNERS: dict[str, OmplKind] = {
+    "ompl-rrt-star": OmplKind("RRTstar"),
+    "ompl-informed-rrt-star": OmplKind(
+        "InformedRRTstar", sampler="uniform, then OMPL's informed set; tree pruning"
+    ),
+    "ompl-bit-star": OmplKind("BITstar", batched=True, sampler="batches of 100, informed"),
+    "ompl-region-rrt-star": OmplKind(
+        "RRTstar", region=True, sampler="uniform over the region's free cells only"
+    ),
+}
 #: BIT* samples per batch (OMPL's default).
 BIT_SAMPLES_PER_BATCH = 100
 
@@ -336,13 +365,18 @@ class OmplPlanner:
             raise ConfigError(
                 f"unknown OMPL planner {self.name!r}; valid: {', '.join(OMPL_PLANNERS)}"
             )
-        if self.name == "ompl-region-rrt-star":
+        if self.kind.region:
             self.spec.need_region(self.name)
         _bindings()
 
     @property
+    def kind(self) -> OmplKind:
+        """This planner's row of :data:`OMPL_PLANNERS`."""
+        return OMPL_PLANNERS[self.name]
+
+    @property
     def _is_bit(self) -> bool:
-        return self.name == "ompl-bit-star"
+        return self.kind.batched
 
     def solve(
         self,
@@ -392,7 +426,7 @@ class OmplPlanner:
         ob, _, ou = _bindings()
         cfg = self.spec.rrt
         occ = problem.map.occupancy
-        if self.name == "ompl-region-rrt-star":
+        if self.kind.region:
             occ = region_occupancy(problem, self.spec.region)
         occ = np.ascontiguousarray(occ, dtype=np.bool_)
         h, w = occ.shape
@@ -537,13 +571,13 @@ class OmplPlanner:
 
     def _make_planner(self, si, cfg, rewire: float, term: Termination, k_nearest: bool):
         _, og, _ = _bindings()
+        cls = getattr(og, self.kind.ompl_class)
         if self._is_bit:
-            planner = og.BITstar(si, "BITstar")
+            planner = cls(si, self.kind.ompl_class)
             planner.setUseKNearest(False)
             planner.setRewireFactor(rewire)
             planner.setSamplesPerBatch(self._samples_per_batch(term))
             return planner
-        cls = og.InformedRRTstar if self.name == "ompl-informed-rrt-star" else og.RRTstar
         planner = cls(si)
         planner.setRange(cfg.step)
         planner.setGoalBias(0.0)

@@ -1,16 +1,19 @@
-"""The planners of this layer by name: RRT* with each sampler, and OMPL's planners.
+"""The planners of this layer as registry rows: RRT* with each sampler, and OMPL's planners.
 
-Each entry builds a :class:`~rpnn.planning.spec.Planner` from a
-:class:`~rpnn.planning.spec.PlannerSpec`. These planners take a region (or none) and
-never a model; the neural planners, which predict their region first, are registered one
-layer up (:mod:`rpnn.guided`), and :mod:`rpnn.planners` joins both tables into the one
-that ``rpnn plan --planner`` accepts.
+Each row is a :class:`~rpnn.planning.entry.PlannerEntry` whose ``build(spec, guidance)``
+makes a :class:`~rpnn.planning.spec.Planner` from a
+:class:`~rpnn.planning.spec.PlannerSpec` (``guidance`` is for the neural planners and
+ignored here). These planners take a region (or none) and never a model; the neural
+planners, which predict their region first, are described one layer up
+(:mod:`rpnn.guided`), and :mod:`rpnn.planners` joins both into the one registry that
+``rpnn plan --planner`` accepts.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
 
+from rpnn.planning.entry import BIAS, RRT_PARAMS, PlannerEntry
 from rpnn.planning.ompl import OMPL_PLANNERS, OmplPlanner
 from rpnn.planning.rrt_star import RRTStar
 from rpnn.planning.samplers import (
@@ -20,35 +23,47 @@ from rpnn.planning.samplers import (
     Sampler,
     UniformSampler,
 )
-from rpnn.planning.spec import Planner, PlannerSpec
+from rpnn.planning.spec import PlannerSpec
 
 __all__ = ["BASE_PLANNERS"]
 
 
-def _ours(name: str, make_sampler: Callable[[PlannerSpec], Sampler]):
-    def build(spec: PlannerSpec) -> Planner:
+def _ours(name: str, needs: str, sampler: str, make_sampler: Callable[[PlannerSpec], Sampler],
+          summary: str) -> PlannerEntry:  # fmt: skip
+    def build(spec: PlannerSpec, guidance=None) -> RRTStar:
         return RRTStar(make_sampler(spec), spec.rrt, name=name)
 
-    return build
+    params = (*RRT_PARAMS, BIAS) if needs == "region" else RRT_PARAMS
+    return PlannerEntry(name, needs, sampler, build, params, summary=summary)
 
 
-def _ompl(name: str):
-    def build(spec: PlannerSpec) -> Planner:
+def _ompl(name: str) -> PlannerEntry:
+    kind = OMPL_PLANNERS[name]
+
+    def build(spec: PlannerSpec, guidance=None) -> OmplPlanner:
         return OmplPlanner(name, spec)  # says which extra to install if ompl is missing
 
-    return build
+    return PlannerEntry(
+        name, "region" if kind.region else "nothing", kind.sampler, build, RRT_PARAMS,
+        extra="ompl", summary=f"OMPL's {kind.ompl_class} through the adapter",
+    )  # fmt: skip
 
 
-#: Planners that need no model: ``name -> build(spec) -> Planner``.
-BASE_PLANNERS: dict[str, Callable[[PlannerSpec], Planner]] = {
-    "rrt-star": _ours("rrt-star", lambda s: UniformSampler()),
-    "informed-rrt-star": _ours("informed-rrt-star", lambda s: InformedSampler()),
-    "region-rrt-star": _ours(
-        "region-rrt-star", lambda s: RegionSampler(s.need_region("region-rrt-star"), s.bias)
-    ),
-    "region-informed-rrt-star": _ours(
-        "region-informed-rrt-star",
-        lambda s: RegionInformedSampler(s.need_region("region-informed-rrt-star"), s.bias),
-    ),
-    **{name: _ompl(name) for name in OMPL_PLANNERS},
-}
+#: Planners that need no model, by registry name.
+BASE_PLANNERS: dict[str, PlannerEntry] = {
+    e.name: e
+    for e in (
+        _ours("rrt-star", "nothing", "uniform", lambda s: UniformSampler(),
+              "RRT* with uniform sampling (k-nearest rewiring)"),
+        _ours("informed-rrt-star", "nothing", "uniform, then the informed ellipse",
+              lambda s: InformedSampler(), "Informed RRT* (Gammell et al. 2014)"),
+        _ours("region-rrt-star", "region", "the region with share b_h, else uniform",
+              lambda s: RegionSampler(s.need_region("region-rrt-star"), s.bias),
+              "RRT* sampling a given region mask, as the paper's planner"),
+        _ours("region-informed-rrt-star", "region",
+              "the region with share b_h, else informed; the ellipse once solved",
+              lambda s: RegionInformedSampler(s.need_region("region-informed-rrt-star"), s.bias),
+              "Informed RRT* sampling a given region mask"),
+        *(_ompl(name) for name in OMPL_PLANNERS),
+    )
+}  # fmt: skip

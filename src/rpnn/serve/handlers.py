@@ -9,19 +9,17 @@ from __future__ import annotations
 
 import io
 import threading
-from functools import cache
 
 import numpy as np
 from PIL import Image
 
 from rpnn.api import plan
 from rpnn.errors import ConfigError
-from rpnn.guided import NEURAL_PLANNERS, model_of
 from rpnn.maps.families import FAMILIES, MIN_SIDE, generate_map, sample_problem
 from rpnn.maps.grid import GridMap, PlanningProblem
 from rpnn.maps.io import render_problem_rgb
 from rpnn.oracle import default_region_radius, region_mask, resolve_c_star, shortest_path
-from rpnn.planners import PLANNERS, make_planner
+from rpnn.planners import PLANNERS, make_planner, planner_entry
 from rpnn.serve.codec import (
     check_side,
     decode_map,
@@ -50,24 +48,14 @@ _MODEL_LOCK = threading.Lock()
 _TREE_DECIMALS = 3  # a thousandth of a cell is below a pixel at any zoom
 
 
-@cache
-def needs_region(name: str) -> bool:
-    """Whether planner ``name`` cannot run without a given region (the region planners:
-    building one without a region is the registry's ``ConfigError``)."""
-    try:
-        make_planner(name)
-    except ConfigError:
-        return True
-    return False
-
-
 def planners() -> list[dict]:
-    """Every planner of the registry: ``name``, ``neural``, ``model``, ``needs_region``."""
+    """Every planner of the registry, read at request time: ``name``, ``neural``,
+    ``model``, ``needs_region`` and the entry's own description (``needs``, ``sampler``,
+    ``extra``, ``summary``, ``params``)."""
     return [
-        {"name": n, "neural": n in NEURAL_PLANNERS, "model": model_of(n),
-         "needs_region": needs_region(n)}
-        for n in PLANNERS
-    ]  # fmt: skip
+        {**e.describe(), "neural": e.needs_model, "needs_region": e.needs_region}
+        for e in PLANNERS.values()
+    ]
 
 
 def families() -> list[str]:
@@ -122,8 +110,7 @@ def plan_run(body: PlanIn, config: ServeConfig) -> dict:
     ``cost_ratio``, ``tree`` (``[[[x0, y0], [x1, y1]], ...]`` or ``None``),
     ``region`` (the mask sampled from, as a map: a neural planner's, or the one given by
     ``body.region``; else ``None``)."""
-    if body.planner not in PLANNERS:
-        raise ConfigError(f"unknown planner {body.planner!r}; valid: {', '.join(PLANNERS)}")
+    entry = planner_entry(body.planner)
     if body.max_samples > config.max_samples:
         raise ConfigError(
             f"max_samples {body.max_samples} is above this server's limit "
@@ -136,7 +123,7 @@ def plan_run(body: PlanIn, config: ServeConfig) -> dict:
     kwargs = dict(c_star=c_star, epsilon=body.epsilon, max_samples=body.max_samples,
                   time_limit=time_limit, seed=body.seed, bias=body.bias,
                   record_tree=body.tree, region=region)  # fmt: skip
-    if body.planner in NEURAL_PLANNERS:
+    if entry.needs_model:
         with _MODEL_LOCK:
             result = plan(problem, body.planner, **kwargs)
     else:
@@ -162,10 +149,9 @@ def _region(kind: str, problem: PlanningProblem) -> np.ndarray | None:
 
 def predict(body: PredictIn, config: ServeConfig) -> dict:
     """The region probabilities of a neural planner's model (the heat map)."""
-    if body.planner not in NEURAL_PLANNERS:
-        raise ConfigError(
-            f"{body.planner!r} predicts no region; use one of: {', '.join(NEURAL_PLANNERS)}"
-        )
+    if not planner_entry(body.planner).needs_model:
+        neural = [n for n, e in PLANNERS.items() if e.needs_model]
+        raise ConfigError(f"{body.planner!r} predicts no region; use one of: {', '.join(neural)}")
     problem = problem_of(body.problem, config)
     planner = make_planner(body.planner)
     with _MODEL_LOCK:
@@ -173,7 +159,7 @@ def predict(body: PredictIn, config: ServeConfig) -> dict:
         load = planner.load().load_time_s
     return {
         "planner": body.planner,
-        "model": model_of(body.planner),
+        "model": planner_entry(body.planner).model,
         "probabilities": encode_probabilities(prob),
         "inference_time_s": seconds,
         "load_time_s": load,

@@ -83,7 +83,6 @@ class BenchConfig:
     rrt: RRTStarConfig = field(default_factory=RRTStarConfig)
 
     def __post_init__(self) -> None:
-        from rpnn.guided import NEURAL_PLANNERS
         from rpnn.planners import PLANNERS
 
         if not self.sources:
@@ -101,7 +100,7 @@ class BenchConfig:
                 raise ConfigError(f"{name.replace('_', '-')} must be at least 1, got {value}")
         if min(self.size) < 32:
             raise ConfigError(f"family maps need sides >= 32, got {self.size}")
-        models = {k.model for k in NEURAL_PLANNERS.values()}
+        models = {e.model for e in PLANNERS.values() if e.needs_model}
         for model, _ in self.checkpoints:
             if model not in models:
                 raise ConfigError(

@@ -189,12 +189,12 @@ def _progress(records: Sequence[dict], budget: float | None) -> list[tuple[tuple
 
 
 def _settings(planner: str, state: dict) -> tuple[str, ...]:
-    from rpnn.planners import is_neural
+    from rpnn.planners import planner_entry
 
     claim = state["claim"]
     rrt = claim["rrt"]
     lines = [f"{k} = {_num(v) if not isinstance(v, dict) else v}" for k, v in rrt.items()]
-    if "region" in planner or is_neural(planner):  # the planners that sample a region
+    if planner_entry(planner).samples_region:
         lines.append(f"bias = {_num(claim['bias'])}")
     lines += [
         f"max_samples = {claim['sample_budget']}",

@@ -109,28 +109,21 @@ def oracle_task(problem) -> dict:
     }
 
 
-def _needs_region(planner: str) -> bool:
-    from rpnn.planners import is_neural
-
-    return not is_neural(planner) and "region" in planner
-
-
 def _build_planner(name: str, problem, oracle: dict, settings: RunSettings):
-    from rpnn.guided import Guidance, model_of
-    from rpnn.planners import is_neural, make_planner
+    from rpnn.planners import make_planner, planner_entry
 
+    entry = planner_entry(name)
     region = None
-    if _needs_region(name):
+    if entry.needs_region:  # the exact region of the optimal path: the ceiling
         from rpnn.oracle import default_region_radius, region_mask
 
         occ = problem.map.occupancy
         path = np.asarray(oracle["path"], dtype=np.float64)
         region = region_mask(occ, path, default_region_radius(occ.shape))
     spec = PlannerSpec(region=region, bias=settings.bias, rrt=settings.rrt)
-    if not is_neural(name):
+    if not entry.needs_model:
         return make_planner(name, spec)
-    checkpoint = dict(settings.checkpoints).get(model_of(name))
-    return make_planner(name, spec, Guidance(checkpoint=checkpoint))
+    return make_planner(name, spec, checkpoint=dict(settings.checkpoints).get(entry.model))
 
 
 def run_task(problem, oracle: dict, head: dict, settings: RunSettings) -> dict:
@@ -182,28 +175,27 @@ def read_state(out: Path) -> dict | None:
 
 def _check_planners(config: BenchConfig) -> None:
     """Build every planner once (a missing optional extra or checkpoint fails here)."""
-    from rpnn.guided import model_of
-    from rpnn.planners import is_neural, make_planner
+    from rpnn.planners import make_planner, planner_entry
 
     dummy = np.ones((2, 2), dtype=bool)
     ckpts = dict(config.checkpoints)
     for name in config.planners:
-        make_planner(name, PlannerSpec(region=dummy if _needs_region(name) else None))
-        if is_neural(name):
+        entry = planner_entry(name)
+        make_planner(name, PlannerSpec(region=dummy if entry.needs_region else None))
+        if entry.needs_model:
             from rpnn.inference import resolve_checkpoint
 
-            resolve_checkpoint(ckpts.get(model_of(name)), model_of(name))
+            resolve_checkpoint(ckpts.get(entry.model), entry.model)
 
 
 def _provenance(command: str, config: BenchConfig) -> dict:
     """The bench's provenance, with the file, SHA-256 and training description of each
     model its neural planners load (the runtime each run used is in its record)."""
     from rpnn.evaluation.resources import checkpoint_provenance
-    from rpnn.guided import model_of
-    from rpnn.planners import is_neural
+    from rpnn.planners import needed_models
 
     prov = provenance(command, config.to_dict())
-    models = sorted({model_of(n) for n in config.planners if is_neural(n)})
+    models = sorted(needed_models(config.planners))
     if models:
         from rpnn.inference import resolve_checkpoint
         from rpnn.models.checkpoint import BEST, read_info

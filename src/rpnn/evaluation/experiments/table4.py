@@ -31,7 +31,7 @@ from rpnn.errors import ConfigError
 from rpnn.evaluation import paper
 from rpnn.evaluation.experiments._common import Context, load_predictors, termination
 from rpnn.evaluation.figures import fig8_boxplots
-from rpnn.evaluation.methods import build_planners, model_of, needed_models
+from rpnn.evaluation.methods import build_planners, needed_models
 from rpnn.evaluation.report import (
     fmt_mean_iqr,
     fmt_pct,
@@ -44,6 +44,7 @@ from rpnn.evaluation.runs import plan_record, run_seed
 from rpnn.evaluation.scenarios import pick_scenarios, split_problems
 from rpnn.evaluation.stats import group_records, reduction, summarise_runs
 from rpnn.fileio import atomic_write_text
+from rpnn.planners import planner_entry
 
 log = logging.getLogger(__name__)
 
@@ -96,10 +97,10 @@ def _jobs(cfg, scenarios, split_idx, planners, sweep):
 
 
 def cfg_bias(cfg, planner: str) -> float | None:
-    """``b_h`` a planner runs with (``None`` for planners without a region)."""
+    """``b_h`` a neural planner runs with (``None`` for the others)."""
     from rpnn.planning import DEFAULT_BIAS
 
-    if model_of(planner) is None:
+    if not planner_entry(planner).needs_model:
         return None
     return DEFAULT_BIAS if cfg.bias is None else float(cfg.bias)
 
@@ -123,11 +124,11 @@ def collect(ctx: Context) -> None:
     )
     planners = build_planners(cfg.planners, predictors, cfg.bias)
     sweep = {}
-    if cfg.sweep_biases and model_of(cfg.sweep_planner) in predictors:
+    if cfg.sweep_biases and planner_entry(cfg.sweep_planner).model in predictors:
         for b in cfg.sweep_biases:
             sweep[b] = build_planners([cfg.sweep_planner], predictors, b)[cfg.sweep_planner]
-    skipped = {p: missing[model_of(p)] for p in list(cfg.planners) + sweep_names
-               if model_of(p) in missing}  # fmt: skip
+    model = {p: planner_entry(p).model for p in list(cfg.planners) + sweep_names}
+    skipped = {p: missing[m] for p, m in model.items() if m in missing}
     ctx.save_resources({
         "checkpoints": prov, "skipped": skipped,
         "scenarios": [sc.__dict__ for sc in scenarios], "dataset": str(ds.root),
