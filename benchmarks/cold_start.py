@@ -9,6 +9,7 @@ its cached kernels, the work, exit):
 * ``rpnn plan`` with ``rrt-star`` on the 256 x 256 map of ``benchmarks/problems/table4-s1``
   (c* from the exact oracle, stop at 1.03 c* or 5 000 samples).
 
+Bytecode caching is left on (``PYTHONDONTWRITEBYTECODE`` unset), as on a user's machine.
 Each is run ``--runs`` times with numba's cache already populated (the steady state after
 the first run) and the median is reported; then once more each with numba's cache in an
 empty folder (``NUMBA_CACHE_DIR``), which is what the first run after an install pays:
@@ -60,7 +61,9 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--runs", type=int, default=10, help="warm-cache runs per command (10)")
     args = ap.parse_args()
-    env = dict(os.environ)
+    # As on a user's machine, Python caches the bytecode it compiles (this workplace sets
+    # PYTHONDONTWRITEBYTECODE, which would recompile rpnn's sources in every process).
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
     commands = _commands()
     for argv in commands.values():  # populate numba's cache before timing the steady state
         _time(argv, env)
