@@ -554,5 +554,15 @@ def test_loss_config_round_trip_and_validation():
 
 
 def test_docstring_examples():
-    result = doctest.testmod(L)
-    assert result.attempted > 0 and result.failed == 0
+    for module in (L, L.terms, L.config, L.presets, L.total):
+        result = doctest.testmod(module)
+        assert result.failed == 0, module.__name__
+    assert doctest.testmod(L).attempted > 0 and doctest.testmod(L.terms).attempted > 0
+
+
+def test_package_exports_every_name_of_its_modules():
+    """The package re-exports what callers imported when the losses were one module."""
+    for module in (L.terms, L.config, L.presets, L.total):
+        for name in module.__all__:
+            assert getattr(L, name) is getattr(module, name), name
+    assert set(L.__all__) == {n for m in (L.terms, L.config, L.presets, L.total) for n in m.__all__}

@@ -1,4 +1,4 @@
-"""The hybrid loss of RPNN (paper §3.2, Eq. 4-9) and its Table 2 ablations.
+"""The terms of RPNN's hybrid loss (paper §3.2, Eq. 4-8) and what the paper leaves open.
 
 All tensors are batches of single-channel maps of shape ``(B, 1, H, W)``; ``target`` is
 the region label in ``{0, 1}`` (float), ``logits`` are pre-sigmoid scores and ``prob``
@@ -20,10 +20,14 @@ purity loss (Eq. 7)
     :func:`purity_loss`: ``|Ψ(P) - Ψ(P̂)|`` averaged over pixels and divided by 8.
 deep supervision (Eq. 8)
     :func:`deep_supervision_loss`: ``Σ_l β_l L(Π^l(P), P̂_l)``, ``β_l = 2^{-(l-1)}``.
+MPT's patch loss
+    :func:`patch_loss`: BCE of patch logits against :func:`patch_labels`.
 hybrid (Eq. 9)
-    :func:`total_loss`: ``L_wBCE + L_Dice + α L_p + L_sup``, or any weighted
-    combination given by a :class:`LossConfig`; :data:`LOSS_PRESETS` has one per row of
-    the paper's Table 2, MPT's patch loss and the loss-balance ablations of issue #15
+    :func:`rpnn.training.losses.total.total_loss`: ``L_wBCE + L_Dice + α L_p + L_sup``,
+    or any weighted combination given by a
+    :class:`~rpnn.training.losses.config.LossConfig`;
+    :data:`~rpnn.training.losses.presets.LOSS_PRESETS` has one per row of the paper's
+    Table 2, MPT's patch loss and the loss-balance ablations of issue #15
     (``hybrid-sup-norm``, ``hybrid-sup-half``, ``hybrid-alpha8``, ``hybrid-sup16``).
 
 Decisions the paper leaves open
@@ -53,14 +57,16 @@ Decisions the paper leaves open
   soft labels ``adaptive_avg_pool2d`` (the share of the block in the region, which for
   the label pyramid equals area-resampling the map-resolution region), for max-pooled
   labels ``adaptive_max_pool2d`` ("any region pixel in the block"); nearest-neighbour
-  would drop one-pixel-wide parts of the region. ``pooling`` of :func:`total_loss`.
+  would drop one-pixel-wide parts of the region. ``pooling`` of
+  :func:`~rpnn.training.losses.total.total_loss`.
 * **Per-level loss of deep supervision**: the same pixel losses as the row it belongs
   to, without the purity loss: ``wBCE + Dice`` for the ``wbce`` rows (the default),
   ``BCE + Dice`` for the ``bce`` rows. The levels are summed with ``β_l`` as in Eq. 8
   (``Σ β_l = 1.875``), not renormalised, with weight 1 in Eq. 9, every side output
   included (at 128 px input the coarsest is 8 x 8). Models without side outputs simply
   have no ``sup`` term. The alternatives (β renormalised, ``L_sup`` weighted 0.5, side
-  outputs of at least 16 px only, α = 8) are :class:`LossConfig` fields and presets.
+  outputs of at least 16 px only, α = 8) are
+  :class:`~rpnn.training.losses.config.LossConfig` fields and presets.
   In their ablation (BENCHMARKS.md, "Loss balance and marker size") none beat the
   paper's form by more than the seed noise.
 * **Table 2 and deep supervision**: every Table 2 row is trained on RPNN, which has the
@@ -72,34 +78,25 @@ Decisions the paper leaves open
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import asdict, dataclass, fields
 
 import torch
 from torch import Tensor
 from torch.nn import functional as F
 
-from rpnn.errors import ConfigError
-from rpnn.models.base import SegOutput
-
 __all__ = [
     "LABEL_POOLING",
-    "LOSS_PRESETS",
     "POOLINGS",
     "PURITY_KERNEL",
-    "SIDE_TERMS",
-    "LossConfig",
     "bce",
     "deep_supervision_loss",
     "deep_supervision_weights",
     "dice_loss",
     "downsample_label",
-    "loss_preset",
     "patch_labels",
     "patch_loss",
     "purity",
     "purity_loss",
     "purity_weights",
-    "total_loss",
     "weighted_bce",
 ]
 
@@ -384,280 +381,3 @@ def patch_loss(patch_logits: Tensor, target: Tensor) -> Tensor:
     """
     _check_map(patch_logits, "patch_logits")
     return bce(patch_logits, patch_labels(target, patch_logits.shape[-2:]))
-
-
-# --------------------------------------------------------------------------- config
-
-SIDE_TERMS = ("bce", "wbce", "dice", "purity")
-"""Terms allowed in :attr:`LossConfig.side_terms` (each with weight 1 at every level)."""
-
-
-@dataclass(frozen=True)
-class LossConfig:
-    """Weights of the loss terms; the default is the paper's hybrid loss (Eq. 9).
-
-    ``total = wbce·L_wBCE + bce·L_BCE + dice·L_Dice + alpha·L_p + [deep_supervision]·L_sup
-    + patch·L_patch``; a term with weight 0 is not computed.
-
-    Parameters
-    ----------
-    wbce : float
-        Weight of the purity-weighted BCE (Eq. 4).
-    bce : float
-        Weight of plain BCE (the unweighted ablation of Table 2).
-    dice : float
-        Weight of the Dice loss (Eq. 6).
-    alpha : float
-        Weight ``α`` of the purity loss (Eq. 7, 9); default 1 (the paper gives none).
-    deep_supervision : bool
-        Add ``L_sup`` (Eq. 8) when the model has side outputs.
-    side_terms : tuple of str
-        Per-level loss of deep supervision, a sum of terms from :data:`SIDE_TERMS`.
-    sup_weight : float
-        Weight of ``L_sup`` in the total (Eq. 9: 1).
-    sup_normalise : bool
-        Renormalise the ``β_l`` of the levels used to sum to 1 (Eq. 8: ``β_l = 2^{-(l-1)}``
-        as they are, ``Σ β_l = 1.875`` for four levels).
-    side_min_size : int
-        Supervise only the side outputs whose shorter side has at least this many pixels
-        (0 = all, Eq. 8; 16 drops the 8 x 8 output of a 128-px input).
-    patch : float
-        Weight of MPT's patch BCE (needs ``SegOutput.patch_logits``).
-    sigma_smoothing : float
-        ``σ_smoothing`` of Eq. 5; default 1 (the paper gives none).
-    dice_eps : float
-        Smoothing of the soft Dice loss.
-    """
-
-    wbce: float = 1.0
-    bce: float = 0.0
-    dice: float = 1.0
-    alpha: float = 1.0
-    deep_supervision: bool = True
-    side_terms: tuple[str, ...] = ("wbce", "dice")
-    sup_weight: float = 1.0
-    sup_normalise: bool = False
-    side_min_size: int = 0
-    patch: float = 0.0
-    sigma_smoothing: float = 1.0
-    dice_eps: float = 1.0
-
-    def __post_init__(self) -> None:
-        object.__setattr__(self, "side_terms", tuple(self.side_terms))
-        for name in ("wbce", "bce", "dice", "alpha", "sup_weight", "patch", "sigma_smoothing"):
-            value = getattr(self, name)
-            if not float(value) >= 0.0:
-                raise ConfigError(f"loss weight {name} must be >= 0, got {value}")
-        size = self.side_min_size
-        if isinstance(size, bool) or not isinstance(size, int) or size < 0:
-            raise ConfigError(f"loss side_min_size must be an integer >= 0, got {size!r}")
-        if not self.dice_eps > 0.0:
-            raise ConfigError(f"loss dice_eps must be > 0, got {self.dice_eps}")
-        bad = [t for t in self.side_terms if t not in SIDE_TERMS]
-        if bad:
-            raise ConfigError(
-                f"unknown deep-supervision term(s) {bad}; valid: {', '.join(SIDE_TERMS)}"
-            )
-        if self.deep_supervision and not self.side_terms:
-            raise ConfigError("deep_supervision is on but side_terms is empty")
-        if not self.enabled_terms():
-            raise ConfigError("the loss has no term: give some term a positive weight")
-
-    def weights(self) -> dict[str, float]:
-        """Weight of every term that is computed, keyed like :func:`total_loss`'s log."""
-        w = {
-            "wbce": float(self.wbce),
-            "bce": float(self.bce),
-            "dice": float(self.dice),
-            "purity": float(self.alpha),
-            "sup": float(self.sup_weight) if self.deep_supervision else 0.0,
-            "patch": float(self.patch),
-        }
-        return {k: v for k, v in w.items() if v > 0.0}
-
-    def enabled_terms(self) -> tuple[str, ...]:
-        """Names of the terms with a positive weight."""
-        return tuple(self.weights())
-
-    def to_dict(self) -> dict:
-        """JSON-ready form (round-trips through :meth:`from_dict`)."""
-        d = asdict(self)
-        d["side_terms"] = list(self.side_terms)
-        return d
-
-    @classmethod
-    def from_dict(cls, d: dict) -> LossConfig:
-        """Inverse of :meth:`to_dict`; unknown keys raise :class:`~rpnn.errors.ConfigError`."""
-        known = {f.name for f in fields(cls)}
-        unknown = sorted(set(d) - known)
-        if unknown:
-            raise ConfigError(
-                f"unknown loss option(s) {unknown}; valid: {', '.join(sorted(known))}"
-            )
-        d = dict(d)
-        if "side_terms" in d:
-            d["side_terms"] = tuple(d["side_terms"])
-        return cls(**d)
-
-
-_BCE_ROWS = {"wbce": 0.0, "bce": 1.0, "side_terms": ("bce", "dice")}
-_WBCE_ROWS = {"wbce": 1.0, "bce": 0.0, "side_terms": ("wbce", "dice")}
-
-LOSS_PRESETS: dict[str, LossConfig] = {
-    # Table 2, row 1: L_BCE + L_Dice (88.24)
-    "bce+dice": LossConfig(**_BCE_ROWS, dice=1.0, alpha=0.0),
-    # Table 2, row 2: L_BCE + L_Dice + L_p (86.50)
-    "bce+dice+purity": LossConfig(**_BCE_ROWS, dice=1.0, alpha=1.0),
-    # Table 2, row 3: L_wBCE + L_Dice (88.58)
-    "wbce+dice": LossConfig(**_WBCE_ROWS, dice=1.0, alpha=0.0),
-    # Table 2, row 4: L_wBCE + L_Dice + L_p (88.90), the hybrid loss of Eq. 9
-    "wbce+dice+purity": LossConfig(**_WBCE_ROWS, dice=1.0, alpha=1.0),
-    "hybrid": LossConfig(),
-    # Loss-balance ablations of the hybrid loss (issue #15, BENCHMARKS.md): β_l summing to 1,
-    "hybrid-sup-norm": LossConfig(sup_normalise=True),
-    # L_sup at half weight,
-    "hybrid-sup-half": LossConfig(sup_weight=0.5),
-    # a purity weight of 8,
-    "hybrid-alpha8": LossConfig(alpha=8.0),
-    # side outputs of at least 16 x 16 only (the 8 x 8 one of a 128-px input dropped)
-    "hybrid-sup16": LossConfig(side_min_size=16),
-    # MPT (Johnson et al. 2021): BCE on patch labels only
-    "mpt": LossConfig(wbce=0.0, bce=0.0, dice=0.0, alpha=0.0, deep_supervision=False, patch=1.0),
-}
-"""Named loss configurations: one per row of the paper's Table 2 (all with deep
-supervision, see the module notes), ``hybrid`` (= ``wbce+dice+purity``, Eq. 9), its
-loss-balance ablations ``hybrid-*`` and ``mpt`` (patch BCE)."""
-
-
-def loss_preset(name: str | LossConfig) -> LossConfig:
-    """The :class:`LossConfig` called ``name`` in :data:`LOSS_PRESETS` (a config passes through).
-
-    Raises
-    ------
-    ConfigError
-        For an unknown name; the message lists the valid ones.
-    """
-    if isinstance(name, LossConfig):
-        return name
-    try:
-        return LOSS_PRESETS[name]
-    except KeyError:
-        raise ConfigError(
-            f"unknown loss preset {name!r}; valid: {', '.join(LOSS_PRESETS)}"
-        ) from None
-
-
-# --------------------------------------------------------------------------- total
-
-
-def _pixel_terms(
-    logits: Tensor, target: Tensor, terms: Sequence[str], config: LossConfig
-) -> dict[str, Tensor]:
-    """The pixel terms of one level, sharing work: one sigmoid, and one purity
-    convolution of label and prediction stacked on the batch axis serves both the wBCE
-    weights (detached) and the purity loss (Eq. 5, 7)."""
-    prob = torch.sigmoid(logits)
-    diff = None
-    if "wbce" in terms or "purity" in terms:
-        psi_target, psi_prob = purity(torch.cat([target, prob])).split(target.shape[0])
-        diff = psi_target - psi_prob
-    out: dict[str, Tensor] = {}
-    for t in terms:
-        if t == "wbce":
-            w = diff.detach().abs() + config.sigma_smoothing
-            out[t] = weighted_bce(logits, target, w)
-        elif t == "bce":
-            out[t] = bce(logits, target)
-        elif t == "dice":
-            out[t] = dice_loss(prob, target, config.dice_eps)
-        elif t == "purity":
-            out[t] = diff.abs().mean() / _KP_SUM
-        else:  # pragma: no cover - guarded by LossConfig
-            raise ConfigError(f"unknown loss term {t!r}")
-    return out
-
-
-def _check_side_sizes(side: Sequence[Tensor], min_size: int) -> None:
-    if not any(min(s.shape[-2:]) >= min_size for s in side):
-        sizes = ", ".join("x".join(map(str, s.shape[-2:])) for s in side)
-        raise ConfigError(
-            f"the loss supervises side outputs of at least {min_size} px but this model's "
-            f"are {sizes}: train at a larger resolution or with another loss preset"
-        )
-
-
-def total_loss(
-    output: SegOutput | Tensor,
-    target: Tensor,
-    config: LossConfig | str = LOSS_PRESETS["hybrid"],
-    pooling: str = "max",
-) -> tuple[Tensor, dict[str, float]]:
-    """The configured loss and the value of each term.
-
-    Parameters
-    ----------
-    output : SegOutput (or a logits Tensor of shape (B, 1, H, W))
-        The model's prediction; ``side`` is used for deep supervision, ``patch_logits``
-        for the patch loss.
-    target : Tensor of shape (B, 1, H, W), float (or bool) in {0, 1}
-        Region label at the model's resolution.
-    config : LossConfig or str
-        Term weights, or a :data:`LOSS_PRESETS` name.
-    pooling : {"max", "mean"}
-        How deep supervision pools the label to each side output (:func:`downsample_label`;
-        :data:`LABEL_POOLING` gives the one matching a label rule).
-
-    Returns
-    -------
-    loss : Tensor, scalar
-        ``Σ weight_k · term_k`` over the enabled terms (float32, differentiable).
-    terms : dict of str to float
-        The *unweighted* value of each computed term (``wbce``, ``bce``, ``dice``,
-        ``purity``, ``sup``, ``patch``) and ``total`` (the weighted sum), for logging.
-        ``sup`` is absent for a model without side outputs.
-
-    Raises
-    ------
-    ConfigError
-        If the patch loss is enabled and the output has no ``patch_logits``, or no side
-        output reaches ``side_min_size``.
-    """
-    config = loss_preset(config)
-    if isinstance(output, Tensor):
-        output = SegOutput(output)
-    logits = output.logits
-    _check_pair(logits, target, "logits", "target")
-    weights = config.weights()
-    with torch.autocast(device_type=logits.device.type, enabled=False):
-        logits = logits.float()
-        target = target.to(device=logits.device, dtype=torch.float32)
-        pixel = [t for t in ("wbce", "bce", "dice", "purity") if t in weights]
-        values = _pixel_terms(logits, target, pixel, config)
-        if "sup" in weights and output.side:
-            _check_side_sizes(output.side, config.side_min_size)
-
-            def level(s: Tensor, t: Tensor) -> Tensor:
-                return sum(_pixel_terms(s, t, config.side_terms, config).values())
-
-            values["sup"] = deep_supervision_loss(
-                [s.float() for s in output.side],
-                target,
-                level,
-                pooling,
-                normalise=config.sup_normalise,
-                min_size=config.side_min_size,
-            )
-        if "patch" in weights:
-            if output.patch_logits is None:
-                raise ConfigError(
-                    "the patch loss needs a model with patch logits (MPT); "
-                    "use another loss preset for this model"
-                )
-            values["patch"] = patch_loss(output.patch_logits.float(), target)
-        loss = None
-        for name, value in values.items():
-            term = weights[name] * value
-            loss = term if loss is None else loss + term
-    log = {name: float(v.detach()) for name, v in values.items()}
-    log["total"] = float(loss.detach())
-    return loss, log
