@@ -209,7 +209,7 @@ def _record(res, kind: str, seed: int) -> dict:
         "vertices": int(res.vertices),
         "samples": int(res.samples),
         "plan_time_s": float(res.time_s),
-        "total_time_s": float(x.get("total_time_s", res.time_s)),
+        "total_time_s": float(res.total_time_s),
         "region_connected": x.get("region_connected"),
     }
 

@@ -189,7 +189,7 @@ def measure_problem(problem, head, planners, predictor, term, seed) -> list[dict
                 "what": name,
                 "peak_bytes": peak,
                 "success": bool(res.success),
-                "time_s": float(res.extras.get("total_time_s", res.time_s)),
+                "time_s": float(res.total_time_s),
                 "plan_time_s": res.time_s,
                 "samples": res.samples,
                 "vertices": res.vertices,

@@ -1,5 +1,6 @@
 """The one-call API: ``rpnn.plan`` and ``rpnn.predict_region``."""
 
+import inspect
 import subprocess
 import sys
 
@@ -7,11 +8,13 @@ import numpy as np
 import pytest
 
 import rpnn
+from rpnn.api import PlanSettings
 from rpnn.errors import ConfigError
+from rpnn.guided import Guidance
 from rpnn.inference import RegionPredictor
 from rpnn.maps import GridMap, PlanningProblem
 from rpnn.oracle import region_mask, shortest_path
-from rpnn.planning import RRTStarConfig
+from rpnn.planning import Termination
 from rpnn.weights import default_checkpoint
 
 
@@ -42,28 +45,55 @@ def test_plan_default_uses_the_oracle(problem):
 
 
 def test_plan_options_reach_the_planner(problem):
-    res = rpnn.plan(problem, "informed-rrt-star", c_star=None, max_samples=321, seed=5,
-                    rrt=RRTStarConfig(step=8.0), record_tree=True)  # fmt: skip
+    settings = PlanSettings(planner={"step": 8.0}, c_star=None, record_tree=True)
+    res = rpnn.plan(problem, "informed-rrt-star", max_samples=321, seed=5, settings=settings)
     assert res.samples == 321 and np.isnan(res.target_cost) and res.seed == 5
     assert res.tree is not None and len(res.tree) == res.vertices - 1
     assert np.hypot(*np.diff(res.tree, axis=1)[:, 0].T).max() <= 8.0 + 1e-9
-    loose = rpnn.plan(problem, c_star=500.0, epsilon=0.0)
+    loose = rpnn.plan(problem, epsilon=0.0, settings=PlanSettings(c_star=500.0))
     assert loose.target_cost == 500.0 and loose.success
+
+
+def test_the_oracle_runs_only_when_the_termination_has_a_target(problem, monkeypatch):
+    import rpnn.oracle
+
+    calls = []
+    real = rpnn.oracle.shortest_path
+    monkeypatch.setattr(rpnn.oracle, "shortest_path", lambda p: calls.append(p) or real(p))
+    budget = PlanSettings(termination=Termination(epsilon=None, max_samples=200))
+    res = rpnn.plan(problem, settings=budget)
+    assert calls == [] and res.samples == 200 and np.isnan(res.target_cost)
+    rpnn.plan(problem, max_samples=200)
+    assert len(calls) == 1
+
+
+def test_the_typed_and_the_short_form_agree(problem):
+    short = rpnn.plan(problem, "rpnn-rrt-star", seed=2, max_samples=800, epsilon=0.05,
+                      checkpoint="rpnn")  # fmt: skip
+    typed = rpnn.plan(problem, "rpnn-rrt-star", seed=2, settings=PlanSettings(
+        termination=Termination(0.05, 800), guidance=Guidance("rpnn")))  # fmt: skip
+    np.testing.assert_array_equal(short.path_xy, typed.path_xy)
+    assert short.samples == typed.samples
+
+
+def test_plan_takes_at_most_eight_parameters():
+    params = inspect.signature(rpnn.plan).parameters
+    assert len(params) <= 8
+    assert {"seed", "max_samples", "epsilon", "time_limit", "checkpoint"} <= set(params)
 
 
 def test_plan_region_planner_and_neural_planner(problem):
     best = shortest_path(problem)
     region = region_mask(problem.map.occupancy, best.path_xy, 2.0)
-    res = rpnn.plan(problem, "region-rrt-star", region=region, bias=0.8)
+    own = PlanSettings(planner={"region": region, "bias": 0.8})
+    res = rpnn.plan(problem, "region-rrt-star", settings=own)
     assert res.success
-    given = rpnn.plan(problem, "rpnn-rrt-star-paper", region=region, bias=0.8)
+    given = rpnn.plan(problem, "rpnn-rrt-star-paper", settings=own)
     np.testing.assert_array_equal(given.path_xy, res.path_xy)
-    assert given.extras["inference_time_s"] == 0
+    assert given.inference_time_s == 0
     neural = rpnn.plan(problem, "rpnn-rrt-star")
     assert neural.success and neural.region.shape == (64, 64)
-    assert neural.extras["total_time_s"] == pytest.approx(
-        neural.extras["inference_time_s"] + neural.time_s
-    )
+    assert neural.total_time_s == pytest.approx(neural.inference_time_s + neural.time_s)
 
 
 def test_plan_caches_the_predictor_and_accepts_a_loaded_one(problem, monkeypatch):
@@ -78,7 +108,7 @@ def test_plan_caches_the_predictor_and_accepts_a_loaded_one(problem, monkeypatch
     assert calls == []
     predictor = real(RegionPredictor, default_checkpoint())
     c = rpnn.plan(problem, "rpnn-rrt-star", checkpoint=predictor, seed=3)
-    assert c.extras["load_time_s"] == predictor.load_time_s
+    assert c.load_time_s == predictor.load_time_s
     for other in (b, c):
         np.testing.assert_array_equal(a.path_xy, other.path_xy)
 
@@ -87,10 +117,13 @@ def test_plan_caches_the_predictor_and_accepts_a_loaded_one(problem, monkeypatch
     ("kwargs", "message"),
     [
         ({"planner": "rrt-starr"}, "valid"),
-        ({"c_star": "exact"}, "c_star"),
-        ({"c_star": -1.0}, "c_star"),
+        ({"settings": PlanSettings(c_star="exact")}, "c_star"),
+        ({"settings": PlanSettings(c_star=-1.0)}, "c_star"),
         ({"epsilon": -0.1}, "epsilon"),
         ({"planner": "region-rrt-star"}, "region"),
+        ({"settings": PlanSettings(planner={"bias": 0.5})}, "takes no setting 'bias'"),
+        ({"max_samples": 10, "settings": PlanSettings(termination=Termination())}, "not both"),
+        ({"checkpoint": "rpnn", "settings": PlanSettings(guidance=Guidance())}, "not both"),
     ],
 )
 def test_plan_bad_options_raise_config_error(problem, kwargs, message):

@@ -64,7 +64,7 @@ def test_plan_uniform_planner_prints_no_inference(maps, capsys):
     ("extra", "message"),
     [
         (["--planner", "rpnn-rrt-star", "--checkpoint", "MISSING"], "does not exist"),
-        (["--planner", "mpt-rrt-star", "--bias", "1.5"], "b_h must be in [0, 1]"),
+        (["--planner", "mpt-rrt-star", "--bias", "1.5"], "b_h) must be in [0, 1], got 1.5"),
         (["--checkpoint", "MISSING"], "neural planners"),
     ],
 )

@@ -155,7 +155,7 @@ def test_contract_with_predicted_region(name, problem, predictor):
     c = case(problem)
     res = _solve(make_planner(name, guidance=Guidance(predictor=predictor)), problem)
     check_contract(res, name, c, DEFAULT_TERM, c.c_star)
-    assert TIMING_KEYS <= set(res.extras)
+    assert TIMING_KEYS <= set(res.to_dict())
     assert res.region.shape == c.problem.map.shape and res.region.dtype == bool
     assert res.extras["region_cells"] == int((res.region & ~c.problem.map.occupancy).sum()) > 0
     assert res.solved or problem == "maze"  # as for the planners without a region
@@ -164,13 +164,13 @@ def test_contract_with_predicted_region(name, problem, predictor):
 @pytest.mark.parametrize("name", AVAILABLE)
 def test_timings_add_up(name):
     res = _solve(make_planner(name))
-    x = res.extras
-    assert x["model"] == NEURAL_PLANNERS[name].model
-    assert x["inference_time_s"] > 0 and x["load_time_s"] > 0 and res.time_s > 0
-    assert x["total_time_s"] == pytest.approx(x["inference_time_s"] + res.time_s, abs=1e-12)
+    assert res.extras["model"] == NEURAL_PLANNERS[name].model
+    assert res.inference_time_s > 0 and res.load_time_s > 0 and res.time_s > 0
+    assert res.total_time_s == pytest.approx(res.inference_time_s + res.time_s, abs=1e-12)
+    assert (res.region_arrival_samples, res.region_arrival_s) == (0, res.inference_time_s)
     d = res.to_dict()
     assert TIMING_KEYS <= set(d) and "region" not in d
-    assert d["total_time_s"] == x["total_time_s"]
+    assert d["total_time_s"] == res.total_time_s
 
 
 @pytest.mark.parametrize("name", AVAILABLE)
@@ -201,8 +201,8 @@ def test_given_region_is_used_without_loading_a_model(tmp_path, name):
     planner = make_planner(name, PlannerSpec(region=c.region), Guidance(checkpoint=missing))
     res = _solve(planner, "bugtrap")
     np.testing.assert_array_equal(res.region, c.region)  # connected: nothing to repair
-    assert res.extras["inference_time_s"] == 0 and res.extras["load_time_s"] == 0
-    assert res.extras["total_time_s"] == res.time_s
+    assert res.inference_time_s == 0 and res.load_time_s == 0
+    assert res.total_time_s == res.time_s
     assert res.extras["region_cells"] == int((c.region & ~c.problem.map.occupancy).sum())
     if name == "rpnn-rrt-star":
         assert res.extras["region_connected"] and res.extras["repair_cells"] == 0
@@ -260,7 +260,7 @@ def test_empty_region_falls_back_to_sampling_without_it(name, spec, guidance, ca
     check_contract(res, name, c, DEFAULT_TERM, c.c_star)
     assert res.solved
     if guidance.predictor is not None:
-        assert res.extras["load_time_s"] == 0.25
+        assert res.load_time_s == 0.25
 
 
 def test_region_of_obstacles_only_falls_back_too(caplog):
@@ -283,7 +283,7 @@ def test_robust_planner_repairs_an_empty_region(spec, caplog):
     assert "no free cell" not in caplog.text
     x = res.extras
     assert not x["region_connected"] and x["repair_cells"] == x["region_cells"] > 0
-    assert x["repair_time_s"] > 0 and x["total_time_s"] == x["inference_time_s"] + res.time_s
+    assert x["repair_time_s"] > 0 and res.total_time_s == res.inference_time_s + res.time_s
     assert region_connects(res.region, c.problem.map.occupancy, c.problem.start, c.problem.goal)
     check_contract(res, "rpnn-rrt-star", c, DEFAULT_TERM, c.c_star)
     assert res.success
@@ -301,11 +301,11 @@ def test_model_loads_once_per_process_and_not_at_all_when_shared(monkeypatch, pr
     monkeypatch.setattr(RegionPredictor, "load", classmethod(counting))
     runs = [_solve(make_planner("rpnn-rrt-star"), p) for p in ("wall-gap", "forest", "rooms")]
     assert [Path(c) for c in calls] == [default_checkpoint("rpnn").resolve()]
-    assert len({r.extras["load_time_s"] for r in runs}) == 1
+    assert len({r.load_time_s for r in runs}) == 1
     calls.clear()
     for name in AVAILABLE:
         res = _solve(make_planner(name, guidance=Guidance(predictor=predictor)), "forest")
-        assert res.extras["load_time_s"] == predictor.load_time_s
+        assert res.load_time_s == predictor.load_time_s
     assert calls == []
 
 

@@ -92,7 +92,7 @@ def test_make_planner_takes_the_entrys_settings():
     assert make_planner("rrt-star", step=7.5, goal_radius=3.0).config.goal_radius == 3.0
     region = np.ones((4, 4), dtype=bool)
     assert make_planner("region-rrt-star", region=region, bias=0.4).sampler.bias == 0.4
-    with pytest.raises(ConfigError, match=r"step must be in \(0, inf\)"):
+    with pytest.raises(ConfigError, match=r"step \(steer length in cells\) must be in \(0, inf\)"):
         make_planner("rrt-star", step=0)
     with pytest.raises(ConfigError, match="takes no setting 'bias'; valid: step"):
         make_planner("rrt-star", bias=0.5)

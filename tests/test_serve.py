@@ -16,6 +16,7 @@ from fastapi.testclient import TestClient
 from PIL import Image
 
 import rpnn
+from rpnn.api import PlanSettings
 from rpnn.cli import main
 from rpnn.maps import GridMap, PlanningProblem
 from rpnn.maps.families import FAMILIES, generate_map, sample_problem
@@ -389,7 +390,10 @@ def test_the_first_view_example_shows_what_guidance_does():
     rng = np.random.default_rng(int(seed))
     problem = sample_problem(generate_map(family, (int(height), int(width)), rng), rng)
     c_star = shortest_path(problem).cost
-    rrt, ours = (rpnn.plan(problem, n, seed=0, max_samples=5000, c_star=c_star) for n in (a, b))
+    rrt, ours = (
+        rpnn.plan(problem, n, seed=0, max_samples=5000, settings=PlanSettings(c_star=c_star))
+        for n in (a, b)
+    )
     assert rrt.solved and not rrt.success, "RRT* should end above 1.03 c* on the example"
     assert ours.success and ours.samples < rrt.samples / 2
 
@@ -404,6 +408,11 @@ def test_region_planners_take_the_optimal_region(client):
     body = client.post("/api/plan", json={**request, "region": "optimal"}).json()
     exact = shortest_path(problem)
     truth = region_mask(problem.map.occupancy, exact.path_xy, default_region_radius((64, 64)))
-    direct = rpnn.plan(problem, "region-rrt-star", region=truth, max_samples=500)
+    direct = rpnn.plan(
+        problem,
+        "region-rrt-star",
+        max_samples=500,
+        settings=PlanSettings(planner={"region": truth}),
+    )
     assert body["cost"] == direct.cost and body["samples"] == direct.samples
     assert decode_map(**body["region"], max_side=128).occupancy.tolist() == truth.tolist()

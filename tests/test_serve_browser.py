@@ -18,6 +18,7 @@ import numpy as np
 import pytest
 
 import rpnn
+from rpnn.api import PlanSettings
 from rpnn.maps.families import FAMILIES, generate_map, sample_problem
 from rpnn.oracle import shortest_path
 from rpnn.serve import ServeConfig, background_server
@@ -148,8 +149,9 @@ def test_first_view_is_the_example_with_both_planners_run(site, tmp_path):
     want = {}
     for k, name in enumerate(ex["planners"]):
         want[name] = rpnn.plan(
-            problem, name, seed=DEFAULT_SEED, max_samples=DEFAULT_BUDGET, c_star=c_star
-        )
+            problem, name, seed=DEFAULT_SEED, max_samples=DEFAULT_BUDGET,
+            settings=PlanSettings(c_star=c_star),
+        )  # fmt: skip
         assert page.text_content(f"#col-{k}") == name == page.text_content(f"#title-{k}")
         assert page.text_content(f"#r-samples-{k}") == str(want[name].samples)
         assert page.text_content(f"#r-vertices-{k}") == str(want[name].vertices)
@@ -180,7 +182,9 @@ def test_first_view_is_the_example_with_both_planners_run(site, tmp_path):
     page.click("#run")
     page.wait_for_function("rpnnState.results[0] && rpnnState.results[1]", timeout=60_000)
     for k, name in enumerate(ex["planners"]):
-        got = rpnn.plan(problem, name, seed=DEFAULT_SEED, max_samples=1, c_star=c_star)
+        got = rpnn.plan(
+            problem, name, seed=DEFAULT_SEED, max_samples=1, settings=PlanSettings(c_star=c_star)
+        )
         assert page.text_content(f"#r-result-{k}") == verdict(got, c_star)
     assert page.text_content("#r-result-0") == "no path within the budget (1 sample)"
     assert page.get_attribute("#r-result-0", "class") == "none"
@@ -242,7 +246,9 @@ def test_generate_place_run_two_planners_and_read_the_panel(page):
     assert page.text_content("#c-star").startswith(f"c* = {c_star:.2f}")
     results = page.evaluate("rpnnState.results")
     for k, name in enumerate(["rrt-star", "rpnn-rrt-star"]):
-        want = rpnn.plan(problem, name, seed=RUN_SEED, max_samples=BUDGET, c_star=c_star)
+        want = rpnn.plan(
+            problem, name, seed=RUN_SEED, max_samples=BUDGET, settings=PlanSettings(c_star=c_star)
+        )
         assert page.text_content(f"#col-{k}") == name
         assert page.text_content(f"#r-samples-{k}") == str(want.samples)
         assert page.text_content(f"#r-vertices-{k}") == str(want.vertices)

@@ -17,6 +17,7 @@ import numpy as np
 import pytest
 
 import rpnn
+from rpnn.api import PlanSettings
 from rpnn.maps import GridMap, PlanningProblem
 from rpnn.maps.families import FAMILIES
 from rpnn.oracle import shortest_path
@@ -66,7 +67,9 @@ def test_concurrent_plans_are_all_answered_correctly():
         for name, seed in runs
     ]
     expected = {
-        run: rpnn.plan(problem, run[0], seed=run[1], max_samples=1500, c_star=c_star)
+        run: rpnn.plan(
+            problem, run[0], seed=run[1], max_samples=1500, settings=PlanSettings(c_star=c_star)
+        )
         for run in set(runs)
     }
     with background_server(ServeConfig(port=0, workers=4)) as url:

@@ -28,8 +28,11 @@ from typing import TYPE_CHECKING
 
 __all__ = [
     "GridMap",
+    "Guidance",
+    "PlanSettings",
     "PlanningProblem",
     "RpnnError",
+    "Termination",
     "__version__",
     "load_predictor",
     "load_problem",
@@ -41,6 +44,9 @@ __all__ = [
 # name -> the module that defines it.
 _LAZY = {
     "GridMap": "rpnn.maps.grid",
+    "Guidance": "rpnn.guided",
+    "PlanSettings": "rpnn.api",
+    "Termination": "rpnn.planning.termination",
     "PlanningProblem": "rpnn.maps.grid",
     "RpnnError": "rpnn.errors",
     "__version__": "rpnn.version",
@@ -52,12 +58,14 @@ _LAZY = {
 }
 
 if TYPE_CHECKING:
-    from rpnn.api import plan
+    from rpnn.api import PlanSettings, plan
     from rpnn.errors import RpnnError
+    from rpnn.guided import Guidance
     from rpnn.inference import load_predictor, predict_region
     from rpnn.maps.grid import GridMap, PlanningProblem
     from rpnn.maps.io import load_problem
     from rpnn.oracle import shortest_path
+    from rpnn.planning.termination import Termination
     from rpnn.version import __version__
 
 

@@ -1,49 +1,94 @@
 """The one-call Python interface: :func:`plan` (``rpnn.plan``).
 
 It does what ``rpnn plan`` does, from Python (the command calls it): build the planner
-from the registry (:func:`rpnn.planners.make_planner`), find ``c*`` with the exact oracle,
-run with the paper's termination, return a :class:`~rpnn.planning.PlanResult`. For many
-runs build the planner once with :func:`rpnn.planners.make_planner` (neural planners share
-loaded models through :func:`rpnn.inference.load_predictor`'s cache either way).
+from the registry (:func:`rpnn.planners.make_planner`), find ``c*`` with the exact oracle
+when the termination has a target cost, run, return a :class:`~rpnn.planning.PlanResult`.
+
+The short form covers the common case with five keywords (``seed``, ``max_samples``,
+``epsilon``, ``time_limit``, ``checkpoint``). Everything else travels as the typed objects
+the library already has, gathered in one :class:`PlanSettings`: a
+:class:`~rpnn.planning.Termination`, a :class:`~rpnn.guided.Guidance` and the planner's
+own settings (those its registry entry lists). For many runs build the planner once with
+:func:`rpnn.planners.make_planner` (neural planners share loaded models through
+:func:`rpnn.inference.load_predictor`'s cache either way).
 """
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING
+from types import MappingProxyType
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from rpnn.errors import ConfigError
 from rpnn.guided import Guidance
 from rpnn.maps.grid import PlanningProblem
 from rpnn.oracle import resolve_c_star
 from rpnn.planners import make_planner
-from rpnn.planning import PlannerSpec, PlanResult, RRTStarConfig, Termination
-from rpnn.planning.samplers import DEFAULT_BIAS
+from rpnn.planning import PlanResult, Termination
 
 if TYPE_CHECKING:
     from rpnn.inference import RegionPredictor
 
-__all__ = ["plan"]
+__all__ = ["PlanSettings", "plan"]
+
+_DEFAULT = Termination()
+
+
+@dataclass(frozen=True)
+class PlanSettings:
+    """What a :func:`plan` call sets beyond its short form.
+
+    Parameters
+    ----------
+    termination : Termination, optional
+        When the run stops and what counts as success; replaces ``max_samples``,
+        ``epsilon`` and ``time_limit`` (give one or the other). ``Termination(epsilon=None)``
+        means no target cost: the whole budget runs and the oracle is not called.
+    guidance : Guidance, optional
+        Where a neural planner's model comes from and how it runs (checkpoint or loaded
+        predictor, backend, precision, threads); replaces ``checkpoint``.
+    planner : mapping
+        The planner's own settings, as :func:`rpnn.planners.make_planner` takes them:
+        ``region`` (ndarray (H, W), a mask or probabilities), and the entry's ``params``
+        (``bias``, ``step``, ``goal_radius``, ``rewire_factor``), each checked against
+        its range.
+    c_star : "auto", float or None
+        The optimal cost the target is relative to: ``"auto"`` computes it exactly
+        (:func:`rpnn.oracle.shortest_path`) when the termination has a target, a number
+        is used as given, ``None`` runs the whole budget (``success`` = solved).
+    record_tree : bool
+        Keep the tree's edges in ``result.tree`` (for plots).
+
+    Examples
+    --------
+    >>> PlanSettings(planner={"bias": 0.5}).planner["bias"]
+    0.5
+    """
+
+    termination: Termination | None = None
+    guidance: Guidance | None = None
+    planner: Mapping[str, Any] = field(default_factory=dict)
+    c_star: float | str | None = "auto"
+    record_tree: bool = False
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "planner", MappingProxyType(dict(self.planner)))
 
 
 def plan(
     problem: PlanningProblem,
     planner: str = "rrt-star",
     *,
-    c_star: float | str | None = "auto",
-    epsilon: float = 0.03,
-    max_samples: int = 5000,
-    time_limit: float | None = None,
     seed: int = 0,
-    bias: float = DEFAULT_BIAS,
-    region: np.ndarray | None = None,
+    max_samples: int | None = None,
+    epsilon: float | None = None,
+    time_limit: float | None = None,
     checkpoint: str | Path | RegionPredictor | None = None,
-    rrt: RRTStarConfig | None = None,
-    record_tree: bool = False,
-    backend: str = "auto",
-    precision: str = "auto",
-    threads: int | None = None,
+    settings: PlanSettings | None = None,
 ) -> PlanResult:
     """Plan a path for ``problem`` with a planner of :data:`rpnn.planners.PLANNERS`.
 
@@ -53,56 +98,42 @@ def plan(
         Map, start and goal.
     planner : str
         Registry name: ``"rrt-star"``, ``"informed-rrt-star"``, ``"rpnn-rrt-star"``
-        (region predicted by the bundled general RPNN, robust guidance), ``"rpnn-rrt-star-paper"``
-        (the paper's hard mask and fixed ``b_h``), ``"region-rrt-star"`` (needs
-        ``region``), ``"ompl-rrt-star"``, ...
-    c_star : "auto", float or None
-        Optimal cost: ``"auto"`` computes it exactly (:func:`rpnn.oracle.shortest_path`);
-        ``None`` means no early stop (the whole budget runs; ``success`` = solved).
-    epsilon : float
-        Stop, and count as success, at ``cost <= (1 + epsilon) c*`` (paper: 0.03).
-    max_samples : int
-        Sample budget (paper: 5 000).
-    time_limit : float, optional
-        Wall-clock limit in seconds.
+        (region predicted by the bundled general RPNN, robust guidance),
+        ``"rpnn-rrt-star-paper"`` (the paper's hard mask and fixed ``b_h``),
+        ``"region-rrt-star"`` (needs a region in ``settings``), ``"ompl-rrt-star"``, ...
     seed : int
         Seed of the run's ``numpy.random.Generator``; same seed, same result.
-    bias : float
-        Region sampling probability ``b_h`` of the region and neural planners (the robust
-        ``rpnn-rrt-star``'s largest share of guided samples).
-    region : ndarray of shape (H, W), bool or float, optional
-        Region for the region planners, a mask or probabilities in [0, 1] (thresholded at
-        0.5 by the mask planners); given to a neural planner it replaces the prediction.
+    max_samples : int, optional
+        Sample budget (default 5 000, the paper's).
+    epsilon : float, optional
+        Stop, and count as success, at ``cost <= (1 + epsilon) c*`` (default 0.03, the
+        paper's).
+    time_limit : float, optional
+        Wall-clock limit in seconds.
     checkpoint : str, path or RegionPredictor, optional
-        Weights of a neural planner: a ``.safetensors`` file, a run directory, or a loaded
-        predictor; ``None`` = the planner's bundled checkpoint. Loaded predictors are
-        cached per file in this process, so repeated calls do not reload.
-    rrt : RRTStarConfig, optional
-        Step, rewire factor, goal radius (defaults: :class:`~rpnn.planning.RRTStarConfig`).
-    record_tree : bool
-        Keep the tree's edges in ``result.tree`` (for plots).
-    backend : str
-        Inference backend of a neural planner: ``"auto"`` (the fastest installed),
-        ``"torch"``, ``"onnxruntime"`` or ``"openvino"`` (ignored for a loaded predictor).
-    precision : str
-        ``"auto"`` (float32 unless a reduced precision was verified for the model and
-        this CPU runs it), ``"f32"`` or ``"bf16"``.
-    threads : int, optional
-        Inference threads (default: ``$RPNN_THREADS``, else the physical cores).
+        A neural planner's weights, the one name the library uses for them (as in
+        :func:`rpnn.predict_region` and :func:`rpnn.load_predictor`): a ``.safetensors``
+        file, a run directory, a bundle's name or a loaded predictor; ``None`` = the
+        planner's bundled model. Loaded predictors are cached per file in this process.
+    settings : PlanSettings, optional
+        Everything else, as typed objects: the termination, the guidance, the planner's
+        own settings, ``c*`` and whether to keep the tree.
 
     Returns
     -------
     PlanResult
         ``path_xy`` (ndarray of shape (N, 2), cell units), ``cost``, ``success``,
-        ``samples``, ``time_s`` (planning only), ...; a neural planner adds ``region``
-        (ndarray of shape (H, W), bool) and ``extras`` with ``inference_time_s``,
-        ``total_time_s``, ``load_time_s``, ``region_cells``, ``backend``, ``precision``.
+        ``samples``, ``time_s`` (planning only), ...; a neural planner also sets
+        ``inference_time_s``, ``total_time_s``, ``load_time_s``, the region's arrival,
+        ``region`` (ndarray of shape (H, W), bool) and ``extras`` (``region_cells``,
+        ``backend``, ``precision``, ...).
 
     Raises
     ------
     ConfigError
-        Unknown planner, bad ``c_star``, ``epsilon`` or budget, region planner without a
-        region, a checkpoint for a planner that uses no model.
+        Unknown planner, a setting it does not take or out of range, bad ``c_star``,
+        ``epsilon`` or budget, both a short-form value and the typed object it stands for,
+        a region planner without a region, a checkpoint for a planner that uses no model.
     CheckpointError
         Missing or corrupt checkpoint, or no bundled one for the planner's model.
     BackendError
@@ -120,29 +151,54 @@ def plan(
     >>> res = rpnn.plan(problem, "rpnn-rrt-star", seed=0)
     >>> res.success, res.path_xy[0].tolist(), res.path_xy[-1].tolist()
     (True, [10.5, 5.5], [50.5, 5.5])
-    >>> bool(res.cost <= 1.03 * rpnn.oracle.shortest_path(problem).cost)
+    >>> bool(res.cost <= 1.03 * rpnn.shortest_path(problem).cost)
     True
     >>> res.region.shape, res.extras["region_cells"] > 0
     ((64, 64), True)
-    >>> rpnn.plan(problem, "rrt-star", c_star=None, max_samples=300).samples
+    >>> budget = PlanSettings(termination=rpnn.Termination(epsilon=None, max_samples=300))
+    >>> rpnn.plan(problem, "rrt-star", settings=budget).samples  # no target: no oracle call
     300
+    >>> slow = PlanSettings(planner={"step": 5.0}, c_star=120.0)
+    >>> rpnn.plan(problem, "region-rrt-star", settings=slow)
+    Traceback (most recent call last):
+    ...
+    rpnn.errors.ConfigError: planner 'region-rrt-star' needs a region: pass --region MASK.png
     """
+    settings = settings or PlanSettings()
+    termination = _termination(settings.termination, max_samples, epsilon, time_limit)
+    guidance = _guidance(settings.guidance, checkpoint)
     problem.check_reachable()
-    spec = PlannerSpec(
-        region=None if region is None else np.asarray(region),
-        bias=bias,
-        rrt=rrt or RRTStarConfig(),
-    )
-    if checkpoint is None or isinstance(checkpoint, (str, Path)):
-        guidance = Guidance(checkpoint, backend=backend, precision=precision, threads=threads)
-    else:
-        guidance = Guidance(predictor=checkpoint)
-    termination = Termination(epsilon, max_samples, time_limit)
-    return make_planner(planner, spec, guidance).solve(
+    built = make_planner(planner, guidance=guidance, **settings.planner)
+    c_star = settings.c_star if termination.epsilon is not None else None
+    return built.solve(
         problem,
         np.random.default_rng(seed),
         c_star=resolve_c_star(c_star, problem),
         termination=termination,
-        record_tree=record_tree,
+        record_tree=settings.record_tree,
         seed=seed,
     )
+
+
+def _termination(typed: Termination | None, max_samples, epsilon, time_limit) -> Termination:
+    short = {"max_samples": max_samples, "epsilon": epsilon, "time_limit": time_limit}
+    given = [k for k, v in short.items() if v is not None]
+    if typed is not None:
+        if given:
+            raise ConfigError(f"give {' and '.join(given)} or settings.termination, not both")
+        return typed
+    return Termination(
+        _DEFAULT.epsilon if epsilon is None else epsilon,
+        _DEFAULT.max_samples if max_samples is None else max_samples,
+        time_limit,
+    )
+
+
+def _guidance(typed: Guidance | None, checkpoint) -> Guidance | None:
+    if typed is not None and checkpoint is not None:
+        raise ConfigError("give checkpoint or settings.guidance, not both")
+    if typed is not None or checkpoint is None:
+        return typed
+    if isinstance(checkpoint, (str, Path)):
+        return Guidance(checkpoint)
+    return Guidance(predictor=checkpoint)

@@ -61,8 +61,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--bias",
         type=float,
-        default=DEFAULT_BIAS,
-        help=f"region sampling probability b_h ({DEFAULT_BIAS}; rpnn-rrt-star's largest share)",
+        help=f"region sampling probability b_h of the region and neural planners "
+        f"({DEFAULT_BIAS}; rpnn-rrt-star's largest share)",
     )
     p.add_argument("--max-samples", type=positive_int, default=5000, help="sample budget (5000)")
     p.add_argument("--epsilon", type=float, default=0.03, help="stop at (1+eps) c* (0.03)")
@@ -93,24 +93,35 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from rpnn.api import plan
+    from rpnn.api import PlanSettings, plan
+    from rpnn.guided import Guidance
     from rpnn.maps.io import load_mask_png, load_problem
     from rpnn.oracle import resolve_c_star
-    from rpnn.planning import RRTStarConfig
+    from rpnn.planners import planner_entry
+    from rpnn.planning import Termination
 
+    entry = planner_entry(args.planner)
     problem = load_problem(
         args.map, start_xy=args.start, goal_xy=args.goal, scen_path=args.scen,
         scen_index=args.index,
     )  # fmt: skip
     region = load_mask_png(args.region) if args.region else None
     c_star = resolve_c_star(args.c_star, problem)
-    result = plan(
-        problem, args.planner, c_star=c_star, epsilon=args.epsilon,
-        max_samples=args.max_samples, time_limit=args.time_limit, seed=args.seed,
-        bias=args.bias, region=region, checkpoint=args.checkpoint,
-        rrt=RRTStarConfig(step=args.step, goal_radius=args.goal_radius),
-        record_tree=bool(args.plot), **inference_kwargs(args),
+    own = {"step": args.step, "goal_radius": args.goal_radius}
+    if args.bias is not None:
+        own["bias"] = args.bias  # refused, with the valid settings, by a planner without one
+    if region is not None:
+        own["region"] = region
+    guidance = None
+    if entry.needs_model:
+        guidance = Guidance(args.checkpoint, **inference_kwargs(args))
+    elif args.checkpoint is not None:
+        guidance = Guidance(args.checkpoint)  # make_planner says which planners take one
+    settings = PlanSettings(
+        termination=Termination(args.epsilon, args.max_samples, args.time_limit),
+        guidance=guidance, planner=own, c_star=c_star, record_tree=bool(args.plot),
     )  # fmt: skip
+    result = plan(problem, args.planner, seed=args.seed, settings=settings)
     if args.plot:
         from rpnn.viz import save_problem_figure
 
@@ -141,11 +152,12 @@ def _print_summary(result, c_star: float | None) -> None:
             f"first solution after {result.first_solution_samples} samples "
             f"({1e3 * (result.first_solution_time_s or 0):.1f} ms)"
         )
-    if "inference_time_s" in result.extras:
+    if result.inference_time_s is not None:
         x = result.extras
         ran = f" ({x['backend']}, {x['precision']})" if x.get("backend") else ""
         print(
             f"{x['model']} region: {x['region_cells']} cells; inference{ran} "
-            f"{1e3 * x['inference_time_s']:.1f} ms + planning {1e3 * result.time_s:.1f} ms "
-            f"= total {1e3 * x['total_time_s']:.1f} ms (model load {1e3 * x['load_time_s']:.0f} ms)"
+            f"{1e3 * result.inference_time_s:.1f} ms + planning {1e3 * result.time_s:.1f} ms "
+            f"= total {1e3 * result.total_time_s:.1f} ms "
+            f"(model load {1e3 * result.load_time_s:.0f} ms)"
         )

@@ -26,13 +26,13 @@ _LABELS = ("RRT*", "RPNN-RRT*")
 
 
 def _total(result) -> float:
-    return float(result.extras.get("total_time_s", result.time_s))
+    return float(result.total_time_s)
 
 
 _PICK = {
     "total": _total,
     "vertices": lambda r: r.vertices,
-    "inference": lambda r: r.extras.get("inference_time_s", 0.0),
+    "inference": lambda r: r.inference_time_s or 0.0,
 }
 
 
@@ -199,7 +199,7 @@ def _report(rows, *, seed, runs, predictor, checkpoint, command, seconds: float)
 
     ours = [x for r in rows for x in r.results["rpnn-rrt-star"]]
     theirs = [x for r in rows for x in r.results["rrt-star"]]
-    inference = float(np.median([x.extras.get("inference_time_s", 0.0) for x in ours]))
+    inference = float(np.median([x.inference_time_s or 0.0 for x in ours]))
     planning = float(np.median([x.time_s for x in ours]))
     pooled = [float(np.median([_total(x) for x in runs_])) for runs_ in (theirs, ours)]
     lines = [

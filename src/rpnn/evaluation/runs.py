@@ -62,8 +62,8 @@ def plan_record(planner, problem, c_star: float, seed: int, termination: Termina
         problem, np.random.default_rng(seed), c_star=c_star if stop_at_target else None,
         termination=termination, record_tree=record_tree, seed=seed,
     )  # fmt: skip
-    inference = float(res.extras.get("inference_time_s", 0.0))
-    total = float(res.extras.get("total_time_s", inference + res.time_s))
+    inference = float(res.inference_time_s or 0.0)
+    total = float(res.total_time_s)
     solved = math.isfinite(res.cost)
     success = res.success if stop_at_target else res.cost <= termination.target(c_star)
     return {

@@ -37,15 +37,16 @@ torch loads only then). A ``spec.region``
 loaded, ``inference_time_s`` is 0): the same planner then runs on, e.g., the ground-truth
 region.
 
-Timing (docs/architecture.md): ``PlanResult.time_s`` is planning (repair included);
-``extras`` adds ``inference_time_s`` (region prediction, from encoding the input to the
-probabilities at map resolution), ``total_time_s`` (their sum), ``load_time_s`` (the
-one-off model load and compile, the same on every result of one predictor once it has
-seen the map shape), ``region_cells`` (free cells in the region sampled from),
-``model``, ``backend`` and ``precision`` (how the network ran,
-:mod:`rpnn.inference.backends`); a repairing planner also ``region_connected`` (whether
-the region joined start and goal before the repair), ``repair_cells`` and
-``repair_time_s``.
+Timing (docs/architecture.md): ``PlanResult.time_s`` is planning (repair included), and
+the result's typed fields add ``inference_time_s`` (region prediction, from encoding the
+input to the probabilities at map resolution), ``total_time_s`` (their sum),
+``load_time_s`` (the one-off model load and compile, the same on every result of one
+predictor once it has seen the map shape) and when the region reached the sampler
+(``region_arrival_s``, ``region_arrival_samples``). ``extras`` holds ``region_cells``
+(free cells in the region sampled from), ``model``, ``backend``, ``precision`` and
+``threads`` (how the network ran, :mod:`rpnn.inference.backends`); a repairing planner
+also ``region_connected`` (whether the region joined start and goal before the repair),
+``repair_cells`` and ``repair_time_s``.
 """
 
 from __future__ import annotations
@@ -219,7 +220,7 @@ class NeuralPlanner:
     >>> res = planner.solve(problem, np.random.default_rng(0), c_star=c_star)
     >>> res.success, res.region.shape, res.extras["model"]
     (True, (64, 64), 'rpnn')
-    >>> res.extras["total_time_s"] == res.extras["inference_time_s"] + res.time_s
+    >>> res.total_time_s == res.inference_time_s + res.time_s
     True
     """
 
@@ -298,10 +299,12 @@ class NeuralPlanner:
         Returns
         -------
         PlanResult
-            ``time_s`` is planning only (repair included); ``extras`` has
-            ``inference_time_s``, ``total_time_s``, ``load_time_s``, ``region_cells``,
-            ``model``, ``backend``, ``precision`` and ``threads`` (``None`` for a given region),
-            and the repair's figures; ``region`` is the mask sampled from.
+            ``time_s`` is planning only (repair included); ``inference_time_s``,
+            ``load_time_s``, ``region_arrival_s`` and ``region_arrival_samples`` are set
+            (``total_time_s`` is their sum with ``time_s``); ``extras`` has
+            ``region_cells``, ``model``, ``backend``, ``precision`` and ``threads``
+            (``None`` for a given region), and the repair's figures; ``region`` is the
+            mask sampled from.
         """
         runtime = {"backend": None, "precision": None, "threads": None}
         if self.spec.region is not None:
@@ -323,15 +326,17 @@ class NeuralPlanner:
         plan_time = res.time_s + repair_time
         extras = {
             **res.extras,
-            "inference_time_s": inference,
-            "total_time_s": inference + plan_time,
-            "load_time_s": load,
             "region_cells": cells,
             "model": self.model,
             **runtime,
             **({"repair_time_s": repair_time, **repair_extras} if repair_extras else {}),
         }
-        return dataclasses.replace(res, time_s=plan_time, extras=extras, region=as_mask(prob))
+        return dataclasses.replace(
+            res, time_s=plan_time, extras=extras, region=as_mask(prob),
+            inference_time_s=inference, load_time_s=load,
+            # Planning starts once the region is there, so it arrives before any sample.
+            region_arrival_s=inference, region_arrival_samples=0,
+        )  # fmt: skip
 
     def _repair(self, problem: PlanningProblem, prob: np.ndarray) -> tuple[np.ndarray, dict]:
         """The probabilities after the row's repair, and the repair's figures (none without)."""

@@ -272,7 +272,7 @@ def resize_to_map(prob: np.ndarray, map_shape: tuple[int, int]) -> np.ndarray:
 
 def predict_region(
     problem: PlanningProblem,
-    model: RegionPredictor | str | Path | None = None,
+    checkpoint: RegionPredictor | str | Path | None = None,
     threshold: float = 0.5,
     *,
     backend: str = "auto",
@@ -284,10 +284,12 @@ def predict_region(
     Parameters
     ----------
     problem : PlanningProblem
-    model : RegionPredictor, str, path or None
-        A loaded predictor; a checkpoint (``.safetensors`` or run directory); the name of
-        a bundle (``"rpnn-general"``, ``"rpnn"``, see :data:`rpnn.weights.BUNDLED`); or
-        ``None`` for the library's default, the general RPNN.
+    checkpoint : RegionPredictor, str, path or None
+        Where the weights come from, the one name :func:`rpnn.plan` and
+        :func:`load_predictor` use too: a loaded predictor; a ``.safetensors`` file or run
+        directory; the name of a bundle (``"rpnn-general"``, ``"rpnn"``, see
+        :data:`rpnn.weights.BUNDLED`); or ``None`` for the library's default, the general
+        RPNN.
     threshold : float
         Probability at or above which a cell is in the region.
     backend, precision, threads
@@ -305,18 +307,18 @@ def predict_region(
     BackendError
         If an explicit backend or precision cannot run here.
     """
-    if not isinstance(model, RegionPredictor):
-        model = load_predictor(model, backend=backend, precision=precision, threads=threads)
-    return model.predict(problem, threshold)
+    predictor = load_predictor(checkpoint, backend=backend, precision=precision, threads=threads)
+    return predictor.predict(problem, threshold)
 
 
-def load_predictor(checkpoint: str | Path | None = None, model: str = "rpnn", *,
-                   backend: str = "auto", precision: str = "auto",
+def load_predictor(checkpoint: RegionPredictor | str | Path | None = None, model: str = "rpnn",
+                   *, backend: str = "auto", precision: str = "auto",
                    threads: int | None = None) -> RegionPredictor:  # fmt: skip
-    """A loaded predictor for ``checkpoint`` (as in :func:`resolve_checkpoint`) on a backend
-    (as in :func:`rpnn.inference.backends.open_runner`), cached per file, modification
-    time, backend, precision and thread count in this process, so repeated calls do not
-    reload.
+    """A loaded predictor for ``checkpoint`` (as in :func:`resolve_checkpoint`; a loaded
+    predictor is returned as it is) on a backend (as in
+    :func:`rpnn.inference.backends.open_runner`), cached per file, modification time,
+    backend, precision and thread count in this process, so repeated calls do not
+    reload. ``model`` is the architecture whose bundled checkpoint ``None`` stands for.
 
     Raises
     ------
@@ -325,6 +327,8 @@ def load_predictor(checkpoint: str | Path | None = None, model: str = "rpnn", *,
     BackendError
         If an explicit backend or precision cannot run here.
     """
+    if isinstance(checkpoint, RegionPredictor):
+        return checkpoint
     path = resolve_checkpoint(checkpoint, model).resolve()
     stamp = path.stat().st_mtime_ns if path.exists() else -1
     return _cached_predictor(str(path), stamp, backend, precision, requested_threads(threads))

@@ -15,7 +15,7 @@ Examples
 >>> STEP.check(-1.0)
 Traceback (most recent call last):
 ...
-rpnn.errors.ConfigError: step must be in (0, inf), got -1.0
+rpnn.errors.ConfigError: step (steer length in cells) must be in (0, inf), got -1.0
 """
 
 from __future__ import annotations
@@ -81,8 +81,9 @@ class Param:
         if not (above and below):
             lo = "(" if self.low_open else "["
             hi = ")" if self.high_open else "]"
+            what = f" ({self.help})" if self.help else ""
             raise ConfigError(
-                f"{self.name} must be in {lo}{self.low:g}, {self.high:g}{hi}, got {value!r}"
+                f"{self.name}{what} must be in {lo}{self.low:g}, {self.high:g}{hi}, got {value!r}"
             )
         return v
 
@@ -108,8 +109,8 @@ REWIRE_FACTOR = Param(
     help="k_rrt (or gamma) over its asymptotic-optimality minimum; >= 1",
 )  # fmt: skip
 BIAS = Param(
-    "bias", DEFAULT_BIAS, 0.0, 1.0,
-    help="region sampling probability b_h (the robust planner's largest guided share)",
+    "bias", DEFAULT_BIAS, 0.0, 1.0, low_open=False, high_open=False,
+    help="region sampling probability b_h",
 )  # fmt: skip
 #: The RRT* settings every planner of ours takes (and the OMPL adapters map to theirs).
 RRT_PARAMS = (STEP, GOAL_RADIUS, REWIRE_FACTOR)
@@ -170,6 +171,10 @@ class PlannerEntry:
     def samples_region(self) -> bool:
         """Whether it samples a region at all (given or predicted)."""
         return self.needs != "nothing"
+
+    def takes(self, name: str) -> bool:
+        """Whether ``name`` is one of its settings."""
+        return any(p.name == name for p in self.params)
 
     def param(self, name: str) -> Param:
         """The setting ``name``, or a :class:`~rpnn.errors.ConfigError` listing them."""

@@ -46,10 +46,21 @@ class PlanResult:
         Tree edges ``[[x0, y0], [x1, y1]]`` for plots, when requested.
     extras : dict
         Planner-specific figures (e.g. OMPL's callback time; a neural planner's
-        ``inference_time_s``, ``total_time_s``, ``load_time_s``, ``region_cells``,
-        ``model``). They join :meth:`to_dict`'s keys.
+        ``region_cells``, ``model``, ``backend``, ``precision``, ``threads``). They join
+        :meth:`to_dict`'s keys.
     region : ndarray of shape (H, W), bool or None
         The region mask a neural planner sampled from (for plots; not in :meth:`to_dict`).
+    inference_time_s : float or None
+        Region prediction by a model, from encoding the input to the probabilities at map
+        resolution (0 when a neural planner was given its region); ``None`` for a planner
+        that uses no model. Not part of ``time_s``.
+    load_time_s : float or None
+        The model's one-off load and compile (``None`` without a model).
+    region_arrival_s : float or None
+        Seconds after the run started at which the region reached the sampler (``None``
+        when no region was predicted).
+    region_arrival_samples : int or None
+        Samples drawn before the region arrived (0 when planning waited for it).
     """
 
     planner: str
@@ -69,6 +80,15 @@ class PlanResult:
     tree: np.ndarray | None = None
     extras: dict = field(default_factory=dict)
     region: np.ndarray | None = None
+    inference_time_s: float | None = None
+    load_time_s: float | None = None
+    region_arrival_s: float | None = None
+    region_arrival_samples: int | None = None
+
+    @property
+    def total_time_s(self) -> float:
+        """Planning plus the region's inference: what a user waits for."""
+        return self.time_s + (self.inference_time_s or 0.0)
 
     @property
     def solved(self) -> bool:
@@ -90,6 +110,12 @@ class PlanResult:
             "target_cost": float(self.target_cost) if np.isfinite(self.target_cost) else None,
             "seed": self.seed,
         }
+        if self.inference_time_s is not None:
+            d["inference_time_s"] = float(self.inference_time_s)
+            d["total_time_s"] = float(self.total_time_s)
+        for name in ("load_time_s", "region_arrival_s", "region_arrival_samples"):
+            if getattr(self, name) is not None:
+                d[name] = getattr(self, name)
         d.update({k: v for k, v in self.extras.items() if k not in d})
         if with_trace:
             d["trace"] = {

@@ -13,13 +13,14 @@ import threading
 import numpy as np
 from PIL import Image
 
-from rpnn.api import plan
+from rpnn.api import PlanSettings, plan
 from rpnn.errors import ConfigError
 from rpnn.maps.families import FAMILIES, MIN_SIDE, generate_map, sample_problem
 from rpnn.maps.grid import GridMap, PlanningProblem
 from rpnn.maps.io import render_problem_rgb
 from rpnn.oracle import default_region_radius, region_mask, resolve_c_star, shortest_path
 from rpnn.planners import PLANNERS, make_planner, planner_entry
+from rpnn.planning import Termination
 from rpnn.serve.codec import (
     check_side,
     decode_map,
@@ -120,14 +121,18 @@ def plan_run(body: PlanIn, config: ServeConfig) -> dict:
     c_star = resolve_c_star("auto" if body.c_star is None else body.c_star, problem)
     time_limit = min(body.time_limit or config.max_time_s, config.max_time_s)
     region = _region(body.region, problem)
-    kwargs = dict(c_star=c_star, epsilon=body.epsilon, max_samples=body.max_samples,
-                  time_limit=time_limit, seed=body.seed, bias=body.bias,
-                  record_tree=body.tree, region=region)  # fmt: skip
+    own = {"region": region} if region is not None else {}
+    if entry.takes("bias"):  # the page sends b_h for every planner; only some take it
+        own["bias"] = body.bias
+    settings = PlanSettings(
+        termination=Termination(body.epsilon, body.max_samples, time_limit),
+        planner=own, c_star=c_star, record_tree=body.tree,
+    )  # fmt: skip
     if entry.needs_model:
         with _MODEL_LOCK:
-            result = plan(problem, body.planner, **kwargs)
+            result = plan(problem, body.planner, seed=body.seed, settings=settings)
     else:
-        result = plan(problem, body.planner, **kwargs)
+        result = plan(problem, body.planner, seed=body.seed, settings=settings)
     record = result.to_dict()
     record["c_star"] = c_star
     record["epsilon"] = body.epsilon
