@@ -24,7 +24,7 @@ from the probability map (``p^2``, informed once a solution exists) or from the 
 sampler, the map's share falling from ``b_h`` towards 0.2 while its batches do not find
 or improve a solution (:class:`rpnn.planning.samplers.AdaptiveShare`). A wrong region
 costs it little and it keeps RRT*'s guarantees whatever the region
-(docs/architecture.md, "the floor"). ``rpnn-rrt-star-paper`` is the paper's planner
+(docs/theory.md, "the floor"). ``rpnn-rrt-star-paper`` is the paper's planner
 (§3.3: a hard mask, a fixed ``b_h``); ``rpnn reproduce`` runs it for the paper's tables,
 and the baselines (UNet, NEED, MPT) are run the paper's way too.
 

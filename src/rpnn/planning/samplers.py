@@ -448,7 +448,7 @@ class AdaptiveShare:
     is back at ``high``), and beyond ``horizon`` samples never exceeds ``high horizon / n``
     whatever happens: at most ``O(log n)`` of the first ``n`` samples are guided, so the
     planner's samples become those of its base sampler as ``n`` grows
-    (docs/architecture.md, "the floor").
+    (docs/theory.md, "the floor").
 
     The defaults were chosen on CEMP validation problems, off-distribution maps and wrong
     regions (``benchmarks/robust_guidance.py``; BENCHMARKS.md, "Robust guidance").
