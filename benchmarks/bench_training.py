@@ -178,22 +178,31 @@ def run_step(args) -> None:
 def _child(args) -> None:
     """Run one training in this process, timing the optimisation steps."""
     from rpnn.commands.train import build_config
-    from rpnn.training import loop, train
+    from rpnn.training import train
 
-    step_time = [0.0]
-    real_step = loop._Run._step
+    # A step of the loop runs from the optimiser's zero_grad to the scheduler's step; the
+    # scheduler's first step, in its constructor, has no zero_grad before it.
+    step_time, started = [0.0], [None]
+    adam, schedule = torch.optim.Adam, torch.optim.lr_scheduler.CosineAnnealingWarmRestarts
+    real_zero_grad, real_schedule = adam.zero_grad, schedule.step
 
-    def timed(self, epoch, i, batch):
-        t0 = time.perf_counter()
+    def start(self, *a, **kw):
+        started[0] = time.perf_counter()
+        return real_zero_grad(self, *a, **kw)
+
+    def stop(self, *a, **kw):
         try:
-            return real_step(self, epoch, i, batch)
+            return real_schedule(self, *a, **kw)
         finally:
-            step_time[0] += time.perf_counter() - t0
+            if started[0] is not None:
+                step_time[0] += time.perf_counter() - started[0]
+                started[0] = None
 
-    loop._Run._step = timed
+    adam.zero_grad, schedule.step = start, stop
     ns = argparse.Namespace(
         preset="cpu", model="rpnn", width=None, variant=None, loss=None, resolution=None,
-        encoding=None, epochs=args.epochs, batch=None, lr=None, workers=None, seed=None,
+        encoding=None, label=None, mark_radius=None, symmetries=None, fresh_pairs=None,
+        epochs=args.epochs, batch=None, lr=None, workers=None, seed=None,
         device="cpu", no_amp=args.f32, no_channels_last=args.f32,
     )  # fmt: skip
     result = train(args.data, build_config(ns), args.out, progress=False)

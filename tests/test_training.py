@@ -199,7 +199,8 @@ def test_resume_equals_uninterrupted(tiny_data, tmp_path, monkeypatch):
     (tmp_path / "resumed" / "last.safetensors").unlink()
     resumed = train(tiny_data, cfg, tmp_path / "resumed", resume=True, progress=False)
 
-    for name in ("last.safetensors", "best.safetensors"):
+    # The weights, and the resume points too: Adam's moments and the RNG states.
+    for name in ("last.safetensors", "best.safetensors", "last.state.safetensors"):
         _assert_same_weights(tmp_path / "straight" / name, tmp_path / "resumed" / name)
     keys = ("epoch", "iter", "lr", "train_loss", "val_dice")
     assert [{k: h[k] for k in keys} for h in resumed["history"]] == [

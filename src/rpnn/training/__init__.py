@@ -1,16 +1,21 @@
 """Training region-prediction models: losses, metrics, the loop, run directories, presets.
 
 * :mod:`rpnn.training.losses` -- purity-weighted BCE, Dice, purity, deep supervision,
-  the hybrid loss and the named presets of the paper's Table 2.
+  the hybrid loss and the named presets of the paper's Table 2 (a package: terms,
+  config, presets, total).
 * :mod:`rpnn.training.metrics` -- Dice, IoU, precision, recall, path coverage,
   connectivity on boolean masks.
 * :mod:`rpnn.training.config` -- :class:`TrainConfig` and the YAML presets
   (``configs/train/cpu.yaml``, ``paper.yaml``).
 * :mod:`rpnn.training.loop` -- :func:`train` (Adam + cosine warm restarts, validation
-  Dice, resume, CUDA + AMP, ``torchrun`` DDP, see :mod:`rpnn.training.distributed`).
+  Dice, resume, CUDA + AMP, ``torchrun`` DDP, see :mod:`rpnn.training.distributed`),
+  its epoch and step loop in one function.
+* :mod:`rpnn.training.prepare` -- the loop's set-up: datasets, model, optimiser,
+  loaders, the per-epoch seeds.
 * :mod:`rpnn.training.rundir` -- what a run directory holds (best/last weights, resume
   point, ``config.json``, logs) and when a run may start or resume in it.
-* :mod:`rpnn.training.resume` -- the resume point (optimiser, scheduler, RNG states).
+* :mod:`rpnn.training.resume` -- the resume point (optimiser, scheduler, RNG states,
+  the loop state).
 * :mod:`rpnn.training.logs` -- ``log.csv`` and TensorBoard.
 
 The weights themselves (save, load, :func:`load_model`) are

@@ -34,6 +34,8 @@ __all__ = [
     "broadcast_buffers",
     "cleanup",
     "init_distributed",
+    "mean_over_ranks",
+    "wrap_model",
 ]
 
 
@@ -146,6 +148,19 @@ def all_reduce_sum(info: DistInfo, values: list[float]) -> list[float]:
     return [float(v) for v in t.cpu()]
 
 
+def mean_over_ranks(info: DistInfo, sums: dict[str, float], n: int) -> dict[str, float]:
+    """Means over every rank's samples, from each rank's ``sums`` over its ``n`` samples.
+
+    Examples
+    --------
+    >>> mean_over_ranks(DistInfo(), {"loss": 6.0}, 3)
+    {'loss': 2.0}
+    """
+    keys = sorted(sums)
+    reduced = all_reduce_sum(info, [sums[k] for k in keys] + [float(n)])
+    return {k: v / reduced[-1] for k, v in zip(keys, reduced[:-1], strict=True)}
+
+
 def broadcast_buffers(info: DistInfo, module: torch.nn.Module) -> None:
     """Copy rank 0's buffers (e.g. batch-norm running statistics) to every rank."""
     if info.distributed:
@@ -156,3 +171,23 @@ def broadcast_buffers(info: DistInfo, module: torch.nn.Module) -> None:
 def any_rank(info: DistInfo, flag: bool) -> bool:
     """Whether ``flag`` is true on at least one rank (e.g. "I failed, stop everyone")."""
     return all_reduce_sum(info, [1.0 if flag else 0.0])[0] > 0
+
+
+def wrap_model(info: DistInfo, model: torch.nn.Module) -> torch.nn.Module:
+    """``model`` wrapped in :class:`~torch.nn.parallel.DistributedDataParallel` when
+    distributed (``model`` itself otherwise); the wrapper broadcasts rank 0's weights.
+
+    Load resumed weights into ``model`` before wrapping it.
+    """
+    if not info.distributed:
+        return model
+    from torch.nn.parallel import DistributedDataParallel
+
+    # static_graph: the same parameters take part in every iteration, so DDP copes with
+    # parameters that a loss leaves without gradient (e.g. unused side heads) without
+    # find_unused_parameters' per-iteration graph traversal.
+    return DistributedDataParallel(
+        model,
+        device_ids=[info.device.index] if info.device.type == "cuda" else None,
+        static_graph=True,
+    )

@@ -13,6 +13,7 @@ state and the loop state (epoch, iteration, best score, history) as JSON.
 from __future__ import annotations
 
 import json
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import torch
@@ -32,6 +33,7 @@ __all__ = [
     "LAST_STATE",
     "LAST_STATE_JSON",
     "STATE_KEY",
+    "LoopState",
     "load_training_state",
     "read_training_state",
     "save_training_state",
@@ -42,6 +44,53 @@ LAST_STATE_JSON = "last.state.json"
 
 #: Metadata key of the JSON state inside ``last.state.safetensors``.
 STATE_KEY = "rpnn_state"
+
+
+@dataclass
+class LoopState:
+    """Where a run stands: the loop state saved after every epoch, restored on resume.
+
+    Attributes
+    ----------
+    epoch : int
+        Epochs done.
+    iter : int
+        Optimisation steps done (over all epochs).
+    elapsed_s : float
+        Training time so far (wall clock, summed over the run's sittings).
+    best : dict
+        ``{"epoch", "val_dice"}`` of the best validation so far (``None`` before one).
+    history : list of dict
+        One entry per epoch done (see :func:`rpnn.training.loop.train`).
+    """
+
+    epoch: int = 0
+    iter: int = 0
+    elapsed_s: float = 0.0
+    best: dict = field(default_factory=lambda: {"epoch": None, "val_dice": None})
+    history: list[dict] = field(default_factory=list)
+
+    def to_json(self, **more) -> dict:
+        """The ``extra`` of :func:`save_training_state`: these fields, then ``more``."""
+        return {
+            "epoch": self.epoch,
+            "iter": self.iter,
+            "elapsed_s": self.elapsed_s,
+            "best": self.best,
+            "history": self.history,
+            **more,
+        }
+
+    @classmethod
+    def from_json(cls, state: dict) -> LoopState:
+        """The loop state in what :func:`load_training_state` returns."""
+        return cls(
+            int(state["epoch"]),
+            int(state["iter"]),
+            float(state["elapsed_s"]),
+            dict(state["best"]),
+            list(state["history"]),
+        )
 
 
 def _optimizer_parts(optimizer: torch.optim.Optimizer) -> tuple[dict, dict]:

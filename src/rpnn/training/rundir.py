@@ -34,7 +34,7 @@ from rpnn.errors import CheckpointError, ConfigError, DatasetError, RpnnError
 from rpnn.fileio import atomic_write_json
 from rpnn.models.checkpoint import BEST, CONFIG, LAST, read_info, save_weights
 from rpnn.training.config import RESUMABLE_FIELDS, TrainConfig
-from rpnn.training.resume import LAST_STATE, LAST_STATE_JSON
+from rpnn.training.resume import LAST_STATE, LAST_STATE_JSON, save_training_state
 
 __all__ = [
     "BEST",
@@ -50,6 +50,7 @@ __all__ = [
     "read_run",
     "run_record",
     "save_best",
+    "save_epoch",
     "save_last",
     "start_fresh",
 ]
@@ -231,3 +232,32 @@ def save_last(out: Path, model: torch.nn.Module, rec: dict) -> None:
     """``last.safetensors`` and ``config.json`` of the epoch ``rec`` describes."""
     save_weights(out / LAST, model, {**rec, "checkpoint": "last"})
     _write_record(out, rec)
+
+
+def save_epoch(
+    out: Path, model: torch.nn.Module, rec: dict, *, is_best: bool, resume_point: dict | None
+) -> None:
+    """The files of the epoch that ``rec`` (:func:`run_record`) describes.
+
+    The order keeps the run resumable whenever an interruption hits: ``best.safetensors``,
+    then the resume point (one self-contained file), then the copies for users
+    (``last.safetensors``, ``config.json``), which a resume brings up to date if they were
+    left one epoch behind (:func:`last_is_stale`).
+
+    Parameters
+    ----------
+    out : Path
+    model : nn.Module
+    rec : dict
+    is_best : bool
+        Also write ``best.safetensors``.
+    resume_point : dict or None
+        The keyword arguments of :func:`rpnn.training.resume.save_training_state` but
+        ``model`` (``optimizer``, ``scheduler``, ``scaler``, ``extra``); ``None`` writes
+        the copies only.
+    """
+    if is_best:
+        save_best(out, model, rec)
+    if resume_point is not None:
+        save_training_state(out, model=model, **resume_point)
+    save_last(out, model, rec)
