@@ -10,7 +10,7 @@ from rpnn.data import CempDataset
 from rpnn.evaluation.regions import evaluate_split
 from rpnn.inference import RegionPredictor, predict_region
 from rpnn.maps.io import load_mask_png, save_map_png
-from rpnn.training.metrics import dice
+from rpnn.metrics import dice
 
 
 @pytest.fixture(scope="module")

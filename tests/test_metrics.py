@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from rpnn.geometry.collision import segment_is_free
-from rpnn.training import metrics as M
+from rpnn import metrics as M
 
 
 def b(rows) -> np.ndarray:

@@ -25,7 +25,7 @@ from rpnn.errors import ConfigError, InvalidProblemError
 from rpnn.maps import GridMap, PlanningProblem
 from rpnn.planning._grid import cheapest_path
 from rpnn.planning.repair import RegionRepair, region_connects
-from rpnn.training.metrics import connectivity
+from rpnn.metrics import connectivity
 
 
 def _corridor_problem():

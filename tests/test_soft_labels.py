@@ -61,7 +61,7 @@ def test_unknown_label_rule_is_refused():
 
 def test_predictions_are_zero_on_obstacles_and_the_ceiling_follows_the_rule(tiny_run, tiny_data):
     from rpnn.data.reader import CempDataset
-    from rpnn.training.metrics import dice
+    from rpnn.metrics import dice
 
     run, _ = tiny_run
     predictor = RegionPredictor.load(run, backend="torch")

@@ -22,7 +22,7 @@ from rpnn.errors import CheckpointError, ConfigError
 from rpnn.models import ModelConfig, build_model
 from rpnn.training import TrainConfig, list_presets, load_model, load_preset, rundir, train
 from rpnn.training import loop as loop_mod
-from rpnn.training.metrics import dice
+from rpnn.metrics import dice
 from rpnn.training.precision import recorded_mode
 
 

@@ -2,11 +2,11 @@
 
 :func:`iter_region_metrics` predicts a batch of problems at map resolution (the network's
 output upsampled, set to 0 on obstacles, thresholded) and scores each sample with
-:func:`rpnn.training.metrics.evaluate_sample` on free space (the label holds free cells
+:func:`rpnn.metrics.evaluate_sample` on free space (the label holds free cells
 only), beside the *ceiling*: the same scores for the prediction a perfect network would
 make (its training label, resampled and post-processed like a prediction; issue #15).
 :func:`evaluate_split` summarises those rows over a dataset split with
-:func:`rpnn.training.metrics.summarise`, and
+:func:`rpnn.metrics.summarise`, and
 :func:`evaluate_checkpoint` does so for a checkpoint file (``rpnn evaluate``) on any
 inference backend. :func:`compare_backends` measures how far each backend and precision
 is from the torch float32 reference (mask agreement, Dice): the accuracy rule of
@@ -61,7 +61,7 @@ def iter_region_metrics(ds, predictor, indices: Sequence[int], *, batch: int = 1
         (bool), at map resolution on free space (predictions are 0 on obstacles, labels
         hold free cells only), and the ceiling's scores.
     """
-    from rpnn.training.metrics import METRICS, evaluate_sample
+    from rpnn.metrics import METRICS, evaluate_sample
 
     for lo in range(0, len(indices), batch):
         samples = [ds[int(i)] for i in indices[lo : lo + batch]]
@@ -102,14 +102,14 @@ def evaluate_split(data, predictor, split: str = "test", *, batch: int = 16,
     Returns
     -------
     dict
-        :func:`rpnn.training.metrics.summarise` of the per-sample metrics: ``count``,
+        :func:`rpnn.metrics.summarise` of the per-sample metrics: ``count``,
         ``dice_mean``, ``dice_std``, ``iou``, ``precision``, ``recall``,
         ``path_coverage``, ``connectivity`` and the ``ceiling_*`` scores.
     """
     from tqdm.auto import tqdm
 
     from rpnn.data.reader import CempDataset
-    from rpnn.training.metrics import summarise
+    from rpnn.metrics import summarise
 
     ds = data if isinstance(data, CempDataset) else CempDataset(data)
     indices = ds.split_indices(split)[:limit]
@@ -263,7 +263,7 @@ def compare_backends(data, checkpoint: str | Path, runs: Sequence[tuple[str, str
     from rpnn.data.reader import CempDataset
     from rpnn.inference import RegionPredictor
     from rpnn.inference.precision import meets_rule
-    from rpnn.training.metrics import dice
+    from rpnn.metrics import dice
 
     ds = data if isinstance(data, CempDataset) else CempDataset(data)
     indices = ds.split_indices(split)[:limit]

@@ -1,10 +1,10 @@
-"""Training region-prediction models: losses, metrics, the loop, run directories, presets.
+"""Training region-prediction models: losses, the loop, run directories, presets.
 
 * :mod:`rpnn.training.losses` -- purity-weighted BCE, Dice, purity, deep supervision,
   the hybrid loss and the named presets of the paper's Table 2 (a package: terms,
   config, presets, total).
-* :mod:`rpnn.training.metrics` -- Dice, IoU, precision, recall, path coverage,
-  connectivity on boolean masks.
+* The region metrics (Dice, IoU, precision, recall, path coverage, connectivity) are
+  :mod:`rpnn.metrics`, one layer down, shared with the evaluation.
 * :mod:`rpnn.training.config` -- :class:`TrainConfig` and the YAML presets
   (``configs/train/cpu.yaml``, ``paper.yaml``).
 * :mod:`rpnn.training.loop` -- :func:`train` (Adam + cosine warm restarts, validation

@@ -11,7 +11,7 @@ What one run does (paper §4.1 where it says, our choices where it does not):
   epoch, as PyTorch documents: iteration ``i`` of ``n`` in epoch ``e`` runs at the rate
   of ``t = e + i / n``. Optional gradient-norm clipping.
 * **Validation.** After every ``val_every`` epochs (and the last): mean over validation
-  samples of the Dice coefficient (:func:`rpnn.training.metrics.dice`) between
+  samples of the Dice coefficient (:func:`rpnn.metrics.dice`) between
   ``sigmoid(logits) > 0.5`` and the label, both at the training resolution.
 * **Checkpoints.** ``best.safetensors`` (highest validation Dice so far) and
   ``last.safetensors`` + ``last.state.*`` after every epoch, ``config.json`` and
@@ -65,7 +65,7 @@ from rpnn.training import rundir
 from rpnn.training.config import TrainConfig
 from rpnn.training.logs import TrainingLog
 from rpnn.training.losses import LABEL_POOLING, total_loss
-from rpnn.training.metrics import dice
+from rpnn.metrics import dice
 from rpnn.training.precision import Mode, resolve_mode
 from rpnn.training.resume import LoopState, load_training_state
 

@@ -40,8 +40,8 @@ def collect_method(ctx: Context, ds, method: str, predictor, model: str) -> None
 
 
 def summarise(records: list[dict]) -> dict:
-    """Per method (and per method and family): ``rpnn.training.metrics.summarise`` keys."""
-    from rpnn.training.metrics import summarise as summarise_metrics
+    """Per method (and per method and family): ``rpnn.metrics.summarise`` keys."""
+    from rpnn.metrics import summarise as summarise_metrics
 
     def rows(rs):
         return [{k: r[k] for k in METRIC_KEYS if k in r} for r in rs]

@@ -25,7 +25,7 @@ summarise = _panels.summarise
 
 
 def collect(ctx: Context) -> None:
-    from rpnn.training.metrics import evaluate_sample
+    from rpnn.metrics import evaluate_sample
 
     cfg = ctx.config
     models = [m for m in MODELS if m in cfg.models] or list(MODELS)

@@ -1,4 +1,5 @@
-"""Region-prediction metrics at map resolution (numpy; used by ``rpnn evaluate``).
+"""Region-prediction metrics at map resolution (numpy; used by training's validation and by
+``rpnn evaluate`` and the experiments, so it lives below both).
 
 Masks are bool arrays of shape ``(H, W)`` indexed ``[row, col]`` (docs/architecture.md);
 points are ``(x, y)`` floats in cell units, cell ``(r, c)`` being the closed square
