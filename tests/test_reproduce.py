@@ -407,7 +407,7 @@ def _group(planner, mean, median=None, scenario=None):
 
 
 def test_beyond_the_paper_compares_pooled_means_with_ompl():
-    from rpnn.evaluation.experiments.table4 import _beyond
+    from rpnn.evaluation.experiments._table4_summary import _beyond
 
     s = {
         "scenarios": [
@@ -426,7 +426,7 @@ def test_beyond_the_paper_compares_pooled_means_with_ompl():
 
 
 def test_table4_cuts_and_targets_use_the_mean_and_keep_the_median():
-    from rpnn.evaluation.experiments.table4 import _reductions, _targets
+    from rpnn.evaluation.experiments._table4_summary import _reductions, _targets
 
     s = {
         "scenarios": [

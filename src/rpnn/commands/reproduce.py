@@ -6,7 +6,12 @@ import argparse
 import logging
 
 from rpnn.commands import summary
-from rpnn.commands._args import add_inference_args, inference_kwargs
+from rpnn.commands._args import (
+    add_executor_args,
+    add_inference_args,
+    executor_spec,
+    inference_kwargs,
+)
 from rpnn.evaluation.config import EXPERIMENTS, SCALES
 
 log = logging.getLogger(__name__)
@@ -22,7 +27,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
             "one record per run to "
             "OUT/records.jsonl, then write OUT/summary.json, OUT/report.md (with the paper's "
             "numbers beside ours) and the figures. Interrupted runs resume: rerun the same "
-            "command. The dataset and trained models are reused when present."
+            "command. The dataset and trained models are reused when present. The planning "
+            "runs (Table 4, Figs. 1 and 7) go through rpnn bench's runner, here or on a Dask "
+            "cluster (--executor dask)."
         ),
     )
     p.add_argument("experiment", choices=[*EXPERIMENTS, "all"])
@@ -37,6 +44,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         help="rebuild summary, report and figures from the existing records",
     )  # fmt: skip
     add_inference_args(p)
+    add_executor_args(p)
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(func=run)
 
@@ -50,6 +58,10 @@ def _command(args: argparse.Namespace, experiment: str) -> str:
     for flag, value in inference_kwargs(args).items():
         if value not in (None, "auto"):
             cmd += f" --{flag} {value}"
+    if args.executor != "local":
+        cmd += f" --executor {args.executor}"
+        cmd += f" --scheduler {args.scheduler}" if args.scheduler else ""
+        cmd += f" --workers {args.workers}" if args.workers else ""
     return cmd + (" --report-only" if args.report_only else "")
 
 
@@ -60,13 +72,16 @@ def run(args: argparse.Namespace) -> int:
 
     if args.experiment == "all" and (args.config or args.out):
         raise ConfigError("`rpnn reproduce all` uses the scale's configs: drop --config/--out")
+    if args.executor == "local" and args.workers is not None:
+        raise ConfigError("--workers starts a local Dask cluster: use it with --executor dask")
+    executor = executor_spec(args)
     names = EXPERIMENTS if args.experiment == "all" else (args.experiment,)
     for name in names:
         cfg = load_config(name, scale=args.scale, path=args.config)
         out = args.out or default_out(name, cfg.scale)
         report = reproduce(
             cfg, out, command=_command(args, name), report_only=args.report_only,
-            progress=not args.no_progress, **inference_kwargs(args),
+            progress=not args.no_progress, executor=executor, **inference_kwargs(args),
         )  # fmt: skip
         print(f"{name}: {report}")
     return 0

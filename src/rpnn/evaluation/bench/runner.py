@@ -30,22 +30,28 @@ from __future__ import annotations
 
 import json
 import logging
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from tqdm.auto import tqdm
 
 from rpnn.errors import ConfigError
-from rpnn.evaluation.bench.anytime import anytime_fields
 from rpnn.evaluation.bench.config import RATIOS, BenchConfig
+from rpnn.evaluation.bench.harness import (
+    JobList,
+    PlanJob,
+    RunSettings,
+    oracle_task,
+    oracles_of,
+    run_jobs,
+    run_task,
+)
 from rpnn.evaluation.bench.report import PROVENANCE, BenchResult, write_outputs
 from rpnn.evaluation.bench.sources import BenchProblem, Resolved, resolve_sources
 from rpnn.evaluation.records import RecordStore, read_records
 from rpnn.evaluation.report import provenance, write_json
-from rpnn.evaluation.runs import plan_record, run_seed
+from rpnn.evaluation.runs import run_seed
 from rpnn.executors import Executor, ExecutorSpec, open_executor
-from rpnn.planning import PlannerSpec, RRTStarConfig, Termination
+from rpnn.planning import PlannerSpec
 
 log = logging.getLogger(__name__)
 
@@ -55,9 +61,11 @@ __all__ = [
     "RECORDS",
     "BenchResult",
     "RunSettings",
+    "bench_jobs",
     "oracle_task",
     "read_state",
     "run_bench",
+    "run_settings",
     "run_task",
 ]
 
@@ -68,100 +76,18 @@ _FORMAT = 1
 _IDENTITY = ("id", "group", "source", "map", "shape", "start", "goal", "map_sha256")
 
 
-@dataclass(frozen=True)
-class RunSettings:
-    """What every run task needs besides its problem (small, sent with each task)."""
-
-    termination: Termination
-    anytime: bool
-    bias: float
-    rrt: RRTStarConfig
-    checkpoints: tuple[tuple[str, str], ...]
-    checkpoint_unit: str
-    checkpoint_values: tuple[float, ...]
-
-    @classmethod
-    def of(cls, config: BenchConfig) -> RunSettings:
-        return cls(
-            termination=config.termination(),
-            anytime=config.anytime,
-            bias=config.bias,
-            rrt=config.rrt,
-            checkpoints=config.checkpoints,
-            checkpoint_unit=config.checkpoint_unit,
-            checkpoint_values=tuple(config.checkpoint_values()),
-        )
-
-
-# ----------------------------------------------------------------------- the tasks
-
-
-def oracle_task(problem) -> dict:
-    """``c*``, the optimal path and the oracle's time for one problem."""
-    from rpnn.oracle import shortest_path
-
-    res = shortest_path(problem)
-    return {
-        "c_star": float(res.cost),
-        "path": res.path_xy.tolist(),
-        "oracle_time_s": float(res.time_s),
-        "oracle_expanded": int(res.expanded),
-    }
-
-
-def _build_planner(name: str, problem, oracle: dict, settings: RunSettings):
-    from rpnn.planners import make_planner, planner_entry
-
-    entry = planner_entry(name)
-    region = None
-    if entry.needs_region:  # the exact region of the optimal path: the ceiling
-        from rpnn.oracle import default_region_radius, region_mask
-
-        occ = problem.map.occupancy
-        path = np.asarray(oracle["path"], dtype=np.float64)
-        region = region_mask(occ, path, default_region_radius(occ.shape))
-    spec = PlannerSpec(region=region, bias=settings.bias, rrt=settings.rrt)
-    if not entry.needs_model:
-        return make_planner(name, spec)
-    return make_planner(name, spec, checkpoint=dict(settings.checkpoints).get(entry.model))
-
-
-def run_task(problem, oracle: dict, head: dict, settings: RunSettings) -> dict:
-    """One run: the record of planner ``head["planner"]`` with seed ``head["seed"]``.
-
-    Parameters
-    ----------
-    problem : PlanningProblem
-    oracle : dict
-        :func:`oracle_task`'s result for the problem.
-    head : dict
-        ``problem, group, planner, run, seed``: the record's first fields.
-    settings : RunSettings
-
-    Returns
-    -------
-    dict
-        The record (module notes).
-    """
-    planner = _build_planner(head["planner"], problem, oracle, settings)
-    c_star = oracle["c_star"]
-    rec, res = plan_record(
-        planner,
-        problem,
-        c_star,
-        head["seed"],
-        settings.termination,
-        stop_at_target=not settings.anytime,
+def run_settings(config: BenchConfig) -> RunSettings:
+    """The :class:`~rpnn.evaluation.bench.harness.RunSettings` of a bench."""
+    return RunSettings(
+        termination=config.termination(),
+        anytime=config.anytime,
+        bias=config.bias,
+        rrt=config.rrt,
+        checkpoints=config.checkpoints,
+        anytime_record=True,
+        checkpoint_unit=config.checkpoint_unit,
+        checkpoint_values=tuple(config.checkpoint_values()),
     )
-    extra = anytime_fields(
-        res,
-        c_star,
-        rec["inference_time_s"],
-        settings.checkpoint_values,
-        settings.checkpoint_unit,
-        RATIOS,
-    )
-    return {**head, **rec, **extra}
 
 
 # ------------------------------------------------------------------------ the state
@@ -233,23 +159,15 @@ def _check_claim(state: dict, config: BenchConfig, resolved: Resolved, out: Path
 
 def _oracles(ex: Executor, problems: list[BenchProblem], handles: list, progress: bool):
     """The oracle fields of every problem, known ones reused."""
-    out: list[dict | None] = [None] * len(problems)
-    todo = []
-    for i, p in enumerate(problems):
-        if p.c_star is not None and p.path_xy is not None:
-            out[i] = {
-                "c_star": float(p.c_star),
-                "path": np.asarray(p.path_xy).tolist(),
-                "oracle_time_s": None,
-                "oracle_expanded": None,
-            }
-        else:
-            todo.append(i)
-    with tqdm(total=len(todo), desc="oracle", unit="problem", disable=not progress) as bar:
-        for k, res in ex.imap(oracle_task, [(handles[i],) for i in todo]):
-            out[todo[k]] = res
-            bar.update()
-    return out
+    known = [
+        {"c_star": float(p.c_star), "path": np.asarray(p.path_xy).tolist(),
+         "oracle_time_s": None, "oracle_expanded": None}
+        if p.c_star is not None and p.path_xy is not None else None
+        for p in problems
+    ]  # fmt: skip
+    jobs = JobList([p.problem for p in problems], (), known)
+    found = oracles_of(ex, jobs, range(len(problems)), dict(enumerate(handles)), progress)
+    return [found[i] for i in range(len(problems))]
 
 
 def _new_state(config: BenchConfig, resolved: Resolved, oracles: list[dict]) -> dict:
@@ -274,33 +192,34 @@ def _grow(state: dict, config: BenchConfig) -> dict:
 # --------------------------------------------------------------------------- collect
 
 
-def _collect(
-    ex: Executor, config: BenchConfig, state: dict, problems, handles, out: Path, progress: bool
-) -> None:
+def bench_jobs(config: BenchConfig, state: dict) -> JobList:
+    """The bench's job list: every ``(problem, planner, run)`` in record order, seeded by
+    ``run_seed(seed, "bench", problem index, run)``; the oracles are ``bench.json``'s."""
+    problems = state["problems"]
+    jobs = [
+        PlanJob(
+            {
+                "problem": meta["id"],
+                "group": meta["group"],
+                "planner": planner,
+                "run": r,
+                "seed": run_seed(config.seed, "bench", i, r),
+            },
+            i,
+        )
+        for i, meta in enumerate(problems)
+        for planner in config.planners
+        for r in range(config.seeds)
+    ]
+    oracles = [{k: meta[k] for k in ("c_star", "path")} for meta in problems]
+    return JobList([None] * len(problems), jobs, oracles)
+
+
+def _collect(ex: Executor, config: BenchConfig, state: dict, handles, out: Path,
+             progress: bool) -> None:  # fmt: skip
     store = RecordStore(out / RECORDS, KEY_FIELDS)
-    settings = RunSettings.of(config)
-    tasks, total = [], 0
-    for i, (p, meta) in enumerate(zip(problems, state["problems"])):
-        oracle = {k: meta[k] for k in ("c_star", "path")}
-        for planner in config.planners:
-            for r in range(config.seeds):
-                total += 1
-                head = {
-                    "problem": p.id,
-                    "group": p.group,
-                    "planner": planner,
-                    "run": r,
-                    "seed": run_seed(config.seed, "bench", i, r),
-                }
-                if not store.done(head):
-                    tasks.append((handles[i], oracle, head, settings))
-    with tqdm(
-        total=total, initial=total - len(tasks), desc="bench", unit="run", disable=not progress
-    ) as bar:
-        for _, rec in ex.imap(run_task, tasks):
-            if not store.done(rec):  # a task Dask reran after a worker died: once only
-                store.append(rec)
-            bar.update()
+    run_jobs(ex, bench_jobs(config, state), store, run_settings(config), progress=progress,
+             desc="bench", handles=dict(enumerate(handles)))  # fmt: skip
 
 
 def run_bench(
@@ -365,6 +284,6 @@ def run_bench(
             out.mkdir(parents=True, exist_ok=True)
             write_json(out / BENCH_FILE, state)
             write_json(out / PROVENANCE, _provenance(command, config))
-            _collect(ex, config, state, resolved.problems, handles, out, progress)
+            _collect(ex, config, state, handles, out, progress)
     records = read_records(out / RECORDS)
     return write_outputs(out, state, records, ompl_log=ompl_log, arena_db=arena_db)

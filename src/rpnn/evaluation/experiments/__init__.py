@@ -1,6 +1,8 @@
 """One module per experiment, and :func:`reproduce` that runs one.
 
-Each experiment module has ``KEY_FIELDS`` (what identifies a record's unit of work),
+Each experiment module has ``Config`` (its config class, a subclass of
+:class:`~rpnn.evaluation.config.ExperimentConfig` whose fields are the keys its YAML file
+accepts), ``KEY_FIELDS`` (what identifies a record's unit of work),
 ``collect(ctx)`` (appends the missing records, skipping finished keys),
 ``summarise(records) -> dict`` (a pure function of the records) and
 ``write_report(ctx, records, summary, provenance)`` (``summary.json``, ``report.md``,
@@ -18,6 +20,7 @@ from rpnn.evaluation.config import ExperimentConfig
 from rpnn.evaluation.experiments._common import Context, read_json
 from rpnn.evaluation.records import read_records
 from rpnn.evaluation.report import provenance, write_json
+from rpnn.executors import ExecutorSpec
 
 __all__ = ["Context", "default_out", "module", "reproduce"]
 
@@ -36,7 +39,8 @@ def default_out(experiment: str, scale: str) -> Path:
 
 def reproduce(config: ExperimentConfig, out: str | Path, *, command: str,
               report_only: bool = False, progress: bool = True, backend: str = "auto",
-              precision: str = "auto", threads: int | None = None) -> Path:  # fmt: skip
+              precision: str = "auto", threads: int | None = None,
+              executor: ExecutorSpec | None = None) -> Path:  # fmt: skip
     """Run (or resume) one experiment and write its summary, report and figures.
 
     Parameters
@@ -53,6 +57,10 @@ def reproduce(config: ExperimentConfig, out: str | Path, *, command: str,
     backend, precision, threads
         How the models' networks run (:func:`rpnn.inference.backends.open_runner`); the
         choice is recorded with each checkpoint in ``resources.json`` and the report.
+    executor : ExecutorSpec, optional
+        Where the planning runs execute (:mod:`rpnn.executors`; default this process).
+        On a Dask cluster the dataset and the checkpoints must lie where every worker
+        reads them.
 
     Returns
     -------
@@ -61,7 +69,8 @@ def reproduce(config: ExperimentConfig, out: str | Path, *, command: str,
     """
     mod = module(config.experiment)
     ctx = Context(config=config, out=Path(out), command=command, progress=progress,
-                  backend=backend, precision=precision, threads=threads)  # fmt: skip
+                  backend=backend, precision=precision, threads=threads,
+                  executor=executor or ExecutorSpec())  # fmt: skip
     # An experiment drawn from another's records (fig8 from table4) names their file.
     source = getattr(mod, "records_path", lambda c: c.records_path)
     if report_only:

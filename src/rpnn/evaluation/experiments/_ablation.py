@@ -10,8 +10,12 @@ row 5 and Table 2 row 1 (both 88.24 %) once, as ``rpnn-bce+dice``.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
+from rpnn.evaluation.config import RegionConfig
 from rpnn.evaluation.experiments import _regions
 from rpnn.evaluation.experiments._common import Context
+from rpnn.evaluation.inputs import TrainRow
 from rpnn.evaluation.report import markdown_table, provenance_section, write_json
 from rpnn.evaluation.resources import (
     ModelUnavailable,
@@ -23,6 +27,18 @@ from rpnn.fileio import atomic_write_text
 
 KEY_FIELDS = _regions.KEY_FIELDS
 summarise = _regions.summarise
+
+
+@dataclass(frozen=True)
+class AblationConfig(RegionConfig):
+    """Tables 1 and 2: the region-scoring keys and the rows to train.
+
+    Parameters
+    ----------
+    rows : tuple of TrainRow
+    """
+
+    rows: tuple[TrainRow, ...] = ()
 
 
 def collect(ctx: Context) -> None:

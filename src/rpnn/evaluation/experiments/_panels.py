@@ -10,16 +10,17 @@ the same for every planner, and ``record_tree=True``.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from tqdm.auto import tqdm
 
-from rpnn.evaluation.experiments._common import Context, load_predictors, termination
+from rpnn.evaluation.bench.harness import JobList, LazyProblems, PlanJob
+from rpnn.evaluation.config import PlanningConfig
+from rpnn.evaluation.experiments._common import Context, plan_models, plan_settings, run_planning
 from rpnn.evaluation.figures import label
-from rpnn.evaluation.methods import build_planners, needed_models
 from rpnn.evaluation.resources import ensure_dataset
-from rpnn.evaluation.runs import plan_record, run_seed
+from rpnn.evaluation.runs import run_seed
 from rpnn.evaluation.scenarios import pick_scenarios
 from rpnn.fileio import atomic_output
 
@@ -43,55 +44,85 @@ def load_panel(out: Path, record: dict, title: str | None = None) -> dict:
     return p
 
 
+@dataclass(frozen=True)
+class PanelConfig(PlanningConfig):
+    """A figure of planning panels (Figs. 1 and 7): the planning keys and the run shown.
+
+    Parameters
+    ----------
+    run : int
+        Run index whose seed the panels use.
+    """
+
+    run: int = 0
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        self._check_ints(("run",), 0)
+
+
 def setup(ctx: Context, planners=(), models=()) -> tuple:
-    """Dataset, scenarios, loaded models and planner objects of a figure experiment."""
+    """Dataset, scenarios, the planners that can run and their models' checkpoints (the
+    models in ``models`` loaded too: ``predictors``)."""
     cfg = ctx.config
     ds = ensure_dataset(cfg.dataset, progress=ctx.progress)
     scenarios = pick_scenarios(ds)
-    predictors, prov, missing = load_predictors(
-        ctx, list(dict.fromkeys([*needed_models(planners), *models])), ds
-    )
-    built = build_planners(planners, predictors, cfg.bias)
-    skipped = {p: "no checkpoint" for p in planners if p not in built}
+    available, checkpoints, prov, missing = plan_models(ctx, list(planners), ds, models)
+    predictors = {m: ctx.load_predictor(checkpoints[m], m) for m in models if m in checkpoints}
+    skipped = {p: "no checkpoint" for p in planners if p not in available}
     skipped.update({m: why for m, why in missing.items()})
     ctx.save_resources({"checkpoints": prov, "skipped": skipped, "dataset": str(ds.root),
                         "scenarios": [s.__dict__ for s in scenarios]})  # fmt: skip
-    return ds, scenarios, predictors, built
+    return ds, scenarios, predictors, available, checkpoints
+
+
+def panel_jobs(cfg: PanelConfig, scenarios, planners, problem) -> JobList:
+    """One run per scenario and planner, seeded ``run_seed(seed, "figure", scenario, run)``
+    (the same for every planner); ``problem(dataset index)`` reads a scenario's problem
+    when a job needs it; warm-up runs on the first scenario."""
+    jobs = [
+        PlanJob(
+            {
+                "experiment": cfg.experiment,
+                "scale": cfg.scale,
+                "scenario": sc.number,
+                "family": sc.family,
+                "sample_index": sc.index,
+                "method": name,
+                "planner": name,
+                "run": cfg.run,
+                "seed": run_seed(cfg.seed, "figure", sc.number, cfg.run),
+            },
+            k,
+        )
+        for k, sc in enumerate(scenarios)
+        for name in planners
+    ]
+    warm = [PlanJob({"planner": n, "seed": 0}, 0) for n in planners] if cfg.warmup else []
+    return JobList(LazyProblems([sc.index for sc in scenarios], problem), jobs, warmup=warm)
 
 
 def collect_trees(ctx: Context, scenario_numbers, planner_names) -> None:
     """One recorded run with its tree per scenario and planner."""
-    from rpnn.oracle import shortest_path
-
     cfg = ctx.config
-    ds, scenarios, _, planners = setup(ctx, planner_names)
-    store = ctx.store(KEY_FIELDS)
-    todo = [
-        (sc, name, pl) for sc in scenarios if sc.number in scenario_numbers
-        for name, pl in planners.items() if not store.done((sc.number, name))
-    ]  # fmt: skip
-    if not todo:
+    ds, scenarios, _, planners, checkpoints = setup(ctx, planner_names)
+    shown = [sc for sc in scenarios if sc.number in scenario_numbers]
+    if not shown:
         return
-    term = termination(cfg)
-    if cfg.warmup:
-        p0 = ds[scenarios[0].index].problem()
-        for pl in planners.values():
-            plan_record(pl, p0, shortest_path(p0).cost, 0, term)
-    for sc, name, pl in tqdm(todo, desc=cfg.experiment, disable=not ctx.progress):
-        s = ds[sc.index]
-        problem = s.problem()
-        c_star = shortest_path(problem).cost
-        seed = run_seed(cfg.seed, "figure", sc.number, cfg.run)
-        rec, res = plan_record(pl, problem, c_star, seed, term, record_tree=True)
-        arrays = save_arrays(
-            ctx, f"s{sc.number}-{name}", occupancy=s.occupancy, start_xy=s.start_xy,
-            goal_xy=s.goal_xy, region=res.region, tree=res.tree, path_xy=res.path_xy,
+
+    def finish(rec: dict) -> dict:
+        """Store the panel's arrays before the record that names them."""
+        arrays = rec.pop("_arrays")
+        s = ds[rec["sample_index"]]
+        rec["arrays"] = save_arrays(
+            ctx, f"s{rec['scenario']}-{rec['method']}", occupancy=s.occupancy,
+            start_xy=s.start_xy, goal_xy=s.goal_xy, **arrays,
         )  # fmt: skip
-        store.append({
-            "experiment": cfg.experiment, "scale": cfg.scale, "scenario": sc.number,
-            "family": sc.family, "sample_index": sc.index, "method": name, "planner": name,
-            "run": cfg.run, "seed": seed, **rec, "arrays": arrays,
-        })  # fmt: skip
+        return rec
+
+    jobs = panel_jobs(cfg, shown, planners, lambda i: ds[i].problem())
+    settings = plan_settings(cfg, ctx, checkpoints, record_tree=True)
+    run_planning(ctx, jobs, KEY_FIELDS, settings, finish=finish)
 
 
 def tree_title(r: dict, prefix: str = "") -> str:

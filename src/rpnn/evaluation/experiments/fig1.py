@@ -7,6 +7,8 @@ time as in the paper ("RRT* using 0.94 second"). One run, seed
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 from rpnn.evaluation import paper
 from rpnn.evaluation.experiments import _panels
 from rpnn.evaluation.experiments._common import Context
@@ -20,6 +22,20 @@ from rpnn.fileio import atomic_write_text
 
 KEY_FIELDS = _panels.KEY_FIELDS
 summarise = _panels.summarise
+
+
+@dataclass(frozen=True)
+class Fig1Config(_panels.PanelConfig):
+    """Fig. 1's config: the panel keys and the scenario shown (default 1)."""
+
+    scenario: int = 1
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        self._check_ints(("scenario",), 1)
+
+
+Config = Fig1Config
 
 
 def collect(ctx: Context) -> None:

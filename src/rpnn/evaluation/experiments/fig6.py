@@ -8,6 +8,9 @@ connectivity.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
+from rpnn.evaluation.config import CommonConfig
 from rpnn.evaluation.experiments import _panels
 from rpnn.evaluation.experiments._common import Context
 from rpnn.evaluation.figures import problem_grid
@@ -24,12 +27,22 @@ NAMES = {"truth": "true path", "need": "NEED", "mpt": "MPT", "rpnn": "RPNN", "un
 summarise = _panels.summarise
 
 
+@dataclass(frozen=True)
+class Fig6Config(CommonConfig):
+    """Fig. 6's config: the common keys and the probability threshold of the regions."""
+
+    threshold: float = 0.5
+
+
+Config = Fig6Config
+
+
 def collect(ctx: Context) -> None:
     from rpnn.metrics import evaluate_sample
 
     cfg = ctx.config
     models = [m for m in MODELS if m in cfg.models] or list(MODELS)
-    ds, scenarios, predictors, _ = _panels.setup(ctx, models=models)
+    ds, scenarios, predictors, _, _ = _panels.setup(ctx, models=models)
     store = ctx.store(KEY_FIELDS)
     for sc in scenarios:
         s = ds[sc.index]

@@ -17,6 +17,7 @@ from rpnn.evaluation.report import (
 )
 from rpnn.fileio import atomic_write_text
 
+Config = _panels.PanelConfig
 KEY_FIELDS = _panels.KEY_FIELDS
 summarise = _panels.summarise
 

@@ -7,8 +7,10 @@ Fig. 8 runs nothing of its own: it reads ``table4_out/records.jsonl`` (default
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
 
+from rpnn.evaluation.config import ExperimentConfig
 from rpnn.evaluation.experiments._common import Context
 from rpnn.evaluation.figures import fig8_boxplots
 from rpnn.evaluation.report import provenance_section, write_json
@@ -16,6 +18,31 @@ from rpnn.evaluation.stats import group_records, summarise_runs
 from rpnn.fileio import atomic_write_text
 
 KEY_FIELDS = ()
+
+
+@dataclass(frozen=True)
+class Fig8Config(ExperimentConfig):
+    """Fig. 8's config: which Table 4 it is drawn from, which planners it shows.
+
+    Parameters
+    ----------
+    table4_config, table4_out : str or None
+        The Table 4 config and output it reads (default: the same scale's).
+    planners : tuple of str
+        The planners shown, in this order (default: Table 4's order); registry names.
+    """
+
+    table4_config: str | None = None
+    table4_out: str | None = None
+    planners: tuple[str, ...] = ()
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        object.__setattr__(self, "planners", tuple(self.planners))
+        self._check_planners(self.planners)
+
+
+Config = Fig8Config
 
 
 def _table4_out(ctx: Context) -> Path:
@@ -41,7 +68,8 @@ def collect(ctx: Context) -> None:
     cmd += f" --config {ctx.config.table4_config}" if ctx.config.table4_config else ""
     cmd += f" --out {ctx.config.table4_out}" if ctx.config.table4_out else ""
     reproduce(cfg, _table4_out(ctx), command=cmd + f"  (for: {ctx.command})",
-              progress=ctx.progress)  # fmt: skip
+              progress=ctx.progress, backend=ctx.backend, precision=ctx.precision,
+              threads=ctx.threads, executor=ctx.executor)  # fmt: skip
 
 
 def _planners(ctx: Context, records: list[dict]) -> list[str]:

@@ -5,6 +5,7 @@ from __future__ import annotations
 from rpnn.evaluation import paper
 from rpnn.evaluation.experiments import _ablation
 
+Config = _ablation.AblationConfig
 KEY_FIELDS = _ablation.KEY_FIELDS
 collect = _ablation.collect
 summarise = _ablation.summarise

@@ -14,12 +14,14 @@ loss against the config's (``models.<name>.loss``).
 from __future__ import annotations
 
 from rpnn.evaluation import paper
+from rpnn.evaluation.config import RegionConfig
 from rpnn.evaluation.experiments import _regions
 from rpnn.evaluation.experiments._common import Context, load_predictors
 from rpnn.evaluation.report import markdown_table, provenance_section, write_json
 from rpnn.evaluation.resources import ensure_dataset
 from rpnn.fileio import atomic_write_text
 
+Config = RegionConfig
 KEY_FIELDS = _regions.KEY_FIELDS
 MODELS = ("unet", "need", "mpt", "rpnn")
 NAMES = {"unet": "UNet", "need": "NEED", "mpt": "MPT", "rpnn": "RPNN"}

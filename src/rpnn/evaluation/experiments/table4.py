@@ -7,6 +7,11 @@ Parts (field ``part`` of every record)
     each family, one run per planner (``scenario`` is ``null``). ``bias``:
     ``sweep_planner`` with each ``b_h`` in ``sweep_biases``, ``sweep_runs`` runs per
     scenario.
+Runs
+    A configuration of the evaluation harness (:mod:`rpnn.evaluation.bench.harness`):
+    :func:`table4_jobs` maps the three parts onto one job list, and :func:`collect` runs
+    it on the executor of ``rpnn reproduce --executor`` (this process by default), skipping
+    the keys ``records.jsonl`` holds (:data:`KEY_FIELDS`).
 Record
     ``experiment, scale, part, scenario, family, sample_index, planner, bias, run, seed,
     success, cost, c_star, cost_ratio, vertices, samples, plan_time_s, inference_time_s,
@@ -24,14 +29,18 @@ Statistic
 from __future__ import annotations
 
 import logging
-
-from tqdm.auto import tqdm
+from dataclasses import dataclass
 
 from rpnn.errors import ConfigError
 from rpnn.evaluation import paper
-from rpnn.evaluation.experiments._common import Context, load_predictors, termination
+from rpnn.evaluation.bench.harness import JobList, LazyProblems, PlanJob
+from rpnn.evaluation.config import PlanningConfig
+from rpnn.evaluation.experiments._common import Context, plan_models, plan_settings, run_planning
+from rpnn.evaluation.experiments._table4_summary import (
+    OURS,
+    summarise,
+)
 from rpnn.evaluation.figures import fig8_boxplots
-from rpnn.evaluation.methods import build_planners, needed_models
 from rpnn.evaluation.report import (
     fmt_mean_iqr,
     fmt_pct,
@@ -40,60 +49,65 @@ from rpnn.evaluation.report import (
     write_json,
 )
 from rpnn.evaluation.resources import ensure_dataset
-from rpnn.evaluation.runs import plan_record, run_seed
+from rpnn.evaluation.runs import run_seed
 from rpnn.evaluation.scenarios import pick_scenarios, split_problems
-from rpnn.evaluation.stats import group_records, reduction, summarise_runs
 from rpnn.fileio import atomic_write_text
 from rpnn.planners import planner_entry
 
 log = logging.getLogger(__name__)
 
 KEY_FIELDS = ("part", "scenario", "sample_index", "planner", "bias", "run")
-#: The paper's RPNN-RRT* (hard mask, fixed b_h), whose claims the targets test.
-OURS = "rpnn-rrt-star-paper"
-#: The library's robust default, held to the paper's 100 % success claim too.
-ROBUST = "rpnn-rrt-star"
-#: Methods RPNN-RRT*'s time is compared with (those present in the records).
-RIVALS = (
-    "rrt-star",
-    "need-rrt-star",
-    "mpt-rrt-star",
-    "informed-rrt-star",
-    "ompl-rrt-star",
-    "ompl-informed-rrt-star",
-    "ompl-bit-star",
-)
+__all__ = [
+    "KEY_FIELDS",
+    "Config",
+    "Table4Config",
+    "cfg_bias",
+    "collect",
+    "summarise",
+    "table4_jobs",
+    "write_report",
+]
+
+
+# ------------------------------------------------------------------------------ config
+
+
+@dataclass(frozen=True)
+class Table4Config(PlanningConfig):
+    """Table 4's config: the planning keys and its three parts.
+
+    Parameters
+    ----------
+    runs : int
+        Independent runs per scenario and planner (paper: 50).
+    split_problems_per_family : int
+        The second part: this many test problems per family, one run each.
+    sweep_planner, sweep_biases, sweep_runs : str, tuple of float, int
+        The ``b_h`` sweep (no sweep without biases).
+    """
+
+    runs: int = 50
+    split_problems_per_family: int = 0
+    sweep_planner: str = OURS
+    sweep_biases: tuple[float, ...] = ()
+    sweep_runs: int = 20
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        object.__setattr__(self, "sweep_biases", tuple(float(b) for b in self.sweep_biases))
+        self._check_ints(("runs", "sweep_runs"), 1)
+        self._check_ints(("split_problems_per_family",), 0)
+        for b in self.sweep_biases:
+            if not 0.0 <= b <= 1.0:
+                self._fail(f"a bias must lie in [0, 1], got {b}")
+        if self.sweep_biases:
+            self._check_planners((self.sweep_planner,))
+
+
+Config = Table4Config
 
 
 # ----------------------------------------------------------------------------- collect
-
-
-def _jobs(cfg, scenarios, split_idx, planners, sweep):
-    """Every (record head, planner object, problem index) of the experiment, in run order."""
-    base = {"experiment": "table4", "scale": cfg.scale}
-    for sc in scenarios:
-        for r in range(cfg.runs):
-            seed = run_seed(cfg.seed, "scenarios", sc.number, r)
-            for name, pl in planners.items():
-                head = {**base, "part": "scenarios", "scenario": sc.number, "family": sc.family,
-                        "sample_index": sc.index, "planner": name,
-                        "bias": cfg_bias(cfg, name), "run": r, "seed": seed}  # fmt: skip
-                yield head, pl, sc.index
-    for idx, family in split_idx:
-        seed = run_seed(cfg.seed, "split", idx, 0)
-        for name, pl in planners.items():
-            head = {**base, "part": "split", "scenario": None, "family": family,
-                    "sample_index": idx, "planner": name, "bias": cfg_bias(cfg, name),
-                    "run": 0, "seed": seed}  # fmt: skip
-            yield head, pl, idx
-    for sc in scenarios if sweep else ():
-        for r in range(cfg.sweep_runs):
-            seed = run_seed(cfg.seed, "bias", sc.number, r)
-            for b, pl in sweep.items():
-                head = {**base, "part": "bias", "scenario": sc.number, "family": sc.family,
-                        "sample_index": sc.index, "planner": cfg.sweep_planner, "bias": b,
-                        "run": r, "seed": seed}  # fmt: skip
-                yield head, pl, sc.index
 
 
 def cfg_bias(cfg, planner: str) -> float | None:
@@ -105,204 +119,89 @@ def cfg_bias(cfg, planner: str) -> float | None:
     return DEFAULT_BIAS if cfg.bias is None else float(cfg.bias)
 
 
+def table4_jobs(cfg: Table4Config, scenarios, split, planners, sweep_biases, problem) -> JobList:
+    """Table 4's job list: its three parts, in record order.
+
+    Parameters
+    ----------
+    cfg : Table4Config
+    scenarios : list of Scenario
+    split : list of (int, str)
+        ``(dataset index, family)`` of the split part's problems.
+    planners : list of str
+        The planners that run (in the config's order).
+    sweep_biases : sequence of float
+        The sweep's ``b_h`` values (empty: no sweep).
+    problem : callable
+        ``problem(dataset index) -> PlanningProblem``, called only for the problems a job
+        still needs.
+
+    Returns
+    -------
+    JobList
+        Problems indexed by first use (scenarios, then split problems); every planner of
+        one run has the seed ``run_seed(seed, part, unit, run)`` (unit: the scenario's
+        number, a split problem's dataset index); warm-up runs (seed 0, scenario 1) when
+        ``cfg.warmup``.
+    """
+    indices = list(dict.fromkeys([sc.index for sc in scenarios] + [i for i, _ in split]))
+    at = {idx: k for k, idx in enumerate(indices)}
+    base = {"experiment": "table4", "scale": cfg.scale}
+    jobs = []
+
+    def add(part, scenario, family, idx, planner, bias, run, seed):
+        head = {**base, "part": part, "scenario": scenario, "family": family,
+                "sample_index": idx, "planner": planner, "bias": bias, "run": run,
+                "seed": seed}  # fmt: skip
+        jobs.append(PlanJob(head, at[idx]))
+
+    for sc in scenarios:
+        for r in range(cfg.runs):
+            seed = run_seed(cfg.seed, "scenarios", sc.number, r)
+            for name in planners:
+                add("scenarios", sc.number, sc.family, sc.index, name, cfg_bias(cfg, name), r,
+                    seed)  # fmt: skip
+    for idx, family in split:
+        seed = run_seed(cfg.seed, "split", idx, 0)
+        for name in planners:
+            add("split", None, family, idx, name, cfg_bias(cfg, name), 0, seed)
+    for sc in scenarios if sweep_biases else ():
+        for r in range(cfg.sweep_runs):
+            seed = run_seed(cfg.seed, "bias", sc.number, r)
+            for b in sweep_biases:
+                add("bias", sc.number, sc.family, sc.index, cfg.sweep_planner, b, r, seed)
+    warm = []
+    if cfg.warmup and scenarios:  # numba kernels, torch: outside every measurement
+        first = at[scenarios[0].index]
+        warm = [PlanJob({"planner": n, "bias": cfg_bias(cfg, n), "seed": 0}, first)
+                for n in planners]  # fmt: skip
+        warm += [PlanJob({"planner": cfg.sweep_planner, "bias": b, "seed": 0}, first)
+                 for b in sweep_biases]  # fmt: skip
+    return JobList(LazyProblems(indices, problem), jobs, warmup=warm)
+
+
 def collect(ctx: Context) -> None:
     """Run every missing run of the experiment, appending one record per run."""
-    from rpnn.oracle import shortest_path
-
     cfg = ctx.config
     if not cfg.planners:
         raise ConfigError("table4 config: `planners` is empty; list at least one planner")
     ds = ensure_dataset(cfg.dataset, progress=ctx.progress)
     scenarios = pick_scenarios(ds)
-    fam_of = {sc.index: sc.family for sc in scenarios}
-    split_idx = split_problems(ds, cfg.split_problems_per_family)
-    split_idx = [(i, ds[i].family) for i in split_idx]
-    fam_of.update(dict(split_idx))
+    split = [(i, ds[i].family) for i in split_problems(ds, cfg.split_problems_per_family)]
     sweep_names = [cfg.sweep_planner] if cfg.sweep_biases else []
-    predictors, prov, missing = load_predictors(
-        ctx, needed_models(list(cfg.planners) + sweep_names), ds
-    )
-    planners = build_planners(cfg.planners, predictors, cfg.bias)
-    sweep = {}
-    if cfg.sweep_biases and planner_entry(cfg.sweep_planner).model in predictors:
-        for b in cfg.sweep_biases:
-            sweep[b] = build_planners([cfg.sweep_planner], predictors, b)[cfg.sweep_planner]
-    model = {p: planner_entry(p).model for p in list(cfg.planners) + sweep_names}
+    named = list(dict.fromkeys([*cfg.planners, *sweep_names]))
+    available, checkpoints, prov, missing = plan_models(ctx, named, ds)
+    model = {p: planner_entry(p).model for p in named}
     skipped = {p: missing[m] for p, m in model.items() if m in missing}
     ctx.save_resources({
         "checkpoints": prov, "skipped": skipped,
         "scenarios": [sc.__dict__ for sc in scenarios], "dataset": str(ds.root),
         "dataset_sha256": ds.manifest.get("dataset_sha256"),
     })  # fmt: skip
-    store = ctx.store(KEY_FIELDS)
-    todo = [j for j in _jobs(cfg, scenarios, split_idx, planners, sweep) if not store.done(j[0])]
-    if not todo:
-        return
-    term = termination(cfg)
-    problems: dict[int, tuple] = {}
-
-    def problem(idx):
-        if idx not in problems:
-            if len(problems) > 64:
-                problems.clear()
-            p = ds[idx].problem()
-            problems[idx] = (p, shortest_path(p).cost)
-        return problems[idx]
-
-    if cfg.warmup:  # compile numba kernels, start torch: outside every measurement
-        p, c = problem(scenarios[0].index)
-        for pl in list(planners.values()) + list(sweep.values()):
-            plan_record(pl, p, c, 0, term)
-    for head, pl, idx in tqdm(todo, desc="table4", unit="run", disable=not ctx.progress):
-        p, c = problem(idx)
-        rec, _ = plan_record(pl, p, c, head["seed"], term)
-        store.append({**head, **rec})
-
-
-# ----------------------------------------------------------------------------- summary
-
-
-def _stats_by(records, fields):
-    return [
-        {**dict(zip(fields, key)), **summarise_runs(rs)}
-        for key, rs in group_records(records, fields).items()
-    ]
-
-
-def _stat(stats: dict | None, metric: str = "total_time_s", stat: str = "mean"):
-    """``stat`` (``"mean"`` or ``"median"``) of ``metric`` in one group's statistics."""
-    return stats[metric][stat] if stats else None
-
-
-def summarise(records: list[dict]) -> dict:
-    """Statistics of the records (a pure function of them).
-
-    Returns
-    -------
-    dict
-        ``scenarios`` (per scenario and planner), ``overall`` (per planner over all
-        scenario runs), ``split`` (per planner, and per family and planner),
-        ``bias_sweep`` (per ``b_h``, and per scenario and ``b_h``), ``reductions``
-        (RPNN-RRT*'s cut of the **mean** total time vs each rival, per scenario and
-        overall, as the paper computes it), ``plan_time_reductions`` (the same for planning
-        time alone, inference left out), ``median_reductions`` and
-        ``median_plan_time_reductions`` (the same cuts of the median), ``targets``
-        (whether the paper's claims hold, on the mean) and ``beyond`` (against OMPL).
-    """
-    sc = [r for r in records if r["part"] == "scenarios"]
-    sp = [r for r in records if r["part"] == "split"]
-    bs = [r for r in records if r["part"] == "bias"]
-    out = {
-        "scenarios": _stats_by(sc, ("scenario", "family", "sample_index", "planner")),
-        "overall": _stats_by(sc, ("planner",)),
-        "split": {
-            "overall": _stats_by(sp, ("planner",)),
-            "by_family": _stats_by(sp, ("family", "planner")),
-        },
-        "bias_sweep": {
-            "by_bias": _stats_by(bs, ("planner", "bias")),
-            "by_scenario": _stats_by(bs, ("scenario", "family", "planner", "bias")),
-        },
-    }
-    out["reductions"] = _reductions(out)
-    out["plan_time_reductions"] = _reductions(out, "plan_time_s")
-    out["median_reductions"] = _reductions(out, stat="median")
-    out["median_plan_time_reductions"] = _reductions(out, "plan_time_s", stat="median")
-    out["targets"] = _targets(out)
-    out["beyond"] = _beyond(out)
-    return out
-
-
-def _reductions(s: dict, metric: str = "total_time_s", stat: str = "mean") -> dict:
-    by = {(g["scenario"], g["planner"]): g for g in s["scenarios"]}
-    overall = {g["planner"]: g for g in s["overall"]}
-    numbers = sorted({g["scenario"] for g in s["scenarios"]})
-    out = {}
-    if OURS not in overall:
-        return out
-    for rival in RIVALS:
-        if rival not in overall:
-            continue
-        per = {
-            str(k): reduction(
-                _stat(by.get((k, OURS)), metric, stat), _stat(by.get((k, rival)), metric, stat)
-            )
-            for k in numbers
-        }
-        vals = [v for v in per.values() if v is not None]
-        out[rival] = {
-            "per_scenario": per,
-            "overall": reduction(
-                _stat(overall[OURS], metric, stat), _stat(overall[rival], metric, stat)
-            ),
-            "min": min(vals) if vals else None,
-            "max": max(vals) if vals else None,
-        }
-    return out
-
-
-def _targets(s: dict) -> dict:
-    """The paper's claims, tested on the mean total time (``reductions``) as it states them."""
-    red = s["reductions"]
-    t = paper.TARGETS
-    out = {}
-    if "rrt-star" in red:
-        v = red["rrt-star"]["min"]
-        out["cut_vs_rrt_star"] = {
-            "paper": "90-91 %", "statistic": "mean", "ours_min": v,
-            "holds": v is not None and v >= t["cut_vs_rrt_star_min"],
-        }  # fmt: skip
-    for rival in ("need-rrt-star", "mpt-rrt-star"):
-        if rival in red:
-            v = red[rival]["min"]
-            out[f"cut_vs_{rival}"] = {
-                "paper": "29-73 %", "statistic": "mean", "ours_min": v,
-                "ours_max": red[rival]["max"],
-                "holds": v is not None and v >= t["cut_vs_neural_min"],
-            }  # fmt: skip
-    for key, planner in (("success_100", OURS), ("success_100_robust", ROBUST)):
-        rates = [g["success_rate"] for g in s["scenarios"] if g["planner"] == planner]
-        if rates:
-            out[key] = {
-                "paper": "100 %", "ours_min": min(rates),
-                "holds": all(r >= t["success_rate"] for r in rates),
-            }  # fmt: skip
-    return out
-
-
-#: Beyond the paper: our neural planners against OMPL's strongest anytime planners.
-BEYOND_OURS = ("rpnn-rrt-star-paper", "rpnn-rrt-star", "rpnn-informed-rrt-star")
-BEYOND_RIVALS = ("ompl-informed-rrt-star", "ompl-bit-star")
-
-
-def _beyond(s: dict) -> dict:
-    """Mean total time of each of ours vs each OMPL rival, per scenario and pooled.
-
-    ``holds`` asks for a lower pooled mean total time than the rival (the statistic of
-    the paper's Table 4); ``scenarios_faster`` counts the scenarios with a lower mean.
-    The pooled medians stand beside (``ours_median_s``, ``rival_median_s``).
-    """
-    by = {(g["scenario"], g["planner"]): g for g in s["scenarios"]}
-    overall = {g["planner"]: g for g in s["overall"]}
-    numbers = sorted({g["scenario"] for g in s["scenarios"]})
-    out = {}
-    for ours in BEYOND_OURS:
-        for rival in BEYOND_RIVALS:
-            if ours not in overall or rival not in overall:
-                continue
-            pairs = [(_stat(by.get((k, ours))), _stat(by.get((k, rival)))) for k in numbers]
-            pairs = [(a, b) for a, b in pairs if a is not None and b is not None]
-            a, b = _stat(overall[ours]), _stat(overall[rival])
-            out[f"{ours} vs {rival}"] = {
-                "scenarios_faster": sum(x < y for x, y in pairs),
-                "scenarios": len(pairs),
-                "ours_s": a,
-                "rival_s": b,
-                "ours_median_s": _stat(overall[ours], stat="median"),
-                "rival_median_s": _stat(overall[rival], stat="median"),
-                "holds": a is not None and b is not None and a < b,
-            }
-    return out
+    planners = [p for p in cfg.planners if p in available]
+    biases = cfg.sweep_biases if cfg.sweep_planner in available else ()
+    jobs = table4_jobs(cfg, scenarios, split, planners, biases, lambda i: ds[i].problem())
+    run_planning(ctx, jobs, KEY_FIELDS, plan_settings(cfg, ctx, checkpoints))
 
 
 def _beyond_md(summary: dict) -> str:
