@@ -4,8 +4,11 @@
 
 Every planner runs on the same CEMP test problems (256 x 256, spread over the families)
 and seeds with the same step, goal radius, rewire factor and stopping rule (1.03 c* or
-5 000 samples), in one process, interleaved problem by problem so machine noise hits all
-planners alike. Reported per planner: success rate, median time over all runs (a failed
+5 000 samples), in one process, interleaved problem by problem and seed by seed so machine
+noise hits all planners alike. The runs go through the library's evaluation harness
+(:mod:`rpnn.evaluation.bench.harness`: the job list below, seeds ``run_seed(0, "bench",
+problem, seed)``, one record per run, region planners given the dataset's region label).
+Reported per planner: success rate, median time over all runs (a failed
 run counts its full time), median time over the runs every planner solved, samples per
 second, and the ratio ours / OMPL. OMPL's time includes its Python validity callbacks
 (reported apart as ``callback share``). Results: ``benchmarks/results/bench_planners.json``.
@@ -15,14 +18,17 @@ from __future__ import annotations
 
 import argparse
 import json
+import tempfile
 from pathlib import Path
 
 import numpy as np
-from tqdm import tqdm
 
 from _problems import cemp_problems
-from rpnn.planners import make_planner
-from rpnn.planning import PlannerSpec, Termination
+from rpnn.evaluation.bench.harness import JobList, PlanJob, RunSettings, run_jobs
+from rpnn.evaluation.records import RecordStore
+from rpnn.evaluation.runs import run_seed
+from rpnn.executors import LocalExecutor
+from rpnn.planning import Termination
 from rpnn.provenance import stamp
 
 PAIRS = (("rrt-star", "ompl-rrt-star"), ("informed-rrt-star", "ompl-informed-rrt-star"))
@@ -39,38 +45,7 @@ def main() -> None:
     per_family = -(-args.problems // 7)
     problems = cemp_problems(per_family)[: args.problems]
     names = [n for pair in PAIRS for n in pair] + [n for n in args.extra.split(",") if n]
-    term = Termination(max_samples=args.max_samples)
-    # Warm-up: compile / load caches outside the measurement.
-    for n in names:
-        s = problems[0]
-        make_planner(n, PlannerSpec(region=s.region)).solve(
-            s.problem(), np.random.default_rng(0), c_star=s.cost
-        )
-    records = []
-    for s in tqdm(problems, desc="problems"):
-        problem = s.problem()
-        # Region planners get the ground-truth region (an upper bound on what a network gives).
-        planners = {n: make_planner(n, PlannerSpec(region=s.region)) for n in names}
-        for seed in range(args.seeds):
-            for name, planner in planners.items():
-                r = planner.solve(
-                    problem, np.random.default_rng([seed, s.index]), c_star=s.cost,
-                    termination=term, seed=seed,
-                )  # fmt: skip
-                records.append(
-                    {
-                        "planner": name,
-                        "index": s.index,
-                        "family": s.family,
-                        "seed": seed,
-                        "success": r.success,
-                        "time_s": r.time_s,
-                        "samples": r.samples,
-                        "vertices": r.vertices,
-                        "cost_ratio": r.cost / s.cost,
-                        "callback_time_s": r.extras.get("callback_time_s", 0.0),
-                    }
-                )
+    records = _run(problems, names, args.seeds, Termination(max_samples=args.max_samples))
     summary = _summary(records, names)
     meta = {
         "problems": len(problems),
@@ -84,6 +59,34 @@ def main() -> None:
     _print(summary)
 
 
+def _run(problems, names, seeds: int, term: Termination) -> list[dict]:
+    """Every planner on every problem and seed, interleaved; warm-up runs first (compile /
+    load caches outside the measurement)."""
+    jobs = [
+        PlanJob(
+            {
+                "planner": name,
+                "index": s.index,
+                "family": s.family,
+                "seed_index": seed,
+                "seed": run_seed(0, "bench", s.index, seed),
+            },
+            k,
+        )
+        for k, s in enumerate(problems)
+        for seed in range(seeds)
+        for name in names
+    ]
+    oracles = [{"c_star": s.cost, "path": s.path_xy, "region": s.region} for s in problems]
+    warm = [PlanJob({"planner": n, "seed": 0}, 0) for n in names]
+    job_list = JobList([s.problem() for s in problems], jobs, oracles, warm)
+    settings = RunSettings(term, anytime_record=False, extras=("callback_time_s",))
+    with tempfile.TemporaryDirectory() as tmp:
+        store = RecordStore(Path(tmp) / "records.jsonl", ("planner", "index", "seed"))
+        run_jobs(LocalExecutor(), job_list, store, settings, desc="runs")
+        return [{**r, "callback_time_s": r["callback_time_s"] or 0.0} for r in store.records]
+
+
 def _summary(records: list[dict], names: list[str]) -> dict:
     by = {n: [r for r in records if r["planner"] == n] for n in names}
     runs = {(r["index"], r["seed"]) for r in records}
@@ -94,14 +97,16 @@ def _summary(records: list[dict], names: list[str]) -> dict:
         out[n] = {
             "runs": len(rs),
             "success": float(np.mean([r["success"] for r in rs])),
-            "median_time_ms": float(1e3 * np.median([r["time_s"] for r in rs])),
+            "median_time_ms": float(1e3 * np.median([r["plan_time_s"] for r in rs])),
             "median_time_common_ms": (
-                float(1e3 * np.median([r["time_s"] for r in common])) if common else None
+                float(1e3 * np.median([r["plan_time_s"] for r in common])) if common else None
             ),
             "common_runs": len(common),
-            "samples_per_s": float(sum(r["samples"] for r in rs) / sum(r["time_s"] for r in rs)),
+            "samples_per_s": float(
+                sum(r["samples"] for r in rs) / sum(r["plan_time_s"] for r in rs)
+            ),
             "callback_share": float(
-                sum(r["callback_time_s"] for r in rs) / sum(r["time_s"] for r in rs)
+                sum(r["callback_time_s"] for r in rs) / sum(r["plan_time_s"] for r in rs)
             ),
             "median_vertices": float(np.median([r["vertices"] for r in rs])),
         }

@@ -38,6 +38,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import tempfile
 import time
 from pathlib import Path
 
@@ -46,6 +47,9 @@ from scipy import ndimage
 from tqdm import tqdm
 
 from rpnn.data import CempDataset
+from rpnn.evaluation.bench.harness import JobList, PlanJob, RunSettings, run_jobs
+from rpnn.evaluation.records import RecordStore
+from rpnn.executors import LocalExecutor
 from rpnn.fileio import atomic_write_json
 from rpnn.guided import Guidance
 from rpnn.inference import load_predictor
@@ -199,21 +203,6 @@ def _neural(name: str) -> bool:
     return planner_entry(name).needs_model
 
 
-def _record(res, kind: str, seed: int) -> dict:
-    x = res.extras
-    return {
-        "kind": kind,
-        "seed": seed,
-        "planner": res.planner,
-        "success": bool(res.success),
-        "vertices": int(res.vertices),
-        "samples": int(res.samples),
-        "plan_time_s": float(res.time_s),
-        "total_time_s": float(res.total_time_s),
-        "region_connected": x.get("region_connected"),
-    }
-
-
 def _given(which: str, problem, region, index: int):
     """The region given to the neural planners of set ``which`` (``None``: predicted)."""
     if which == "wrong":  # the true region mirrored
@@ -224,26 +213,32 @@ def _given(which: str, problem, region, index: int):
 
 
 def plan(problems, names, seeds: int, term: Termination, which: str) -> list[dict]:
-    records = []
+    """Every planner on every problem and seed in turn, through the library's evaluation
+    harness (run ``seed`` draws from ``default_rng(seed)``; the neural planners of the
+    ``wrong`` and ``detour`` sets are given their region as a per-run setting)."""
     given = which in ("wrong", "detour")
-    base = _planners([n for n in names if not (given and _neural(n))])
-    warm = problems[0][1]
-    for index, (kind, problem, c_star, region) in enumerate(tqdm(problems, unit="problem")):
-        planners = dict(base)
-        if given:
-            wrong = _given(which, problem, region, index)
-            planners.update(_planners([n for n in names if _neural(n)], wrong))
-        if warm is not None:  # compile and start torch outside the measurements
-            for p in planners.values():
-                p.solve(warm, np.random.default_rng(0), c_star=c_star, termination=term)
-            warm = None
-        for seed in range(seeds):
-            for name in names:
-                res = planners[name].solve(
-                    problem, np.random.default_rng(seed), c_star=c_star, termination=term
-                )
-                records.append(_record(res, kind, seed))
-    return records
+    jobs, warm = [], []
+    for index, (kind, problem, _, region) in enumerate(problems):
+        region_of = {"region": _given(which, problem, region, index)} if given else {}
+        own = {n: region_of if _neural(n) else {} for n in names}
+        if index == 0:  # compile and start torch outside the measurements
+            warm = [PlanJob({"planner": n, "seed": 0}, 0, own[n]) for n in names]
+        jobs += [
+            PlanJob({"kind": kind, "index": index, "seed": seed, "planner": n}, index, own[n])
+            for seed in range(seeds)
+            for n in names
+        ]
+    oracles = [{"c_star": c_star, "path": None, "region": region}
+               for _, _, c_star, region in problems]  # fmt: skip
+    job_list = JobList([p for _, p, _, _ in problems], jobs, oracles, warm)
+    models = (("rpnn", CHECKPOINT),) if CHECKPOINT else ()
+    settings = RunSettings(term, checkpoints=models, anytime_record=False,
+                           extras=("region_connected",))  # fmt: skip
+    _predictor()  # the model every neural planner predicts with, loaded once
+    with tempfile.TemporaryDirectory() as tmp:
+        store = RecordStore(Path(tmp) / "records.jsonl", ("kind", "index", "seed", "planner"))
+        run_jobs(LocalExecutor(), job_list, store, settings, desc="runs")
+        return store.records
 
 
 def summarise(records: list[dict], names) -> list[dict]:

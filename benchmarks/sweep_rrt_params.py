@@ -4,8 +4,10 @@
 
 For every configuration and CEMP family it runs ``rrt-star`` (uniform) and
 ``region-rrt-star`` with the ground-truth region on the same test problems and seeds,
-with the paper's stopping rule (1.03 c* or 5 000 samples), and reports the success rate
-and the median time and samples to 1.03 c* (failures count as the budget). Results:
+with the paper's stopping rule (1.03 c* or 5 000 samples), through the library's
+evaluation harness (``--workers`` above 1: a local Dask cluster, ``rpnn[dask]``), and
+reports the success rate and the median time and samples to 1.03 c* (failures count as
+the budget). Results:
 ``benchmarks/results/sweep_rrt_params.json``; the table goes to BENCHMARKS.md.
 """
 
@@ -14,46 +16,55 @@ from __future__ import annotations
 import argparse
 import itertools
 import json
-import multiprocessing as mp
+import tempfile
 from pathlib import Path
 
 import numpy as np
-from tqdm import tqdm
 
 from _problems import cemp_problems
-from rpnn.planners import make_planner
-from rpnn.planning import PlannerSpec, RRTStarConfig, Termination
+from rpnn.evaluation.bench.harness import JobList, PlanJob, RunSettings, run_jobs
+from rpnn.evaluation.records import RecordStore
+from rpnn.evaluation.runs import run_seed
+from rpnn.executors import ExecutorSpec, open_executor
+from rpnn.planning import Termination
 from rpnn.provenance import stamp
 
 PLANNERS = ("rrt-star", "region-rrt-star")
 
 
-def _run(job):
-    sample, step, goal_frac, rewire, seeds = job
-    problem = sample.problem()
-    cfg = RRTStarConfig(step=step, goal_radius=goal_frac * step, rewire_factor=rewire)
-    out = []
-    for name in PLANNERS:
-        planner = make_planner(name, PlannerSpec(region=sample.region, rrt=cfg))
-        for seed in seeds:
-            rng = np.random.default_rng([seed, sample.index])
-            r = planner.solve(problem, rng, c_star=sample.cost, termination=Termination())
-            out.append(
-                {
-                    "planner": name,
-                    "family": sample.family,
-                    "index": sample.index,
-                    "seed": seed,
-                    "step": step,
-                    "goal_frac": goal_frac,
-                    "rewire": rewire,
-                    "success": r.success,
-                    "samples": r.samples,
-                    "vertices": r.vertices,
-                    "time_s": r.time_s,
-                }
-            )
-    return out
+def _run(problems, grid, seeds: int, workers: int) -> list[dict]:
+    """Every configuration of ``grid`` with both planners on every problem and seed, as
+    one job list of the library's harness (seeds ``run_seed(0, "bench", problem, seed)``,
+    the same for both planners; region planners given the dataset's region label)."""
+    jobs = [
+        PlanJob(
+            {
+                "planner": name,
+                "family": s.family,
+                "index": s.index,
+                "seed_index": seed,
+                "seed": run_seed(0, "bench", s.index, seed),
+                "step": step,
+                "goal_frac": gf,
+                "rewire": rw,
+            },
+            k,
+            {"step": step, "goal_radius": gf * step, "rewire_factor": rw},
+        )
+        for step, gf, rw in grid
+        for k, s in enumerate(problems)
+        for name in PLANNERS
+        for seed in range(seeds)
+    ]
+    oracles = [{"c_star": s.cost, "path": s.path_xy, "region": s.region} for s in problems]
+    job_list = JobList([s.problem() for s in problems], jobs, oracles)
+    settings = RunSettings(Termination(), anytime_record=False)
+    spec = ExecutorSpec("dask", workers=workers) if workers > 1 else ExecutorSpec()
+    with tempfile.TemporaryDirectory() as tmp, open_executor(spec) as ex:
+        keys = ("planner", "index", "seed", "step", "goal_frac", "rewire")
+        store = RecordStore(Path(tmp) / "records.jsonl", keys)
+        run_jobs(ex, job_list, store, settings, desc="runs")
+        return store.records
 
 
 def summarise(records: list[dict]) -> list[dict]:
@@ -76,7 +87,7 @@ def summarise(records: list[dict]) -> list[dict]:
                 "rewire": rw,
                 "runs": len(sel),
                 "success": float(np.mean([r["success"] for r in sel])),
-                "median_time_ms": float(1e3 * np.median([r["time_s"] for r in sel])),
+                "median_time_ms": float(1e3 * np.median([r["plan_time_s"] for r in sel])),
                 "median_samples": float(np.median([r["samples"] for r in sel])),
                 "median_vertices": float(np.median([r["vertices"] for r in sel])),
                 "success_by_family": fam,
@@ -103,13 +114,7 @@ def main() -> None:
             [float(r) for r in args.rewire.split(",")],
         )
     )
-    seeds = list(range(args.seeds))
-    jobs = [(s, st, gf, rw, seeds) for st, gf, rw in grid for s in problems]
-    records = []
-    with mp.get_context("spawn").Pool(args.workers) as pool:
-        for out in tqdm(pool.imap_unordered(_run, jobs, chunksize=4), total=len(jobs)):
-            records += out
-    rows = summarise(records)
+    rows = summarise(_run(problems, grid, args.seeds, args.workers))
     meta = {
         "problems": len(problems),
         "seeds": args.seeds,
