@@ -6,8 +6,8 @@ import math
 import numpy as np
 import pytest
 
-from rpnn.geometry.collision import segment_is_free
 from rpnn import metrics as M
+from rpnn.geometry.collision import segment_is_free
 
 
 def b(rows) -> np.ndarray:

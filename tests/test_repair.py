@@ -23,9 +23,9 @@ except ImportError:  # pragma: no cover - run from the repository root as a pack
 from rpnn import oracle
 from rpnn.errors import ConfigError, InvalidProblemError
 from rpnn.maps import GridMap, PlanningProblem
+from rpnn.metrics import connectivity
 from rpnn.planning._grid import cheapest_path
 from rpnn.planning.repair import RegionRepair, region_connects
-from rpnn.metrics import connectivity
 
 
 def _corridor_problem():

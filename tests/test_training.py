@@ -19,10 +19,10 @@ from conftest import TINY_TRAIN as TINY  # the config of the shared tiny_run fix
 from rpnn.commands import train as train_cmd
 from rpnn.data.torch_dataset import RegionDataset
 from rpnn.errors import CheckpointError, ConfigError
+from rpnn.metrics import dice
 from rpnn.models import ModelConfig, build_model
 from rpnn.training import TrainConfig, list_presets, load_model, load_preset, rundir, train
 from rpnn.training import loop as loop_mod
-from rpnn.metrics import dice
 from rpnn.training.precision import recorded_mode
 
 

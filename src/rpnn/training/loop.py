@@ -57,6 +57,7 @@ import torch
 from tqdm.auto import tqdm
 
 from rpnn.errors import RpnnError
+from rpnn.metrics import dice
 from rpnn.models import count_parameters
 from rpnn.models.base import SegOutput
 from rpnn.training import distributed as D
@@ -65,7 +66,6 @@ from rpnn.training import rundir
 from rpnn.training.config import TrainConfig
 from rpnn.training.logs import TrainingLog
 from rpnn.training.losses import LABEL_POOLING, total_loss
-from rpnn.metrics import dice
 from rpnn.training.precision import Mode, resolve_mode
 from rpnn.training.resume import LoopState, load_training_state
 
