@@ -1,11 +1,12 @@
 """Planners: the compiled RRT* kernel against a plain reference, the contract every planner
 keeps, and a small statistical sanity check.
 
-* Kernel vs reference: :func:`rpnn.planning._tree.extend` and
+* Kernel vs reference: :func:`rpnn.planning._rrt_kernel.extend` and
   :func:`reference.rrt_star_slow.run_reference` (brute force, exact rational collision
   rule) get the same samples (each sampler's ``draw``, and adversarial sequences: samples
   at vertices, on walls, on the map border, at pinch points and corners, inside
-  obstacles) and must build the same tree, goal set, best cost and sample counts.
+  obstacles) and must build the same tree, goal set, best cost and sample counts. The
+  k-d tree's queries (:mod:`rpnn.planning._kdtree`) are checked against brute force.
 * Contract: every planner of :data:`rpnn.planners.PLANNERS` on the same fixed 64 x 64
   problems (a wall with a gap and one map per CEMP family), checked against the oracle's
   ``c*`` and both collision rules.
@@ -46,9 +47,10 @@ from rpnn.planning import (
     RRTStarConfig,
     Termination,
     UniformSampler,
-    _tree,
+    _kdtree,
     gamma_star,
 )
+from rpnn.planning import _rrt_kernel as kernel
 
 # ============================================================ kernel vs plain reference
 
@@ -129,7 +131,7 @@ class Neighbours:
 
     @property
     def code(self) -> int:
-        return _tree.RULE_KNEAREST if self.name == "k-nearest" else _tree.RULE_RADIUS
+        return kernel.RULE_KNEAREST if self.name == "k-nearest" else kernel.RULE_RADIUS
 
 
 def neighbours_for(occ: np.ndarray, params: str, rule: str) -> Neighbours:
@@ -141,18 +143,18 @@ def neighbours_for(occ: np.ndarray, params: str, rule: str) -> Neighbours:
 
 def new_tree(problem: PlanningProblem, capacity: int, goal_radius: float, target=-np.inf):
     """A tree holding the root, set up as :meth:`RRTStar.solve` does."""
-    tree = _tree.Tree(capacity)
+    tree = kernel.new_tree(capacity)
     start, goal = problem.start, problem.goal
     occ = problem.map.occupancy
-    args = (occ, start[0], start[1], goal[0], goal[1], goal_radius, target)
-    _tree.add_root(*args, *tree.arrays())
+    kernel.add_root(tree, occ, start[0], start[1], goal[0], goal[1], goal_radius, target)
     return tree
 
 
 def run_kernel(problem, tree, samples, step, nb: Neighbours, goal_radius, target=-np.inf) -> int:
     goal = problem.goal
     return int(
-        _tree.extend(
+        kernel.extend(
+            tree,
             problem.map.occupancy,
             np.ascontiguousarray(samples, dtype=np.float64),
             goal[0],
@@ -162,7 +164,6 @@ def run_kernel(problem, tree, samples, step, nb: Neighbours, goal_radius, target
             nb.coeff,
             goal_radius,
             target,
-            *tree.arrays(),
         )
     )
 
@@ -193,8 +194,8 @@ def kernel_with_sampler(case, source, m, step, nb, goal_radius, seed, batch=32):
     rng = np.random.default_rng(seed)
     tree = new_tree(problem, m + 1, goal_radius)
     drawn = []
-    while tree.ints[5] < m:
-        pts = draw(rng, min(batch, m - int(tree.ints[5])), float(tree.flts[0]))
+    while tree.samples < m:
+        pts = draw(rng, min(batch, m - tree.samples), tree.best_cost)
         drawn.append(pts.copy())
         run_kernel(problem, tree, pts, step, nb, goal_radius)
     return tree, np.concatenate(drawn)
@@ -258,26 +259,28 @@ def adversarial_samples(case: SmallCase, step, nb, goal_radius, seed) -> np.ndar
     return np.concatenate([base, mixed[rng.permutation(len(mixed))]])
 
 
-def assert_same_run(tree: _tree.Tree, ref: dict, goal: np.ndarray) -> None:
+def assert_same_run(tree: kernel.Tree, ref: dict, goal: np.ndarray) -> None:
     n = tree.n_vertices
     assert n == len(ref["xy"])
     np.testing.assert_array_equal(tree.xy[:n], ref["xy"])  # same float operations
     np.testing.assert_array_equal(tree.parent[:n], ref["parent"])
     np.testing.assert_allclose(tree.cost[:n], ref["cost"], rtol=0, atol=1e-9)
-    assert int(tree.ints[5]) == ref["consumed"]
-    assert tree.ints[1] == len(ref["goal_nodes"])
-    assert tree.goal_nodes[: tree.ints[1]].tolist() == ref["goal_nodes"]
-    assert int(tree.ints[2]) == ref["best_node"]
-    assert int(tree.ints[4]) == ref["first_solution_sample"]
+    assert tree.samples == ref["consumed"]
+    n_goal = int(tree.ints[kernel.N_GOAL])
+    assert tree.goal_nodes[:n_goal].tolist() == ref["goal_nodes"]
+    assert (tree.best_goal if tree.best_goal is not None else -1) == ref["best_node"]
+    assert (tree.first_solution if tree.first_solution is not None else -1) == ref[
+        "first_solution_sample"
+    ]
     if math.isinf(ref["best_cost"]):
-        assert math.isinf(tree.flts[0])
+        assert math.isinf(tree.best_cost)
     else:
-        assert tree.flts[0] == pytest.approx(ref["best_cost"], abs=1e-9)
+        assert tree.best_cost == pytest.approx(ref["best_cost"], abs=1e-9)
         ref_path = rrt_star_slow.path_to(ref, ref["best_node"], goal)
-        np.testing.assert_array_equal(tree.path_to(int(tree.ints[2]), goal), ref_path)
-    k = int(tree.ints[3])
-    assert tree.trace_samples[:k].tolist() == ref["trace_samples"]
-    np.testing.assert_allclose(tree.trace_cost[:k], ref["trace_cost"], rtol=0, atol=1e-9)
+        np.testing.assert_array_equal(tree.path_to(tree.best_goal, goal), ref_path)
+    trace_samples, trace_cost = tree.trace()
+    assert trace_samples.tolist() == ref["trace_samples"]
+    np.testing.assert_allclose(trace_cost, ref["trace_cost"], rtol=0, atol=1e-9)
 
 
 KERNEL_CASES = [
@@ -360,16 +363,10 @@ def test_kernel_stops_at_target_like_reference(map_name, rule):
     assert_same_run(tree, exact, problem.goal)
 
 
-def _indexed(points: np.ndarray) -> _tree.Tree:
-    tree = _tree.Tree(len(points))
-    (xy, parent, cost, first_child, next_sibling, nd_box, nd_int, nd_split, pt_next) = (
-        tree.arrays()[:9]
-    )
+def _indexed(points: np.ndarray) -> kernel.Tree:
+    tree = kernel.new_tree(len(points))
     for x, y in points:
-        _tree.add_vertex(
-            x, y, -1, 0.0, xy, parent, cost, first_child, next_sibling, nd_box, nd_int,
-            nd_split, pt_next, tree.ints,
-        )  # fmt: skip
+        kernel.add_vertex(tree, x, y, -1, 0.0)
     return tree
 
 
@@ -388,10 +385,8 @@ def test_spatial_index_queries_match_brute_force():
     rng = np.random.default_rng(8)
     pts = _index_points(rng)
     tree = _indexed(pts)
-    a = tree.arrays()
-    xy, nd_box, nd_int, nd_split, pt_next = a[0], a[5], a[6], a[7], a[8]
-    near, near_d2, q_stack, q_bound = tree.near, tree.near_d2, tree.q_stack, tree.q_bound
-    assert tree.ints[_tree.N_NODES] > 2 * len(pts) // _tree.LEAF_SIZE  # the index split
+    xy, kd, near, near_d2 = tree.xy, tree.index, tree.near, tree.near_d2
+    assert kd.n_nodes[0] > 2 * len(pts) // _kdtree.LEAF_SIZE  # the index split
     queries = np.concatenate([
         rng.random((60, 2)) * [256.0, 192.0],
         100.0 + rng.random((60, 2)) * 3.0,  # inside the cluster
@@ -401,21 +396,13 @@ def test_spatial_index_queries_match_brute_force():
     for qx, qy in queries:
         d2 = (xy[:, 0] - qx) ** 2 + (xy[:, 1] - qy) ** 2
         by_key = np.lexsort((index, d2))  # (squared distance, index)
-        assert (
-            _tree._nearest(qx, qy, xy, nd_box, nd_int, nd_split, pt_next, q_stack, q_bound)
-            == (by_key[0])
-        )
+        assert _kdtree.nearest(xy, qx, qy, *kd) == by_key[0]
         for kmax, cap in ((1, 20.0), (7, 20.0), (61, 20.0), (61, 1.0), (400, 6.0)):
-            k = _tree._k_nearest(
-                qx, qy, kmax, cap * cap, xy, nd_box, nd_int, nd_split, pt_next, near, near_d2,
-                q_stack, q_bound,
-            )  # fmt: skip
+            k = _kdtree.k_nearest(xy, qx, qy, kmax, cap * cap, near, near_d2, *kd)
             want = [v for v in by_key[:kmax] if d2[v] <= cap * cap]
             assert sorted(near[:k].tolist()) == sorted(want)
         for r in (0.5, 4.0, 30.0):
-            k = _tree._in_radius(
-                qx, qy, r * r, xy, nd_box, nd_int, nd_split, pt_next, near, q_stack, q_bound
-            )
+            k = _kdtree.in_radius(xy, qx, qy, r * r, near, *kd)
             assert sorted(near[:k].tolist()) == np.flatnonzero(d2 <= r * r).tolist()
 
 
@@ -425,15 +412,13 @@ def test_near_set_is_bounded_under_any_density():
     rng = np.random.default_rng(9)
     pts = _index_points(rng)
     tree = _indexed(pts)
-    a = tree.arrays()
-    args = (*a[:1], *a[5:9], tree.near, tree.near_d2, tree.q_stack, tree.q_bound)
     n = float(len(pts) + 1)
     k_rrt = KNearestRule().kernel_args(1.5, 256.0 * 192.0)[1]
-    k_cluster = _tree._neighbours(101.5, 101.5, _tree.RULE_KNEAREST, k_rrt, 20.0, n, *args)
+    k_cluster = kernel.neighbours(tree, 101.5, 101.5, kernel.RULE_KNEAREST, k_rrt, 20.0, n)
     assert k_cluster == math.ceil(k_rrt * math.log(n))
     assert np.all(np.diff(tree.near[:k_cluster]) > 0)  # ascending vertex index
     gamma = RadiusRule().kernel_args(1.5, 256.0 * 192.0)[1]
-    k_radius = _tree._neighbours(101.5, 101.5, _tree.RULE_RADIUS, gamma, 20.0, n, *args)
+    k_radius = kernel.neighbours(tree, 101.5, 101.5, kernel.RULE_RADIUS, gamma, 20.0, n)
     assert k_radius >= 1500 > 20 * k_cluster
 
 

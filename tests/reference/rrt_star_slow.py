@@ -1,4 +1,4 @@
-"""A plain, slow RRT* that reproduces :func:`rpnn.planning._tree.extend` sample for sample.
+"""A plain, slow RRT* that reproduces :func:`rpnn.planning._rrt_kernel.extend` sample for sample.
 
 Written independently of the compiled kernel and of :mod:`rpnn.geometry`: vertices are
 Python lists, nearest and near neighbours are found by brute force over every vertex, and

@@ -20,7 +20,7 @@ Two rules, objects on :class:`~rpnn.planning.RRTStarConfig` (``neighbours=``):
     vertex of a crowded area is a neighbour), so each sample costs more the more the
     sampler favours one area.
 
-Both give the kernel (:func:`rpnn.planning._tree.extend`) a rule code and a constant.
+Both give the kernel (:func:`rpnn.planning._rrt_kernel.extend`) a rule code and a constant.
 """
 
 from __future__ import annotations
@@ -28,7 +28,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-from rpnn.planning import _tree
+from rpnn.planning import _rrt_kernel
 
 __all__ = ["KNearestRule", "NeighbourRule", "RadiusRule", "gamma_star", "k_rrt"]
 
@@ -55,8 +55,8 @@ class RadiusRule:
     name: str = field(default="radius", init=False)
 
     def kernel_args(self, rewire_factor: float, free_area: float) -> tuple[int, float]:
-        """``(rule code, gamma)`` for :func:`rpnn.planning._tree.extend`."""
-        return _tree.RULE_RADIUS, rewire_factor * gamma_star(free_area)
+        """``(rule code, gamma)`` for :func:`rpnn.planning._rrt_kernel.extend`."""
+        return _rrt_kernel.RULE_RADIUS, rewire_factor * gamma_star(free_area)
 
 
 @dataclass(frozen=True)
@@ -66,8 +66,8 @@ class KNearestRule:
     name: str = field(default="k-nearest", init=False)
 
     def kernel_args(self, rewire_factor: float, free_area: float) -> tuple[int, float]:
-        """``(rule code, k_rrt)`` for :func:`rpnn.planning._tree.extend`."""
-        return _tree.RULE_KNEAREST, k_rrt(rewire_factor)
+        """``(rule code, k_rrt)`` for :func:`rpnn.planning._rrt_kernel.extend`."""
+        return _rrt_kernel.RULE_KNEAREST, k_rrt(rewire_factor)
 
 
 #: Either rule.

@@ -16,7 +16,7 @@ those within ``min(gamma (log n / n)^(1/2), step)`` (:class:`RadiusRule`); see
 the goal that sees the goal joins the goal set; a solution is such a vertex's path plus
 the final segment to the exact goal, so a path's cost is never below ``c*``.
 
-The loop over samples is compiled (:mod:`rpnn.planning._tree`); samples are drawn in
+The loop over samples is compiled (:mod:`rpnn.planning._rrt_kernel`); samples are drawn in
 small vectorised batches, so an informed sampler sees a new best cost within at most
 ``batch`` samples.
 """
@@ -33,7 +33,7 @@ import numpy as np
 from rpnn.errors import ConfigError
 from rpnn.geometry import path_length
 from rpnn.maps.grid import PlanningProblem
-from rpnn.planning import _tree
+from rpnn.planning import _rrt_kernel as kernel
 from rpnn.planning.neighbours import KNearestRule, NeighbourRule, RadiusRule
 from rpnn.planning.result import PlanResult
 from rpnn.planning.samplers import Sampler, UniformSampler
@@ -147,25 +147,23 @@ class RRTStar:
         t0 = time.perf_counter()
         draw = self.sampler.bind(problem).draw
         rule, coeff = cfg.neighbours.kernel_args(cfg.rewire_factor, float((~occ).sum()))
-        tree = _tree.Tree(term.max_samples + 1)
-        arrays = tree.arrays()
+        tree = kernel.new_tree(term.max_samples + 1)
         start, goal = problem.start, problem.goal
         target = term.target(c_star)
         stop_at = target if np.isfinite(target) else -np.inf
-        done = _tree.add_root(
-            occ, start[0], start[1], goal[0], goal[1], cfg.goal_radius, stop_at, *arrays
+        done = kernel.add_root(
+            tree, occ, start[0], start[1], goal[0], goal[1], cfg.goal_radius, stop_at
         )
         first_time = 0.0 if tree.first_solution is not None else None
-        trace_time = [0.0] * int(tree.ints[_tree.TRACE_LEN])
+        trace_time = [0.0] * tree.trace_len
         while not done and tree.samples < term.max_samples:
             n = min(cfg.batch, term.max_samples - tree.samples)
             pts = draw(rng, n, tree.best_cost)
-            _tree.extend(
-                occ, pts, goal[0], goal[1], cfg.step, rule, coeff, cfg.goal_radius, stop_at,
-                *arrays,
-            )  # fmt: skip
+            kernel.extend(
+                tree, occ, pts, goal[0], goal[1], cfg.step, rule, coeff, cfg.goal_radius, stop_at
+            )
             # the batch's trace points get its end time (the kernel keeps no clock)
-            new_points = int(tree.ints[_tree.TRACE_LEN]) - len(trace_time)
+            new_points = tree.trace_len - len(trace_time)
             trace_time += [time.perf_counter() - t0] * new_points
             if first_time is None and tree.first_solution is not None:
                 first_time = time.perf_counter() - t0
