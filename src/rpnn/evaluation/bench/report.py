@@ -202,7 +202,8 @@ def write_outputs(out: Path, state: dict, records: Sequence[dict], *, ompl_log=N
     -------
     BenchResult
     """
-    from rpnn.evaluation.bench.ompl_log import write_arena_db, write_ompl_logs
+    from rpnn.evaluation.bench.arena import write_arena_db
+    from rpnn.evaluation.bench.ompl_log import write_ompl_logs
 
     out = Path(out)
     prov_path = out / PROVENANCE
