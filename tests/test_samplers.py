@@ -29,7 +29,12 @@ from rpnn.planning import (
     RegionSampler,
     UniformSampler,
 )
-from rpnn.planning.samplers import AdaptiveShare, FixedShare, GuidedSampler, ProbabilitySampler
+from rpnn.planning.guided_sampling import (
+    AdaptiveShare,
+    FixedShare,
+    GuidedSampler,
+    ProbabilitySampler,
+)
 
 
 @dataclass(frozen=True, eq=False)

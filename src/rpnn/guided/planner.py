@@ -22,7 +22,7 @@ thresholded region does not join start and goal it is joined along the cheapest 
 (:class:`rpnn.planning.repair.RegionRepair`), then each batch of samples comes either
 from the probability map (``p^2``, informed once a solution exists) or from the informed
 sampler, the map's share falling from ``b_h`` towards 0.2 while its batches do not find
-or improve a solution (:class:`rpnn.planning.samplers.AdaptiveShare`). A wrong region
+or improve a solution (:class:`rpnn.planning.guided_sampling.AdaptiveShare`). A wrong region
 costs it little and it keeps RRT*'s guarantees whatever the region
 (docs/theory.md, "the floor"). ``rpnn-rrt-star-paper`` is the paper's planner
 (§3.3: a hard mask, a fixed ``b_h``); ``rpnn reproduce`` runs it for the paper's tables,
@@ -72,14 +72,9 @@ from rpnn.planning import (
     Termination,
     UniformSampler,
 )
+from rpnn.planning.guided_sampling import AdaptiveShare, GuidedSampler, ProbabilitySampler
 from rpnn.planning.repair import RegionRepair
-from rpnn.planning.samplers import (
-    AdaptiveShare,
-    GuidedSampler,
-    ProbabilitySampler,
-    Sampler,
-    as_mask,
-)
+from rpnn.planning.samplers import Sampler, as_mask
 
 if TYPE_CHECKING:
     from rpnn.inference import RegionPredictor
