@@ -5,6 +5,10 @@ Everything a model sees goes through this module (numpy only): the dataset
 PNG codec (:mod:`rpnn.maps.io.problem_png`) all use it, so training, prediction and the
 files a user draws agree pixel for pixel.
 
+(Over 400 lines on purpose: this is the one home of the contract's rules — resolution,
+label resampling, marker radius, disk rasteriser, encodings — which depend on each other;
+split across modules, the marker rule and the target shape would again have two homes.)
+
 Resolution
 ----------
 :func:`target_shape`: ``None`` keeps the map shape ``(H, W)``. An int ``R`` is the length
