@@ -32,8 +32,14 @@ from rpnn.planning import (  # noqa: E402
     Termination,
     gamma_star,
 )
-from rpnn.planning import ompl as adapter  # noqa: E402
-from rpnn.planning.ompl import OMPL_PLANNERS, OmplPlanner, ompl_rewire_factor  # noqa: E402
+from rpnn.planning.ompl import (  # noqa: E402
+    OMPL_PLANNERS,
+    OmplPlanner,
+    ompl_rewire_factor,
+    region_occupancy,
+)
+from rpnn.planning.ompl.bindings import bindings  # noqa: E402
+from rpnn.planning.ompl.region import touching_cells  # noqa: E402
 
 TERM = Termination(max_samples=5000)
 REGION_RADIUS = 6.0
@@ -186,13 +192,13 @@ def test_region_variant_stays_in_its_region():
         problem, np.random.default_rng(3), c_star=c_star, termination=TERM, record_tree=True
     )
     check_result(res, "ompl-region-rrt-star", problem, c_star)
-    stay = ~adapter.region_occupancy(problem, region)  # region + start/goal cells, free
+    stay = ~region_occupancy(problem, region)  # region + start/goal cells, free
     assert stay.sum() <= region.sum() + 8
     edges = res.tree
     assert edges is not None and len(edges) == res.vertices - 1
     points = np.concatenate([edges.reshape(-1, 2), res.path_xy])
     for x, y in points:
-        rows, cols = adapter._touching_cells(x, y)
+        rows, cols = touching_cells(x, y)
         assert any(stay[r, c] for r in rows for c in cols), (x, y)
     assert all(segment_is_free(~stay, *e[0], *e[1]) for e in edges)
 
@@ -300,12 +306,12 @@ def test_errors():
 
 def test_missing_bindings_say_how_to_install(monkeypatch):
     monkeypatch.setitem(sys.modules, "ompl", None)  # an import of it now fails
-    adapter._bindings.cache_clear()
+    bindings.cache_clear()
     try:
         with pytest.raises(ConfigError, match=r"pip install 'rpnn\[ompl\]'"):
             OmplPlanner("ompl-rrt-star")
     finally:
-        adapter._bindings.cache_clear()
+        bindings.cache_clear()
 
 
 def test_ompl_log_level_is_restored():

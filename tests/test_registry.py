@@ -114,8 +114,8 @@ def test_param_ranges():
 # Names that only the registry's own modules may use: a caller asks an entry instead.
 _REGISTRY_ONLY = re.compile(r"\bNEURAL_PLANNERS\b|\bBASE_PLANNERS\b|\bOMPL_PLANNERS\b|"
                             r"\bis_neural\b|\bmodel_of\b|\"region\" in |'region' in ")  # fmt: skip
-_REGISTRY = {"planners.py", "planning/registry.py", "planning/ompl.py", "guided/planner.py",
-             "guided/__init__.py"}  # fmt: skip
+_REGISTRY = {"planners.py", "planning/registry.py", "planning/ompl/__init__.py",
+             "planning/ompl/adapter.py", "guided/planner.py", "guided/__init__.py"}  # fmt: skip
 
 
 def test_no_caller_outside_the_registry_tests_a_planners_name():
