@@ -57,3 +57,12 @@ def test_point_cells_on_lines_and_corners():
     assert point_cells((4, 4), 1.0, 1.0).tolist() == [[0, 0], [0, 1], [1, 0], [1, 1]]
     assert point_cells((4, 4), 0.0, 4.0).tolist() == [[3, 0]]
     assert point_cells((4, 4), 9.0, 9.0).shape == (0, 2)
+
+
+def test_point_cells_share_the_collision_tolerance():
+    from rpnn.geometry.collision import GRID_EPS
+
+    near = 2.0 + GRID_EPS / 10  # within the tolerance: on the line
+    assert point_cells((4, 4), 1.5, near).tolist() == [[1, 1], [2, 1]]
+    off = 2.0 + GRID_EPS * 10  # beyond it: inside row 2 only
+    assert point_cells((4, 4), 1.5, off).tolist() == [[2, 1]]

@@ -20,6 +20,7 @@ pytest.importorskip("ompl", reason="the OMPL planners need the ompl bindings (rp
 from rpnn import oracle  # noqa: E402
 from rpnn.errors import ConfigError, InvalidProblemError  # noqa: E402
 from rpnn.geometry import path_is_free, segment_is_free  # noqa: E402
+from rpnn.geometry.cells import point_cells  # noqa: E402
 from rpnn.maps import GridMap, PlanningProblem  # noqa: E402
 from rpnn.maps.families import generate_map, sample_problem  # noqa: E402
 from rpnn.planners import make_planner  # noqa: E402
@@ -39,7 +40,6 @@ from rpnn.planning.ompl import (  # noqa: E402
     region_occupancy,
 )
 from rpnn.planning.ompl.bindings import bindings  # noqa: E402
-from rpnn.planning.ompl.region import touching_cells  # noqa: E402
 
 TERM = Termination(max_samples=5000)
 REGION_RADIUS = 6.0
@@ -198,8 +198,7 @@ def test_region_variant_stays_in_its_region():
     assert edges is not None and len(edges) == res.vertices - 1
     points = np.concatenate([edges.reshape(-1, 2), res.path_xy])
     for x, y in points:
-        rows, cols = touching_cells(x, y)
-        assert any(stay[r, c] for r in rows for c in cols), (x, y)
+        assert any(stay[r, c] for r, c in point_cells(stay.shape, x, y)), (x, y)
     assert all(segment_is_free(~stay, *e[0], *e[1]) for e in edges)
 
 

@@ -13,11 +13,17 @@ import math
 import numpy as np
 from numba import njit
 
+from rpnn.geometry.collision import GRID_EPS
+
 __all__ = ["cells_connect", "label_components", "point_cells"]
 
 
 def point_cells(shape: tuple[int, int], x: float, y: float) -> np.ndarray:
     """The cells whose closed square holds ``(x, y)``: one, or up to four on grid lines.
+
+    A coordinate within :data:`~rpnn.geometry.collision.GRID_EPS` of an integer lies on
+    that grid line, as in the collision checks, so the point touches the cells on both
+    sides of it.
 
     Parameters
     ----------
@@ -35,12 +41,13 @@ def point_cells(shape: tuple[int, int], x: float, y: float) -> np.ndarray:
     --------
     >>> point_cells((4, 4), 1.5, 2.0).tolist()
     [[1, 1], [2, 1]]
+    >>> point_cells((4, 4), 1.5, 2.0 + 1e-9).tolist()  # on the line, within the tolerance
+    [[1, 1], [2, 1]]
     """
     h, w = shape
 
     def spans(v: float, size: int) -> list[int]:
-        i = math.floor(v)
-        out = [i - 1, i] if v == i else [i]
+        out = sorted({math.floor(v - GRID_EPS), math.floor(v + GRID_EPS)})
         return [j for j in out if 0 <= j < size]
 
     return np.array([(r, c) for r in spans(y, h) for c in spans(x, w)], dtype=np.int64).reshape(

@@ -19,7 +19,10 @@ import numpy as np
 from numba import njit
 
 _T_EPS = 1e-10  # crossings closer than this (in segment parameter) are one crossing
-_GRID_EPS = 1e-7  # a coordinate this close to an integer lies on a grid line
+#: A coordinate this close to an integer lies on that grid line (one tolerance for the
+#: collision checks and for the cells that hold a point, :mod:`rpnn.geometry.cells`).
+GRID_EPS = 1e-7
+_GRID_EPS = GRID_EPS
 
 
 @njit(cache=True, inline="always")

@@ -3,26 +3,13 @@ occupied."""
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from rpnn.errors import InvalidProblemError
+from rpnn.geometry.cells import point_cells
 from rpnn.maps.grid import PlanningProblem
 
-__all__ = ["region_occupancy", "touching_cells"]
-
-
-def touching_cells(x: float, y: float) -> tuple[list[int], list[int]]:
-    """Rows and columns of the cells whose closed square holds ``(x, y)`` (to within 1e-7).
-
-    Every pair of a row and a column is such a cell (up to four on grid lines); cells may
-    lie outside the map.
-    """
-    eps = 1e-7
-    cols = sorted({math.floor(x - eps), math.floor(x + eps)})
-    rows = sorted({math.floor(y - eps), math.floor(y + eps)})
-    return rows, cols
+__all__ = ["region_occupancy"]
 
 
 def region_occupancy(problem: PlanningProblem, region: np.ndarray) -> np.ndarray:
@@ -57,11 +44,7 @@ def region_occupancy(problem: PlanningProblem, region: np.ndarray) -> np.ndarray
             "the region mask holds no free cell; use a uniform planner or a better region"
         )
     keep = mask.copy()
-    h, w = occ.shape
     for x, y in (problem.start_xy, problem.goal_xy):
-        rows, cols = touching_cells(x, y)
-        for r in rows:
-            for c in cols:
-                if 0 <= r < h and 0 <= c < w:
-                    keep[r, c] = True
+        for r, c in point_cells(occ.shape, x, y):
+            keep[r, c] = True
     return np.ascontiguousarray(occ | ~keep)
