@@ -292,7 +292,8 @@ def per_sample(problems, names, samples: int) -> list[dict]:
 
 def connectivity(data: Path, split: str, limit: int | None) -> dict:
     """Share of predicted regions (threshold 0.5) joining start and goal, before/after."""
-    from rpnn.planning.repair import RegionRepair, region_connects  # (not on main: per-sample)
+    from rpnn.metrics import connectivity
+    from rpnn.planning.repair import RegionRepair
 
     ds = CempDataset(data)
     predictor = _predictor()
@@ -307,7 +308,7 @@ def connectivity(data: Path, split: str, limit: int | None) -> dict:
         fixed = repair.apply(prob, p)
         seconds.append(time.perf_counter() - t0)
         before.append(fixed.connected_before)
-        after.append(region_connects(fixed.mask, s.occupancy, p.start, p.goal))
+        after.append(connectivity(fixed.mask, s.occupancy, p.start, p.goal))
     repaired = [t for t, ok in zip(seconds, before, strict=True) if not ok]
     return {
         "split": split, "maps": len(idx), "connected_before": float(np.mean(before)),

@@ -24,9 +24,9 @@ from rpnn.errors import CheckpointError, InvalidProblemError
 from rpnn.guided import NEURAL_PLANNERS, Guidance, NeuralPlanner
 from rpnn.inference import RegionPredictor, load_predictor, predict_region, resolve_checkpoint
 from rpnn.maps import GridMap, PlanningProblem
+from rpnn.metrics import connectivity
 from rpnn.planners import PLANNERS, make_planner
 from rpnn.planning import PlannerSpec
-from rpnn.planning.repair import region_connects
 from rpnn.weights import BUNDLED, bundled_checkpoint, default_checkpoint, provenance
 
 NAMES = [
@@ -284,7 +284,7 @@ def test_robust_planner_repairs_an_empty_region(spec, caplog):
     x = res.extras
     assert not x["region_connected"] and x["repair_cells"] == x["region_cells"] > 0
     assert x["repair_time_s"] > 0 and res.total_time_s == res.inference_time_s + res.time_s
-    assert region_connects(res.region, c.problem.map.occupancy, c.problem.start, c.problem.goal)
+    assert connectivity(res.region, c.problem.map.occupancy, c.problem.start, c.problem.goal)
     check_contract(res, "rpnn-rrt-star", c, DEFAULT_TERM, c.c_star)
     assert res.success
 

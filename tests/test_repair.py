@@ -1,5 +1,5 @@
-"""Connectivity repair: known answers, the compiled grid A* against a plain Dijkstra, and
-the connectivity rule against ``rpnn evaluate``'s.
+"""Connectivity repair: known answers and the compiled grid A* against a plain Dijkstra
+(the connectivity rule is ``rpnn.metrics.connectivity``, the one ``rpnn evaluate`` scores).
 
 * A region with a gap is joined across the gap (and only near it); a region that already
   joins start and goal is returned as it is; an empty region becomes a corridor.
@@ -25,7 +25,7 @@ from rpnn.errors import ConfigError, InvalidProblemError
 from rpnn.maps import GridMap, PlanningProblem
 from rpnn.metrics import connectivity
 from rpnn.planning._grid import cheapest_path
-from rpnn.planning.repair import RegionRepair, region_connects
+from rpnn.planning.repair import RegionRepair
 
 
 def _corridor_problem():
@@ -46,11 +46,10 @@ def test_a_gap_in_the_region_is_bridged_near_the_gap():
     broken = region.copy()
     broken[:, 14:18] = False  # a 4-column gap on the way down
     prob = np.where(broken, 0.9, 0.05)
-    assert not region_connects(broken, occ, problem.start, problem.goal)
+    assert not connectivity(broken, occ, problem.start, problem.goal)
     fixed = RegionRepair(radius=2.0).apply(prob, problem)
     assert not fixed.connected_before and fixed.added_cells > 0
-    assert region_connects(fixed.mask, occ, problem.start, problem.goal)
-    assert connectivity(fixed.mask, occ, problem.start, problem.goal)  # rpnn evaluate agrees
+    assert connectivity(fixed.mask, occ, problem.start, problem.goal)
     added = fixed.mask & ~broken
     assert added.sum() == fixed.added_cells
     cols = np.flatnonzero(added.any(axis=0))
@@ -75,7 +74,7 @@ def test_an_empty_region_becomes_a_corridor_from_start_to_goal():
     occ = problem.map.occupancy
     fixed = RegionRepair(radius=1.5).apply(np.zeros(occ.shape), problem)
     assert not fixed.connected_before and fixed.added_cells == int(fixed.mask.sum())
-    assert region_connects(fixed.mask, occ, problem.start, problem.goal)
+    assert connectivity(fixed.mask, occ, problem.start, problem.goal)
     assert tuple(fixed.path_rc[0]) == (5, 5) and tuple(fixed.path_rc[-1]) == (5, 58)
     # the corridor passes the wall's end, below row 30, and stays narrow
     assert fixed.mask[30:, 30:33].any() and not fixed.mask[:29, 30:33].any()
@@ -110,10 +109,10 @@ def test_the_repair_never_crosses_a_pinch_point():
     path = [tuple(map(int, c)) for c in fixed.path_rc]
     assert all(grid_path_slow.legal_move(~occ, a, b) for a, b in zip(path, path[1:]))
     assert (7, 4) in path and ((3, 4), (4, 5)) not in list(zip(path, path[1:]))
-    assert region_connects(fixed.mask, occ, problem.start, problem.goal)
+    assert connectivity(fixed.mask, occ, problem.start, problem.goal)
     corridor_only_pinch = np.zeros(occ.shape, dtype=bool)
     corridor_only_pinch[3, :5] = corridor_only_pinch[4, 5:] = True
-    assert not region_connects(corridor_only_pinch, occ, problem.start, problem.goal)
+    assert not connectivity(corridor_only_pinch, occ, problem.start, problem.goal)
 
 
 def test_bad_input_says_how_to_fix_it():
@@ -166,18 +165,3 @@ def test_grid_astar_never_cuts_a_corner():
     free[0, 1] = False  # the cell beside the diagonal (0, 0) -> (1, 1)
     path, cost = cheapest_path(free, np.ones((3, 3)), np.array([[0, 0]]), np.array([[1, 1]]))
     assert cost == pytest.approx(2.0) and [tuple(c) for c in path] == [(0, 0), (1, 0), (1, 1)]
-
-
-# ======================================================================= the connectivity rule
-
-
-@pytest.mark.parametrize("seed", range(20))
-def test_region_connects_agrees_with_evaluate(seed):
-    rng = np.random.default_rng(100 + seed)
-    occ = rng.random((10, 12)) < 0.2
-    mask = rng.random((10, 12)) < rng.uniform(0.3, 0.9)
-    pts = [(float(rng.integers(0, 13)), float(rng.integers(0, 11))) for _ in range(2)]
-    pts += [(float(x) + 0.5, float(y) + 0.5) for y, x in np.argwhere(~occ)[:2]]
-    for a in pts:
-        for b in pts:
-            assert region_connects(mask, occ, a, b) == connectivity(mask, occ, a, b)

@@ -4,7 +4,7 @@ A predicted region (probabilities ``p`` at map resolution; a cell is in the regi
 ``p >= threshold``) often breaks somewhere along the way, and a region sampler then
 spends its samples on pieces the tree cannot link. :class:`RegionRepair` checks whether
 the free region cells join a cell holding the start to a cell holding the goal
-(:func:`region_connects`: 4-connected, as ``rpnn evaluate`` scores connectivity: two
+(:func:`rpnn.metrics.connectivity`, the rule ``rpnn evaluate`` scores: 4-connected, two
 cells join across a free shared edge, never across a corner, so never through a pinch
 point); if not, it finds the cheapest free cell path from start to goal through the cost
 map ``1 + weight (1 - p)`` (compiled A*, :mod:`rpnn.planning._grid`), so the path runs
@@ -25,41 +25,19 @@ from dataclasses import dataclass
 import numpy as np
 
 from rpnn.errors import ConfigError, InvalidProblemError
-from rpnn.geometry.cells import cells_connect, point_cells
+from rpnn.geometry.cells import point_cells
 from rpnn.maps.grid import PlanningProblem
+from rpnn.metrics import connectivity
 from rpnn.oracle import default_region_radius, region_mask
 from rpnn.planning._grid import cheapest_path
 from rpnn.planning.samplers import REGION_THRESHOLD
 
-__all__ = ["RegionRepair", "RepairedRegion", "region_connects"]
+__all__ = ["RegionRepair", "RepairedRegion"]
 
 
 def _free_cells(occupancy: np.ndarray, xy) -> np.ndarray:
     cells = point_cells(occupancy.shape, float(xy[0]), float(xy[1]))
     return cells[~occupancy[cells[:, 0], cells[:, 1]]] if len(cells) else cells
-
-
-def region_connects(mask, occupancy, start_xy, goal_xy) -> bool:
-    """Whether the free cells of ``mask`` join a cell holding the start to one holding
-    the goal, 4-connected (the rule of ``rpnn evaluate``'s connectivity).
-
-    Parameters
-    ----------
-    mask, occupancy : array_like of shape (H, W), bool
-    start_xy, goal_xy : (x, y) float
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> occ = np.zeros((3, 3), bool)
-    >>> corridor = np.array([[1, 1, 1], [0, 0, 0], [0, 0, 0]], bool)
-    >>> region_connects(corridor, occ, (0.5, 0.5), (2.5, 0.5))
-    True
-    >>> region_connects(corridor, occ, (0.5, 0.5), (2.5, 2.5))
-    False
-    """
-    occ = np.asarray(occupancy, dtype=bool)
-    return cells_connect(np.asarray(mask, dtype=bool) & ~occ, start_xy, goal_xy)
 
 
 @dataclass(frozen=True, eq=False)
@@ -132,7 +110,7 @@ class RegionRepair:
                 "upsample the prediction to the map resolution first"
             )
         mask = p >= self.threshold
-        if region_connects(mask, occ, problem.start, problem.goal):
+        if connectivity(mask, occ, problem.start, problem.goal):
             return RepairedRegion(p, mask, True, 0, np.zeros((0, 2), dtype=np.int64))
         cost = 1.0 + self.weight * (1.0 - np.clip(p, 0.0, 1.0))
         path, _ = cheapest_path(
