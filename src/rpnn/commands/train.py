@@ -36,8 +36,9 @@ def _add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--label",
         choices=("soft", "max"),
-        help="label at the model's resolution: soft = area share (default), max = any region "
-        "cell in the pixel (the bundled CEMP models)",
+        help="label at the model's resolution: soft = area share (default; the bundled RPNN "
+        "and UNet), max = any region cell in the pixel (the bundled NEED and MPT, trained "
+        "before issue #15)",
     )
     p.add_argument(
         "--mark-radius",

@@ -57,7 +57,7 @@ Two rules (:data:`LABEL_RULES`, chosen by a training run's ``label`` field; see
     exactly, upsampled bilinearly, masked by free space and thresholded at 0.5, scores
     about 99 % Dice against the map-resolution label (the *ceiling* that
     :mod:`rpnn.evaluation.regions` reports beside every score).
-``"max"`` (runs trained before issue #15; what the bundled CEMP models learned)
+``"max"`` (runs trained before issue #15; what the bundled NEED and MPT learned)
     :func:`resample_label`, below: "any region cell in the pixel".
 
 :func:`resample_label`: label pixel ``(i, j)`` is 1 exactly when a region cell overlaps its
