@@ -150,3 +150,42 @@ def problem_grid(panels: list[list[dict | None]], path: str | Path, *, row_label
             if j == 0 and row_labels:
                 ax.set_ylabel(row_labels[i], fontsize=9)
     return save_figure(fig, path)
+
+
+def seed_dice_figure(rows: list[dict], path: str | Path, *, title: str = "") -> Path:
+    """Dice per row: each seed's score, our mean ± std, and the paper's figure beside it.
+
+    Parameters
+    ----------
+    rows : list of dict
+        In display order: ``label`` (str), ``values`` (our per-seed Dice, %), ``paper``
+        (the paper's Dice, %, or ``None``) and optionally ``paper_std``.
+    path : path
+        PNG to write.
+    title : str
+    """
+    from matplotlib.figure import Figure
+
+    from rpnn.evaluation.seeds import seed_summary
+
+    fig = Figure(figsize=(1.1 * len(rows) + 2.0, 3.6), layout="constrained")
+    ax = fig.subplots()
+    x = np.arange(len(rows), dtype=float)
+    for i, row in enumerate(rows):
+        s = seed_summary(row["values"])
+        ax.scatter(np.full(s["n"], x[i] - 0.12), s["values"], s=14, color="0.55", zorder=2,
+                   label="a seed" if i == 0 else None)  # fmt: skip
+        err = 0.0 if np.isnan(s["std"]) else s["std"]
+        ax.errorbar(x[i] - 0.12, s["mean"], yerr=err, fmt="o", color="C0", capsize=4,
+                    zorder=3, label="ours: mean ± std over seeds" if i == 0 else None)  # fmt: skip
+        if row.get("paper") is not None:
+            ax.errorbar(x[i] + 0.12, row["paper"], yerr=row.get("paper_std") or 0.0, fmt="s",
+                        color="C3", capsize=4, zorder=3,
+                        label="paper" if i == 0 else None)  # fmt: skip
+    ax.set_xticks(x, [r["label"] for r in rows], rotation=20, ha="right")
+    ax.set_ylabel("test Dice (%)")
+    ax.grid(axis="y", alpha=0.3)
+    ax.legend(loc="lower right", fontsize=8)
+    if title:
+        ax.set_title(title)
+    return save_figure(fig, path)

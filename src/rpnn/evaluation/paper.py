@@ -11,6 +11,7 @@ from __future__ import annotations
 
 __all__ = [
     "FIG1_TIME_S",
+    "ABLATION_STEPS",
     "TABLE1",
     "TABLE2",
     "TABLE3",
@@ -35,6 +36,19 @@ TABLE2: dict[str, tuple[float, float]] = {
     "wbce+dice": (88.58, 0.11),
     "wbce+dice+purity": (88.90, 0.06),
 }
+
+#: The paper's ablation steps: (table, row before, row after); its Δ is after − before.
+#: Table 1 adds one block at a time; Table 2 changes one loss term at a time.
+ABLATION_STEPS: tuple[tuple[str, str, str], ...] = (
+    ("table1", "unet", "conv-down"),
+    ("table1", "conv-down", "conv-down-se5"),
+    ("table1", "conv-down-se5", "res-conv"),
+    ("table1", "res-conv", "se-res-conv"),
+    ("table2", "bce+dice", "bce+dice+purity"),
+    ("table2", "bce+dice", "wbce+dice"),
+    ("table2", "wbce+dice", "wbce+dice+purity"),
+)
+
 
 #: Table 3 (region prediction on the test split): model -> (Dice mean %, std %).
 TABLE3: dict[str, tuple[float, float]] = {
