@@ -6,8 +6,9 @@
 The queue is ``reports/training/ablation/queue.yaml``: the recipe (a training preset), the
 seeds and the rows. Runs are ordered seed by seed (every row's seed 0 first), and each run
 trains into ``OUT/<row>-s<seed>/`` with ``rpnn train``. ``run`` trains the first run that is
-not finished, resuming it (``--resume``) when it holds a resume point, then the next, until
-the queue is done, ``--max-runs`` runs have finished, or it is interrupted; an interrupted
+not finished, resuming it (``--resume``) when it holds a resume point, scores it on the test
+split (``rpnn evaluate --json`` into ``evaluate-test.json``), then the next, until the queue
+is done, ``--max-runs`` runs have finished, or it is interrupted; an interrupted
 run loses at most the epoch in progress (every epoch's files are written atomically), so
 rerunning the same command continues where it stopped. The resume points and logs are
 committed under the run folders as they go, so a later session picks them up.
@@ -16,6 +17,7 @@ committed under the run folders as they go, so a later session picks them up.
 from __future__ import annotations
 
 import argparse
+import json
 import subprocess
 import sys
 from dataclasses import dataclass
@@ -23,10 +25,12 @@ from pathlib import Path
 
 import yaml
 
+from rpnn.fileio import atomic_write_text
 from rpnn.training.resume import LAST_STATE
 from rpnn.training.rundir import read_run
 
 QUEUE = Path(__file__).resolve().parents[1] / "reports" / "training" / "ablation" / "queue.yaml"
+EVALUATION = "evaluate-test.json"
 
 
 @dataclass(frozen=True)
@@ -54,6 +58,15 @@ class Run:
             return "done", done, total
         return ("resumable" if (self.out / LAST_STATE).is_file() else "new"), done, total
 
+    @property
+    def evaluation(self) -> Path:
+        return self.out / EVALUATION
+
+    def evaluate_command(self, data: str) -> list[str]:
+        rpnn = str(Path(sys.executable).with_name("rpnn"))
+        return [rpnn, "evaluate", "--data", data, "--checkpoint", str(self.out),
+                "--split", "test", "--json", "--no-progress"]  # fmt: skip
+
     def command(self, data: str, preset: str) -> list[str]:
         cmd = [str(Path(sys.executable).with_name("rpnn")), "train", "--data", data,
                "--model", self.model, "--preset", preset, "--variant", self.variant,
@@ -78,25 +91,36 @@ def load_queue(path: Path = QUEUE) -> tuple[dict, list[Run]]:
 
 
 def status(runs: list[Run]) -> None:
-    print("| run | model | variant | loss | seed | state | epochs |")
-    print("|---|---|---|---|---:|---|---:|")
+    print("| run | model | variant | loss | seed | state | epochs | test Dice |")
+    print("|---|---|---|---|---:|---|---:|---:|")
     for r in runs:
         state, done, total = r.state()
+        dice = "–"
+        if r.evaluation.is_file():
+            dice = f"{100 * json.loads(r.evaluation.read_text())['dice_mean']:.2f} %"
         print(f"| {r.name} | {r.model} | {r.variant} | {r.loss} | {r.seed} | {state} | "
-              f"{done}/{total or '–'} |")  # fmt: skip
+              f"{done}/{total or '–'} | {dice} |")  # fmt: skip
 
 
 def run(q: dict, runs: list[Run], data: str | None, max_runs: int | None) -> int:
     finished = 0
+    data = data or q["data"]
     for r in runs:
-        if r.state()[0] == "done":
+        if r.state()[0] == "done" and r.evaluation.is_file():
             continue
-        cmd = r.command(data or q["data"], q["preset"])
-        print("$", " ".join(cmd), flush=True)
-        code = subprocess.run(cmd, cwd=QUEUE.parents[3]).returncode
-        if code != 0:
-            print(f"{r.name}: rpnn train exited {code}; rerun to resume", file=sys.stderr)
-            return code
+        if r.state()[0] != "done":
+            cmd = r.command(data, q["preset"])
+            print("$", " ".join(cmd), flush=True)
+            code = subprocess.run(cmd, cwd=QUEUE.parents[3]).returncode
+            if code != 0:
+                print(f"{r.name}: rpnn train exited {code}; rerun to resume", file=sys.stderr)
+                return code
+        done = subprocess.run(r.evaluate_command(data), cwd=QUEUE.parents[3],
+                              capture_output=True, text=True)  # fmt: skip
+        if done.returncode != 0:
+            print(f"{r.name}: rpnn evaluate failed: {done.stderr.strip()}", file=sys.stderr)
+            return done.returncode
+        atomic_write_text(r.evaluation, done.stdout)
         finished += 1
         if max_runs is not None and finished >= max_runs:
             break
