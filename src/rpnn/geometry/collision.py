@@ -22,7 +22,6 @@ _T_EPS = 1e-10  # crossings closer than this (in segment parameter) are one cros
 #: A coordinate this close to an integer lies on that grid line (one tolerance for the
 #: collision checks and for the cells that hold a point, :mod:`rpnn.geometry.cells`).
 GRID_EPS = 1e-7
-_GRID_EPS = GRID_EPS
 
 
 @njit(cache=True, inline="always")
@@ -35,7 +34,7 @@ def _occupied(occ, r, c):
 
 @njit(cache=True)
 def _near_int(v):
-    return abs(v - np.floor(v + 0.5)) < _GRID_EPS
+    return abs(v - np.floor(v + 0.5)) < GRID_EPS
 
 
 @njit(cache=True)
