@@ -249,16 +249,19 @@ def _tiny_config(experiment, tmp, tiny, scenarios, run) -> tuple[dict, int]:
             "warmup": False, "planners": ["rrt-star", "rpnn-rrt-star"]}  # fmt: skip
     if experiment == "table1":  # trains its row with the shipped cpu preset, made tiny
         overrides = {"epochs": 1, "resolution": 32, "batch_size": 8, "device": "cpu"}
+        # one seed, trained here (train_missing: true) into <run>-s0
         return {"dataset": tiny, "runs_dir": str(tmp / "runs"), "train_preset": "cpu",
-                "train_overrides": overrides, "batch": 4,
+                "train_overrides": overrides, "batch": 4, "seeds": [0], "train_missing": True,
                 "rows": [{"name": "conv-down", "variant": "conv-down",
                           "loss": "bce+dice"}]}, 2  # fmt: skip
-    if experiment == "table2":
-        return {"dataset": tiny, "rows": [{"name": "shared", "checkpoint": run}]}, 2
+    if experiment == "table2":  # a given checkpoint: one training, no seeds
+        return {"dataset": tiny, "seeds": None,
+                "rows": [{"name": "shared", "checkpoint": run}]}, 2  # fmt: skip
     if experiment == "table3":  # a missing checkpoint is skipped and named in the report;
         # the tiny run was trained with the hybrid loss, not the row's declared one
-        return {"dataset": tiny, "models": {"rpnn": {"checkpoint": run, "loss": "wbce+dice"},
-                                            "mpt": str(tmp / "nope")}}, 2  # fmt: skip
+        return {"dataset": tiny, "rows": [], "seeds": None,
+                "models": {"rpnn": {"checkpoint": run, "loss": "wbce+dice"},
+                           "mpt": str(tmp / "nope")}}, 2  # fmt: skip
     if experiment == "table4":  # 7 scenarios x 2 planners + 7 split problems x 2 + sweep 7
         return {**plan, "runs": 1, "split_problems_per_family": 1, "sweep_biases": [1.0],
                 "sweep_runs": 1}, 14 + 14 + 7  # fmt: skip
@@ -322,7 +325,9 @@ def test_every_experiment_runs_tiny(experiment, tiny_data, scenario_data, tiny_r
             with np.load(out / r["arrays"]) as z:
                 assert z["occupancy"].shape == (64, 64)
     if experiment == "table1":  # its row was trained, with the experiment's run name
-        assert (tmp_path / "runs" / "table1-conv-down" / "best.safetensors").is_file()
+        assert (tmp_path / "runs" / "table1-conv-down-s0" / "best.safetensors").is_file()
+        assert {r["method"] for r in records} == {"conv-down-s0"}
+        assert {(r["row"], r["seed"]) for r in records} == {("conv-down", 0)}
     if experiment == "table3":
         assert "mpt" in report.split("**Not run**")[1]
         assert "RPNN (trained with hybrid, its row says wbce+dice)" in report
@@ -354,8 +359,59 @@ def test_table1_row5_and_table2_row1_are_one_training(scale):
 @pytest.mark.parametrize("scale", ["cpu", "paper"])
 def test_table3_trains_the_unet_baseline_as_table1_row1(scale):
     cfg = load_config("table3", scale=scale)
-    assert cfg.models["unet"].loss == "bce+dice"
-    assert load_config("table1", scale=scale).rows[0].loss == "bce+dice"
+    t1, t2 = load_config("table1", scale=scale), load_config("table2", scale=scale)
+    assert t1.rows[0].loss == "bce+dice"
+    if scale == "paper":
+        assert cfg.models["unet"].loss == "bce+dice"
+        return
+    # cpu: the seeded rows read the runs of Table 1 row 1 and Table 2's last row
+    rows = {r.name: r for r in cfg.rows}
+    assert rows["unet"].run_name("table3") == t1.rows[0].run_name("table1") == "t1-unet"
+    assert (rows["unet"].model, rows["unet"].variant, rows["unet"].loss) == (
+        "rpnn", "unet", "bce+dice",
+    )  # fmt: skip
+    last = t2.rows[-1]
+    assert rows["rpnn"].run_name("table3") == last.run_name("table2") == "t2-wbce+dice+purity"
+    assert (rows["need"].model, rows["mpt"].model) == ("need", "mpt")
+    assert list(cfg.models) == ["rpnn"] and cfg.models["rpnn"].checkpoint == "bundled"
+
+
+def test_cpu_tables_read_the_training_queue_and_never_train():
+    """The seeded cpu configs name the queue's runs (reports/training/ablation/queue.yaml)
+    with its recipe, and only read them."""
+    from pathlib import Path
+
+    from rpnn.evaluation.resources import train_config
+
+    queue = yaml.safe_load(
+        (Path(__file__).parents[1] / "reports/training/ablation/queue.yaml").read_text()
+    )
+    rows = {r["name"]: r for r in queue["rows"]}
+    for experiment in ("table1", "table2", "table3"):
+        cfg = load_config(experiment, scale="cpu")
+        assert cfg.seeds == tuple(queue["seeds"]) and cfg.train_missing is False
+        assert str(cfg.runs_root) == queue["out"] and cfg.train_preset == queue["preset"]
+        assert "ablation_queue.py run" in cfg.train_command
+        for r in cfg.rows:
+            q = rows[r.run_name(experiment)]
+            assert (r.model, r.variant, r.loss) == (q["model"], q["variant"], q["loss"])
+            assert train_config(cfg, r.model, variant=r.variant, loss=r.loss, seed=2).seed == 2
+
+
+@pytest.mark.parametrize(
+    "data, word",
+    [
+        ({"seeds": []}, "seeds"),
+        ({"seeds": [0, 0]}, "seeds"),
+        ({"seeds": [-1]}, "seeds"),
+        ({"seeds": [0], "rows": [{"name": "a", "checkpoint": "x.safetensors"}]}, "one seed"),
+        ({"train_missing": "no"}, "train_missing"),
+        ({"rows": [{"name": "a"}, {"name": "a"}]}, "distinct"),
+    ],
+)
+def test_seeded_config_errors(data, word):
+    with pytest.raises(ConfigError, match=word):
+        ExperimentConfig.from_dict("table1", data)
 
 
 @pytest.mark.slow
@@ -366,7 +422,8 @@ def test_tables_1_and_2_share_a_named_run(tiny_data, dataset_section, tmp_path, 
     overrides = {"epochs": 1, "resolution": 32, "batch_size": 8, "device": "cpu"}
     row = {"variant": "default", "loss": "bce+dice", "run": "shared"}
     common = {"dataset": dataset_section(tiny_data), "runs_dir": str(tmp_path / "runs"),
-              "train_preset": "cpu", "train_overrides": overrides, "batch": 4}  # fmt: skip
+              "train_preset": "cpu", "train_overrides": overrides, "batch": 4,
+              "seeds": None, "train_missing": True}  # fmt: skip
     shas = {}
     for experiment, name in (("table1", "se-res-conv"), ("table2", "bce+dice")):
         path = tmp_path / f"{experiment}.yaml"
@@ -382,6 +439,90 @@ def test_tables_1_and_2_share_a_named_run(tiny_data, dataset_section, tmp_path, 
     assert (ckpt.stat().st_mtime_ns, sha256_file(ckpt)) == before  # Table 2 trained nothing
     assert shas["table1"]["se-res-conv"]["sha256"] == shas["table2"]["bce+dice"]["sha256"]
     assert sorted(p.name for p in (tmp_path / "runs").iterdir()) == ["shared"]
+
+
+def _queue_run(src, out, seed, *, epoch=None):
+    """A copy of the run ``src`` as the training queue leaves it in ``out``: trained with
+    ``seed`` (its ``config.json`` says so) and, with ``epoch``, stopped after that epoch."""
+    import shutil
+
+    shutil.copytree(src, out)
+    rec = json.loads((out / "config.json").read_text())
+    rec["train"]["seed"] = seed
+    if epoch is not None:
+        rec["epoch"] = epoch
+        (out / "best.safetensors").unlink()
+    (out / "config.json").write_text(json.dumps(rec))
+
+
+@pytest.mark.slow
+def test_seeded_table_reads_finished_runs_and_lists_the_missing(
+    tiny_data, tiny_run, dataset_section, tmp_path, monkeypatch
+):
+    """Seeds x rows read from a queue's run folder, never trained: an unfinished or absent
+    seed is listed as missing with the queue's command; rerun once it finished, it joins."""
+    from conftest import TINY_TRAIN
+
+    monkeypatch.chdir(tmp_path)
+    runs = tmp_path / "queue"
+    runs.mkdir()
+    _queue_run(tiny_run[0], runs / "q-unet-s0", 0)
+    _queue_run(tiny_run[0], runs / "q-unet-s1", 1)
+    _queue_run(tiny_run[0], runs / "q-conv-s0", 0)
+    _queue_run(tiny_run[0], runs / "q-conv-s1", 1, epoch=1)  # still training
+    preset = tmp_path / "preset.yaml"
+    preset.write_text(yaml.safe_dump(TINY_TRAIN.to_dict()))
+    row = {"variant": "default", "loss": TINY_TRAIN.loss}
+    cfg = {"dataset": dataset_section(tiny_data), "runs_dir": str(runs), "batch": 4,
+           "train_preset": str(preset), "seeds": [0, 1, 2], "train_missing": False,
+           "train_command": "python queue.py run",
+           "rows": [{"name": "unet", "run": "q-unet", **row},
+                    {"name": "conv-down", "run": "q-conv", **row}]}  # fmt: skip
+    path = tmp_path / "t1.yaml"
+    path.write_text(yaml.safe_dump(cfg))
+    out = tmp_path / "out"
+    argv = ["reproduce", "table1", "--config", str(path), "--out", str(out), "--no-progress"]
+    before = sorted(str(p.relative_to(runs)) for p in runs.rglob("*"))
+    assert main(argv) == 0
+    assert sorted(str(p.relative_to(runs)) for p in runs.rglob("*")) == before  # read only
+
+    records = read_records(out / "records.jsonl")
+    assert sorted({(r["method"], r["row"], r["seed"]) for r in records}) == [
+        ("conv-down-s0", "conv-down", 0), ("unet-s0", "unet", 0), ("unet-s1", "unet", 1),
+    ]  # fmt: skip
+    assert len(records) == 3 * 2  # two test maps per run
+    summary = json.loads((out / "summary.json").read_text())
+    rows = {r["row"]: r for r in summary["rows"]}
+    assert (rows["unet"]["n"], rows["unet"]["seeds"], rows["conv-down"]["n"]) == (2, [0, 1], 1)
+    assert rows["unet"]["std"] == 0.0 and rows["conv-down"]["std"] is None  # one checkpoint
+    steps = {(s["before"], s["after"]): s for s in summary["steps"]}
+    assert steps[("unet", "conv-down")]["verdict"] == "unresolved"  # equal scores, s_p 0
+    assert steps[("conv-down", "conv-down-se5")]["verdict"] == "not run"
+    resources = json.loads((out / "resources.json").read_text())
+    missing = resources["skipped"]
+    assert sorted(missing) == ["conv-down-s1", "conv-down-s2", "unet-s2"]
+    assert "still training (1/3 epochs)" in missing["conv-down-s1"]
+    assert "not trained yet" in missing["unet-s2"]
+    report = (out / "report.md").read_text()
+    assert "**Missing**" in report and "`python queue.py run`" in report
+    assert "| 2.00 ± 0.00" not in report  # Dice in %, not a fraction
+    assert "(seed-dice.png)" in report and (out / "seed-dice.png").is_file()
+    assert "read when finished, never trained here" in report
+
+    # The queue finishes conv-down's seed 1: rerunning scores it alone and drops it from
+    # the missing list; the records already there stay as they were.
+    import shutil
+
+    shutil.rmtree(runs / "q-conv-s1")
+    _queue_run(tiny_run[0], runs / "q-conv-s1", 1)
+    assert main(argv) == 0
+    records2 = read_records(out / "records.jsonl")
+    assert records2[: len(records)] == records and len(records2) == len(records) + 2
+    assert sorted(json.loads((out / "resources.json").read_text())["skipped"]) == [
+        "conv-down-s2", "unet-s2",
+    ]  # fmt: skip
+    summary2 = json.loads((out / "summary.json").read_text())
+    assert {r["row"]: r["n"] for r in summary2["rows"]} == {"unet": 2, "conv-down": 2}
 
 
 @pytest.mark.parametrize(

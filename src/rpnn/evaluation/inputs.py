@@ -100,12 +100,15 @@ class ModelSource:
 
 @dataclass(frozen=True)
 class TrainRow:
-    """One row of Table 1 or Table 2: a model trained with a variant and a loss.
+    """One row of Tables 1-3: a model trained with a variant and a loss.
 
     Parameters
     ----------
     name : str
         Row name.
+    model : str
+        Model name (:data:`rpnn.models.MODELS`): ``rpnn`` for every row of Tables 1 and 2;
+        Table 3's seeded rows also train ``need`` and ``mpt``.
     variant : str
         RPNN variant (:data:`rpnn.models.rpnn.RECIPES`).
     loss : str
@@ -115,12 +118,14 @@ class TrainRow:
         this variant and loss) or a checkpoint path.
     run : str or None
         Run directory under ``runs_dir`` that ``"train"`` trains into (default
-        ``<experiment>-<name>``). Rows of Tables 1 and 2 that name the same run (with the
-        same variant, loss and training preset) share one training: the paper's Table 1
-        row 5 and Table 2 row 1 are one model (``rpnn-bce+dice`` in the shipped configs).
+        ``<experiment>-<name>``; with the experiment's ``seeds``, ``<run>-s<seed>`` per
+        seed). Rows of Tables 1-3 that name the same run (with the same model, variant,
+        loss and training preset) share one training: the paper's Table 1 row 5 and
+        Table 2 row 1 are one model (``rpnn-bce+dice`` in the shipped configs).
     """
 
     name: str
+    model: str = "rpnn"
     variant: str = "default"
     loss: str = "hybrid"
     checkpoint: str = "train"

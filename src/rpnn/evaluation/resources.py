@@ -5,6 +5,9 @@
 * :func:`resolve_checkpoint` turns a :class:`~rpnn.evaluation.config.ModelSource` into a
   file: the bundled weights, a given path, or a run trained by :func:`ensure_trained`
   (reused when its ``config.json`` says it finished, resumed when it stopped early).
+* :func:`finished_run` reads a run that something else trains (the training queue of
+  issue #25) and never trains: a run that is not finished, or was trained with another
+  config, raises :class:`RunNotFinished`.
 * :func:`checkpoint_provenance` says where a checkpoint came from (path, SHA-256, model,
   training config) for the reports.
 """
@@ -23,9 +26,11 @@ log = logging.getLogger(__name__)
 
 __all__ = [
     "ModelUnavailable",
+    "RunNotFinished",
     "checkpoint_provenance",
     "ensure_dataset",
     "ensure_trained",
+    "finished_run",
     "resolve_checkpoint",
     "train_config",
 ]
@@ -33,6 +38,21 @@ __all__ = [
 
 class ModelUnavailable(CheckpointError):
     """A configured model has no checkpoint yet (e.g. no bundled weights for it)."""
+
+
+class RunNotFinished(ModelUnavailable):
+    """A run the experiment reads but may not train is missing, unfinished or off-recipe.
+
+    Attributes
+    ----------
+    state : str
+        Its state in a few words (``"not trained yet"``, ``"still training (2/6 epochs)"``,
+        ...), for a report's list of missing runs.
+    """
+
+    def __init__(self, message: str, state: str = "") -> None:
+        super().__init__(message)
+        self.state = state or message
 
 
 def _param_diffs(have: dict, want: dict) -> list[str]:
@@ -79,12 +99,74 @@ def ensure_dataset(cfg: DatasetConfig, *, progress: bool = True):
     return CempDataset(root)
 
 
-def train_config(cfg: ExperimentConfig, model: str, *, variant=None, loss=None):
-    """The :class:`~rpnn.training.TrainConfig` an experiment trains ``model`` with."""
+def train_config(cfg: ExperimentConfig, model: str, *, variant=None, loss=None, seed=None):
+    """The :class:`~rpnn.training.TrainConfig` an experiment trains ``model`` with.
+
+    ``seed`` (a training seed, e.g. one of Tables 1-3's ``seeds``) replaces the preset's
+    last, after ``train_overrides``; ``None`` keeps it.
+    """
     from rpnn.training import load_preset
 
     base = load_preset(cfg.train_preset).override(model=model, variant=variant, loss=loss)
-    return base.override(**dict(cfg.train_overrides)) if cfg.train_overrides else base
+    base = base.override(**dict(cfg.train_overrides)) if cfg.train_overrides else base
+    return base if seed is None else base.override(seed=int(seed))
+
+
+def finished_run(out_dir, config, *, how_to_train: str, dataset_sha256: str | None = None) -> Path:
+    """The best checkpoint of the finished run in ``out_dir``, which must be ``config``'s.
+
+    Reads only: a run that another process trains (the training queue) is used once its
+    ``config.json`` says every epoch is done, and is never trained or resumed here.
+
+    Parameters
+    ----------
+    out_dir : path
+        The run directory.
+    config : TrainConfig
+        The training config the run must have been made with.
+    how_to_train : str
+        The command that trains the run, quoted in the error message.
+    dataset_sha256 : str, optional
+        The dataset the run must have been trained on (its manifest's digest).
+
+    Returns
+    -------
+    Path
+        ``out_dir/best.safetensors``.
+
+    Raises
+    ------
+    RunNotFinished
+        No run there yet, a run still training, or one made with another config or
+        dataset (the message names the differing fields).
+    """
+    from rpnn.training.rundir import read_run
+
+    out = Path(out_dir)
+    rec, have = read_run(out)
+    if rec is None:
+        raise RunNotFinished(
+            f"{out} is not trained yet; train it with `{how_to_train}`", "not trained yet"
+        )
+    diffs = have.differences(config)
+    if diffs:
+        state = f"trained with another config ({', '.join(diffs)})"
+        raise RunNotFinished(
+            f"{out} was {state} than this row's: point the row's run elsewhere or make the "
+            "config match the run", state
+        )  # fmt: skip
+    if dataset_sha256 and rec.get("dataset_sha256") not in (None, dataset_sha256):
+        state = f"trained on another dataset (sha256 {rec['dataset_sha256'][:12]}…)"
+        raise RunNotFinished(
+            f"{out} was {state}, not the config's ({dataset_sha256[:12]}…): point "
+            "dataset.dir at its dataset", state
+        )  # fmt: skip
+    done, total = int(rec.get("epoch", 0)), int(rec.get("epochs", config.epochs))
+    best = out / "best.safetensors"
+    if done < total or not best.is_file():
+        state = f"still training ({done}/{total} epochs)"
+        raise RunNotFinished(f"{out} is {state}; `{how_to_train}` finishes it", state)
+    return best
 
 
 def ensure_trained(data_dir, config, out_dir, *, progress: bool = True) -> Path:
@@ -121,7 +203,7 @@ def ensure_trained(data_dir, config, out_dir, *, progress: bool = True) -> Path:
 
 def resolve_checkpoint(
     cfg: ExperimentConfig, model: str, source: str, *, run_name=None, variant=None, loss=None,
-    dataset=None, progress: bool = True,
+    seed=None, dataset=None, progress: bool = True,
 ) -> Path:  # fmt: skip
     """The checkpoint file of ``model`` described by ``source``.
 
@@ -136,6 +218,8 @@ def resolve_checkpoint(
         Run directory name under ``cfg.runs_root`` (default: ``model``).
     variant, loss : str, optional
         Training overrides for ``"train"``.
+    seed : int, optional
+        Training seed for ``"train"`` (default: the preset's).
     dataset : CempDataset, optional
         Training data for ``"train"``.
 
@@ -153,7 +237,7 @@ def resolve_checkpoint(
     if source == "train":
         if dataset is None:
             raise ConfigError("checkpoint: train needs the dataset")
-        tc = train_config(cfg, model, variant=variant, loss=loss)
+        tc = train_config(cfg, model, variant=variant, loss=loss, seed=seed)
         run = ensure_trained(
             dataset.root, tc, cfg.runs_root / (run_name or model), progress=progress
         )

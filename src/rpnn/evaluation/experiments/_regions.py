@@ -3,7 +3,8 @@
 Record: ``experiment, scale, method, model, split, sample_index, family, dice, iou,
 precision, recall, path_coverage, connectivity`` and ``ceiling_dice, ceiling_iou,
 ceiling_precision, ceiling_recall`` (the scores of a perfect prediction at the model's
-resolution under its label rule; records from before issue #15 lack them); key
+resolution under its label rule; records from before issue #15 lack them); a trained row
+of Tables 1-3 adds ``row`` and ``seed`` (its training seed, ``None`` for the preset's); key
 ``(method, sample_index)``.
 """
 
@@ -21,8 +22,10 @@ METRIC_KEYS = ("dice", "iou", "precision", "recall", "path_coverage", "connectiv
                "ceiling_dice", "ceiling_iou", "ceiling_precision", "ceiling_recall")  # fmt: skip
 
 
-def collect_method(ctx: Context, ds, method: str, predictor, model: str) -> None:
-    """Append the missing per-sample records of one method (one loaded model)."""
+def collect_method(ctx: Context, ds, method: str, predictor, model: str,
+                   extra: dict | None = None) -> None:  # fmt: skip
+    """Append the missing per-sample records of one method (one loaded model); ``extra``
+    fields (a trained row's ``row`` and ``seed``) join each record's head."""
     cfg = ctx.config
     store = ctx.store(KEY_FIELDS)
     indices = [int(i) for i in ds.split_indices(cfg.split)[: cfg.limit]]
@@ -30,7 +33,7 @@ def collect_method(ctx: Context, ds, method: str, predictor, model: str) -> None
     if not todo:
         return
     head = {"experiment": cfg.experiment, "scale": cfg.scale, "method": method, "model": model,
-            "split": cfg.split}  # fmt: skip
+            "split": cfg.split, **(extra or {})}  # fmt: skip
     with tqdm(total=len(todo), desc=f"{cfg.experiment} {method}", unit="map",
               disable=not ctx.progress) as bar:  # fmt: skip
         for s, m in iter_region_metrics(ds, predictor, todo, batch=cfg.batch,

@@ -8,7 +8,15 @@ from rpnn.evaluation.experiments import _ablation
 Config = _ablation.AblationConfig
 KEY_FIELDS = _ablation.KEY_FIELDS
 collect = _ablation.collect
-summarise = _ablation.summarise
+
+#: The paper's steps within this table (:data:`rpnn.evaluation.paper.ABLATION_STEPS`).
+STEPS = tuple((a, b) for t, a, b in paper.ABLATION_STEPS if t == "table1")
+
+
+def summarise(records: list[dict]) -> dict:
+    """Per method and family, per row over its seeds, and the paper's steps classified."""
+    return _ablation.summarise(records, steps=STEPS, paper_rows=paper.TABLE1)
+
 
 #: How we read the paper's Table 1 (shown in the report).
 READING = (
