@@ -17,6 +17,8 @@ from rpnn.oracle import region_mask, shortest_path
 from rpnn.planning import Termination
 from rpnn.weights import default_checkpoint
 
+SYNC = Guidance(mode="sync")
+
 
 @pytest.fixture(scope="module")
 def problem():
@@ -93,7 +95,10 @@ def test_plan_region_planner_and_neural_planner(problem):
     assert given.inference_time_s == 0
     neural = rpnn.plan(problem, "rpnn-rrt-star")
     assert neural.success and neural.region.shape == (64, 64)
-    assert neural.total_time_s == pytest.approx(neural.inference_time_s + neural.time_s)
+    assert neural.guidance == "async"  # the robust planner's default: no wait for the network
+    assert neural.total_time_s == neural.time_s
+    waited = rpnn.plan(problem, "rpnn-rrt-star", settings=PlanSettings(guidance=SYNC))
+    assert waited.total_time_s == pytest.approx(waited.inference_time_s + waited.time_s)
 
 
 def test_plan_caches_the_predictor_and_accepts_a_loaded_one(problem, monkeypatch):
@@ -103,11 +108,15 @@ def test_plan_caches_the_predictor_and_accepts_a_loaded_one(problem, monkeypatch
     monkeypatch.setattr(
         RegionPredictor, "load", classmethod(lambda cls, p, **kw: calls.append(p) or real(cls, p))
     )
-    a = rpnn.plan(problem, "rpnn-rrt-star", seed=3)
-    b = rpnn.plan(problem, "rpnn-rrt-star", checkpoint=default_checkpoint(), seed=3)
+    sync = PlanSettings(guidance=SYNC)  # a seed's identity is the synchronous mode's
+    a = rpnn.plan(problem, "rpnn-rrt-star", seed=3, settings=sync)
+    rpnn.plan(problem, "rpnn-rrt-star", checkpoint=default_checkpoint(), seed=3)
+    explicit = Guidance(default_checkpoint(), mode="sync")
+    b = rpnn.plan(problem, "rpnn-rrt-star", seed=3, settings=PlanSettings(guidance=explicit))
     assert calls == []
     predictor = real(RegionPredictor, default_checkpoint())
-    c = rpnn.plan(problem, "rpnn-rrt-star", checkpoint=predictor, seed=3)
+    loaded = PlanSettings(guidance=Guidance(predictor=predictor, mode="sync"))
+    c = rpnn.plan(problem, "rpnn-rrt-star", seed=3, settings=loaded)
     assert c.load_time_s == predictor.load_time_s
     for other in (b, c):
         np.testing.assert_array_equal(a.path_xy, other.path_xy)

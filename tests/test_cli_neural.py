@@ -38,7 +38,9 @@ def test_plan_neural_json(maps, capsys, planner, suffix):
     rec = json.loads(capsys.readouterr().out)
     assert NEURAL_KEYS <= set(rec) and "region" not in rec
     assert rec["planner"] == planner and rec["model"] == "rpnn" and rec["region_cells"] > 0
-    assert rec["total_time_s"] == pytest.approx(rec["inference_time_s"] + rec["time_s"])
+    offset = rec["inference_time_s"] if rec["guidance"] == "sync" else 0.0
+    assert rec["guidance"] == ("async" if planner == "rpnn-rrt-star" else "sync")
+    assert rec["total_time_s"] == pytest.approx(offset + rec["time_s"])
     assert rec["inference_time_s"] > 0 and rec["load_time_s"] > 0
     assert rec["success"] and rec["cost"] <= 1.03 * c_star + 1e-9
 

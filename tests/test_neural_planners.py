@@ -163,7 +163,7 @@ def test_contract_with_predicted_region(name, problem, predictor):
 
 @pytest.mark.parametrize("name", AVAILABLE)
 def test_timings_add_up(name):
-    res = _solve(make_planner(name))
+    res = _solve(make_planner(name, mode="sync"))  # asynchronous: test_async_guidance.py
     assert res.extras["model"] == NEURAL_PLANNERS[name].model
     assert res.inference_time_s > 0 and res.load_time_s > 0 and res.time_s > 0
     assert res.total_time_s == pytest.approx(res.inference_time_s + res.time_s, abs=1e-12)
@@ -175,8 +175,8 @@ def test_timings_add_up(name):
 
 @pytest.mark.parametrize("name", AVAILABLE)
 def test_same_seed_same_path_and_region(name):
-    a = _solve(make_planner(name), "forest", seed=4)
-    b = _solve(make_planner(name), "forest", seed=4)
+    a = _solve(make_planner(name, mode="sync"), "forest", seed=4)
+    b = _solve(make_planner(name, mode="sync"), "forest", seed=4)
     np.testing.assert_array_equal(a.region, b.region)
     np.testing.assert_array_equal(a.path_xy, b.path_xy)
     assert (a.samples, a.vertices, a.cost) == (b.samples, b.vertices, b.cost)
@@ -279,7 +279,7 @@ def test_robust_planner_repairs_an_empty_region(spec, caplog):
     c = case("wall-gap")
     guidance = Guidance(predictor=_EmptyPredictor()) if spec.region is None else Guidance()
     with caplog.at_level(logging.WARNING, logger="rpnn.guided.planner"):
-        res = _solve(make_planner("rpnn-rrt-star", spec, guidance))
+        res = _solve(make_planner("rpnn-rrt-star", spec, guidance, mode="sync"))
     assert "no free cell" not in caplog.text
     x = res.extras
     assert not x["region_connected"] and x["repair_cells"] == x["region_cells"] > 0
@@ -310,9 +310,10 @@ def test_model_loads_once_per_process_and_not_at_all_when_shared(monkeypatch, pr
 
 
 def test_explicit_checkpoint_equals_bundled(predictor):
-    guidance = Guidance(checkpoint=str(bundled_checkpoint("rpnn")))
+    guidance = Guidance(checkpoint=str(bundled_checkpoint("rpnn")), mode="sync")
     a = _solve(make_planner("rpnn-rrt-star", guidance=guidance), "zigzag")
-    b = _solve(make_planner("rpnn-rrt-star", guidance=Guidance(predictor=predictor)), "zigzag")
+    shared = Guidance(predictor=predictor, mode="sync")
+    b = _solve(make_planner("rpnn-rrt-star", guidance=shared), "zigzag")
     np.testing.assert_array_equal(a.region, b.region)
     np.testing.assert_array_equal(a.path_xy, b.path_xy)
 

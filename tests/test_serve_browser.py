@@ -19,6 +19,7 @@ import pytest
 
 import rpnn
 from rpnn.api import PlanSettings
+from rpnn.guided import Guidance
 from rpnn.maps.families import FAMILIES, generate_map, sample_problem
 from rpnn.oracle import shortest_path
 from rpnn.serve import ServeConfig, background_server
@@ -63,6 +64,15 @@ def site(tmp_path_factory):
         )
         yield context, url
         context.close()
+
+
+def replay(result: dict, budget: int) -> Guidance | None:
+    """The guidance that replays a page run: an asynchronous one from its logged arrival
+    (never, when the run ended first), so that the same seed gives the same run."""
+    if result.get("guidance") != "async":
+        return None
+    arrived = result["region_arrival_samples"]
+    return Guidance(mode="async", arrival_samples=budget if arrived is None else arrived)
 
 
 def open_page(site):
@@ -150,7 +160,7 @@ def test_first_view_is_the_example_with_both_planners_run(site, tmp_path):
     for k, name in enumerate(ex["planners"]):
         want[name] = rpnn.plan(
             problem, name, seed=DEFAULT_SEED, max_samples=DEFAULT_BUDGET,
-            settings=PlanSettings(c_star=c_star),
+            settings=PlanSettings(c_star=c_star, guidance=replay(results[k], DEFAULT_BUDGET)),
         )  # fmt: skip
         assert page.text_content(f"#col-{k}") == name == page.text_content(f"#title-{k}")
         assert page.text_content(f"#r-samples-{k}") == str(want[name].samples)
@@ -247,8 +257,9 @@ def test_generate_place_run_two_planners_and_read_the_panel(page):
     results = page.evaluate("rpnnState.results")
     for k, name in enumerate(["rrt-star", "rpnn-rrt-star"]):
         want = rpnn.plan(
-            problem, name, seed=RUN_SEED, max_samples=BUDGET, settings=PlanSettings(c_star=c_star)
-        )
+            problem, name, seed=RUN_SEED, max_samples=BUDGET,
+            settings=PlanSettings(c_star=c_star, guidance=replay(results[k], BUDGET)),
+        )  # fmt: skip
         assert page.text_content(f"#col-{k}") == name
         assert page.text_content(f"#r-samples-{k}") == str(want.samples)
         assert page.text_content(f"#r-vertices-{k}") == str(want.vertices)
@@ -259,6 +270,10 @@ def test_generate_place_run_two_planners_and_read_the_panel(page):
         assert page.text_content(f"#r-result-{k}") == verdict(want, c_star)
     assert float(page.text_content("#r-inference-1")) > 0  # the neural planner's column
     assert page.text_content("#r-inference-0") == "–"
+    assert results[1]["guidance"] in ("sync", "async")  # async unless one core
+    assert page.text_content("#r-arrival-0") == "–"
+    arrival = page.text_content("#r-arrival-1")
+    assert arrival == str(results[1]["region_arrival_samples"]) or "unused" in arrival
     assert page.evaluate("rpnnState.heat[1] !== null && rpnnState.heat[0] === null")
 
     assert page.locator("#intro").is_hidden()  # the example's words went with its map

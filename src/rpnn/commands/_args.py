@@ -128,6 +128,19 @@ def add_inference_args(p: argparse.ArgumentParser) -> None:
     )
 
 
+def add_guidance_arg(p: argparse.ArgumentParser, default: str = "auto") -> None:
+    """``--guidance``: whether a neural planner plans while its network runs
+    (:attr:`rpnn.guided.Guidance.mode`; the names of :data:`rpnn.guided.GUIDANCE_MODES`)."""
+    p.add_argument(
+        "--guidance",
+        default=default,
+        choices=["auto", "sync", "async"],
+        help="sync: plan once the region is predicted; async: plan at once, switching to "
+        "the region when it arrives; auto (default): the planner's own (rpnn-rrt-star: "
+        "async, the others sync; one core: sync)",
+    )
+
+
 def inference_kwargs(args: argparse.Namespace) -> dict:
     """``backend``, ``precision`` and ``threads`` from :func:`add_inference_args` options."""
     return {"backend": args.backend, "precision": args.precision, "threads": args.threads}

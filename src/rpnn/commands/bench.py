@@ -8,6 +8,7 @@ import shlex
 from rpnn.commands import summary
 from rpnn.commands._args import (
     add_executor_args,
+    add_guidance_arg,
     executor_spec,
     map_size,
     positive_float,
@@ -54,7 +55,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "--budget-time",
         type=positive_float,
         metavar="S",
-        help="time budget per run in seconds (planning; inference comes on top)",
+        help="time budget per run in seconds (planning; sync inference comes on top)",
     )
     p.add_argument(
         "--epsilon",
@@ -108,6 +109,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         metavar="MODEL=PATH",
         help="weights of a model's neural planners (default: bundled); repeatable",
     )
+    add_guidance_arg(p)
     p.add_argument("--out", default="reports/bench", help="output folder (reports/bench)")
     p.add_argument(
         "--ompl-log", metavar="DIR", help="write OMPL benchmark logs, one per problem, into DIR"
@@ -146,6 +148,7 @@ def _config(args: argparse.Namespace):
         bias=args.bias,
         checkpoints=tuple(args.checkpoint),
         rrt=RRTStarConfig(step=args.step, goal_radius=args.goal_radius),
+        guidance=args.guidance,
     )
 
 

@@ -6,7 +6,13 @@ import argparse
 import json
 
 from rpnn.commands import summary
-from rpnn.commands._args import add_inference_args, inference_kwargs, point, positive_int
+from rpnn.commands._args import (
+    add_guidance_arg,
+    add_inference_args,
+    inference_kwargs,
+    point,
+    positive_int,
+)
 
 
 def _c_star(text: str) -> str | float | None:
@@ -86,6 +92,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         help=f"goal region radius in cells ({defaults.goal_radius:g})",
     )
     add_inference_args(p)
+    add_guidance_arg(p)
     p.add_argument("--seed", type=int, default=0, help="seed (0)")
     p.add_argument("--json", action="store_true", help="print the result as one JSON object")
     p.add_argument("--plot", help="write a PNG: map, region, tree, path")
@@ -114,7 +121,7 @@ def run(args: argparse.Namespace) -> int:
         own["region"] = region
     guidance = None
     if entry.needs_model:
-        guidance = Guidance(args.checkpoint, **inference_kwargs(args))
+        guidance = Guidance(args.checkpoint, **inference_kwargs(args), mode=args.guidance)
     elif args.checkpoint is not None:
         guidance = Guidance(args.checkpoint)  # make_planner says which planners take one
     settings = PlanSettings(
@@ -155,9 +162,19 @@ def _print_summary(result, c_star: float | None) -> None:
     if result.inference_time_s is not None:
         x = result.extras
         ran = f" ({x['backend']}, {x['precision']})" if x.get("backend") else ""
+        inference = f"inference{ran} {1e3 * result.inference_time_s:.1f} ms"
+        if result.guidance == "async":
+            when = (
+                "arrived after the run ended"
+                if result.region_arrival_samples is None
+                else f"arrived after {result.region_arrival_samples} samples "
+                f"({1e3 * result.region_arrival_s:.1f} ms)"
+            )
+            timing = f"{inference} beside the planning: region {when}"
+        else:
+            timing = f"{inference} + planning {1e3 * result.time_s:.1f} ms"
         print(
-            f"{x['model']} region: {x['region_cells']} cells; inference{ran} "
-            f"{1e3 * result.inference_time_s:.1f} ms + planning {1e3 * result.time_s:.1f} ms "
-            f"= total {1e3 * result.total_time_s:.1f} ms "
+            f"{x['model']} region: {x['region_cells']} cells; {timing}; "
+            f"total {1e3 * result.total_time_s:.1f} ms "
             f"(model load {1e3 * result.load_time_s:.0f} ms)"
         )

@@ -211,8 +211,10 @@ def _report(rows, *, seed, runs, predictor, checkpoint, command, seconds: float)
         f"({predictor.info.get('model', {}).get('name', '?')}, "
         f"{predictor.info.get('resolution', '?')} px, loaded in "
         f"{1e3 * predictor.load_time_s:.0f} ms), run by {predictor.backend} in "
-        f"{predictor.precision} with {predictor.threads} threads. RPNN-RRT* times include the "
-        "network's inference. Medians over the runs.",
+        f"{predictor.precision} with {predictor.threads} threads. RPNN-RRT* starts planning "
+        "at once while its network runs, and samples the region when it arrives "
+        "(asynchronous guidance, the library's default): its times are wall clock, "
+        "inference included. Medians over the runs.",
         "",
         "| family | c* | RRT* vertices | RRT* time (ms) | RRT* success | "
         "RPNN-RRT* vertices | inference (ms) | RPNN-RRT* total (ms) | RPNN-RRT* success |",

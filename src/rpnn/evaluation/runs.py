@@ -54,8 +54,10 @@ def plan_record(planner, problem, c_star: float, seed: int, termination: Termina
     record : dict
         ``success, cost (None without a path), c_star, cost_ratio, vertices, samples,
         plan_time_s, inference_time_s (0 for non-neural planners), total_time_s,
-        first_solution_samples, region_cells, backend, precision, threads`` (the last four
-        ``None`` for non-neural planners).
+        first_solution_samples, region_cells, backend, precision, threads, guidance,
+        region_arrival_s, region_arrival_samples`` (the last seven ``None`` for non-neural
+        planners; ``total_time_s`` is the start offset plus the planning, so
+        asynchronous inference is not counted twice).
     result : PlanResult
     """
     res = planner.solve(
@@ -81,4 +83,7 @@ def plan_record(planner, problem, c_star: float, seed: int, termination: Termina
         "backend": res.extras.get("backend"),
         "precision": res.extras.get("precision"),
         "threads": res.extras.get("threads"),
+        "guidance": res.guidance,
+        "region_arrival_s": res.region_arrival_s,
+        "region_arrival_samples": res.region_arrival_samples,
     }, res

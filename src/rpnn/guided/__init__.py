@@ -8,6 +8,7 @@ experiments ask those entries.
 """
 
 from rpnn.guided.planner import (
+    GUIDANCE_MODES,
     NEURAL_PLANNERS,
     Guidance,
     NeuralKind,
@@ -16,6 +17,7 @@ from rpnn.guided.planner import (
 )
 
 __all__ = [
+    "GUIDANCE_MODES",
     "NEURAL_PLANNERS",
     "Guidance",
     "NeuralKind",

@@ -55,12 +55,14 @@ import dataclasses
 import logging
 import time
 from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
 
+from rpnn.errors import ConfigError
 from rpnn.maps.grid import PlanningProblem
 from rpnn.planning import (
     InformedSampler,
@@ -72,6 +74,7 @@ from rpnn.planning import (
     Termination,
     UniformSampler,
 )
+from rpnn.planning.arrival import ArrivalLog, ArrivingSampler
 from rpnn.planning.guided_sampling import AdaptiveShare, GuidedSampler, ProbabilitySampler
 from rpnn.planning.repair import RegionRepair
 from rpnn.planning.samplers import Sampler, as_mask
@@ -82,6 +85,7 @@ if TYPE_CHECKING:
 logger = logging.getLogger(__name__)
 
 __all__ = [
+    "GUIDANCE_MODES",
     "NEURAL_PLANNERS",
     "Guidance",
     "NeuralKind",
@@ -91,6 +95,8 @@ __all__ = [
 
 #: Sharpening exponent of the robust planner's probability map (density ``p^gamma``).
 ROBUST_GAMMA = 2.0
+#: What :attr:`Guidance.mode` accepts.
+GUIDANCE_MODES: tuple[str, ...] = ("auto", "sync", "async")
 
 
 @dataclass(frozen=True, eq=False)
@@ -111,6 +117,16 @@ class Guidance:
         :func:`rpnn.inference.backends.open_runner`).
     threads : int, optional
         Inference threads (default: ``$RPNN_THREADS``, else the physical cores).
+    mode : {"auto", "sync", "async"}
+        When planning starts (:data:`GUIDANCE_MODES`): ``"sync"`` after the region is
+        there; ``"async"`` at once with the planner's unguided sampler, the network running
+        in a second thread, switching to the region when it arrives (the tree is kept);
+        ``"auto"`` the planner's own default (:attr:`NeuralKind.mode`). Asynchronous
+        guidance needs two cores: with one it runs synchronously.
+    arrival_samples : int, optional
+        Asynchronous only: switch to the region at the first sample batch at or after this
+        many samples, waiting for it there (a run's ``region_arrival_samples``): the run is
+        then deterministic for its seed, and replays a logged run bit for bit.
     """
 
     checkpoint: str | Path | None = None
@@ -118,6 +134,16 @@ class Guidance:
     backend: str = "auto"
     precision: str = "auto"
     threads: int | None = None
+    mode: str = "auto"
+    arrival_samples: int | None = None
+
+    def __post_init__(self) -> None:
+        if self.mode not in GUIDANCE_MODES:
+            raise ConfigError(
+                f"unknown guidance mode {self.mode!r}; valid: {', '.join(GUIDANCE_MODES)}"
+            )
+        if self.arrival_samples is not None and self.mode == "sync":
+            raise ConfigError("arrival_samples is for asynchronous guidance: set mode='async'")
 
 
 def robust_sampler(prob: np.ndarray, bias: float) -> Sampler:
@@ -158,6 +184,8 @@ class NeuralKind:
         What it samples, in a few words (the registry entry's ``sampler``).
     summary : str
         One line saying what it is.
+    mode : {"sync", "async"}
+        Its guidance mode under ``Guidance(mode="auto")``.
     """
 
     model: str
@@ -166,6 +194,7 @@ class NeuralKind:
     repair: RegionRepair | None = None
     samples: str = "the predicted mask (p >= 0.5) with share b_h, else uniform"
     summary: str = ""
+    mode: str = "sync"
 
 
 #: The neural planners by registry name.
@@ -174,6 +203,7 @@ NEURAL_PLANNERS: dict[str, NeuralKind] = {
         "rpnn", robust_sampler, InformedSampler, RegionRepair(),
         samples="p^2 of the repaired region, adaptive share from b_h, else informed",
         summary="robust RPNN guidance: repair, probability sampling, adaptive share",
+        mode="async",
     ),
     "rpnn-rrt-star-paper": NeuralKind(
         "rpnn", summary="the paper's RPNN-RRT*: hard mask, fixed b_h"
@@ -213,10 +243,14 @@ class NeuralPlanner:
     >>> planner = NeuralPlanner("rpnn-rrt-star")  # bundled weights, loaded on first use
     >>> c_star = shortest_path(problem).cost
     >>> res = planner.solve(problem, np.random.default_rng(0), c_star=c_star)
-    >>> res.success, res.region.shape, res.extras["model"]
-    (True, (64, 64), 'rpnn')
-    >>> res.total_time_s == res.inference_time_s + res.time_s
+    >>> res.success, res.region.shape, res.extras["model"], res.guidance
+    (True, (64, 64), 'rpnn', 'async')
+    >>> res.total_time_s == res.time_s  # the network ran beside the planning
     True
+    >>> waits = NeuralPlanner("rpnn-rrt-star", guidance=Guidance(mode="sync"))
+    >>> res = waits.solve(problem, np.random.default_rng(0), c_star=c_star)
+    >>> res.total_time_s == res.inference_time_s + res.time_s, res.region_arrival_samples
+    (True, 0)
     """
 
     name: str
@@ -287,51 +321,101 @@ class NeuralPlanner:
         record_tree: bool = False,
         seed: int | None = None,
     ) -> PlanResult:
-        """Predict the region (unless ``spec.region`` is given), then plan with RRT*.
+        """Predict the region (unless ``spec.region`` is given) and plan with RRT*: after
+        the prediction, or (asynchronous guidance) beside it.
 
         Parameters are those of :meth:`rpnn.planning.RRTStar.solve`.
 
         Returns
         -------
         PlanResult
-            ``time_s`` is planning only (repair included); ``inference_time_s``,
-            ``load_time_s``, ``region_arrival_s`` and ``region_arrival_samples`` are set
-            (``total_time_s`` is their sum with ``time_s``); ``extras`` has
+            ``time_s`` is planning (repair included; asynchronous: the run's wall clock,
+            the network inside it); ``inference_time_s``, ``load_time_s``,
+            ``region_arrival_s``, ``region_arrival_samples`` and ``guidance`` are set
+            (``total_time_s`` is what the caller waited for); ``extras`` has
             ``region_cells``, ``model``, ``backend``, ``precision`` and ``threads``
-            (``None`` for a given region), and the repair's figures; ``region`` is the
-            mask sampled from.
+            (``None`` for a given region), ``region_used`` (false when an asynchronous
+            run ended before the region arrived) and the repair's figures; ``region`` is
+            the mask sampled from (or that would have been).
         """
-        runtime = {"backend": None, "precision": None, "threads": None}
+        run = dict(c_star=c_star, termination=termination, record_tree=record_tree, seed=seed)
         if self.spec.region is not None:
-            prob, inference, load = np.asarray(self.spec.region), 0.0, 0.0
-        else:
-            prob, inference = self.predict_probabilities(problem)
-            predictor = self.load()
-            load = float(predictor.load_time_s)
-            runtime = {k: getattr(predictor, k) for k in ("backend", "precision", "threads")}
+            return self._solve_given(problem, rng, np.asarray(self.spec.region), run)
+        predictor = self.load()
+        predictor.prepare(problem.map.shape)  # one-off per map shape: load time
+        if self._asynchronous():
+            return self._solve_async(problem, rng, predictor, run)
+        return self._solve_sync(problem, rng, predictor, run)
+
+    def _asynchronous(self) -> bool:
+        """Whether this run overlaps planning and inference (two cores needed)."""
+        mode = self.kind.mode if self.guidance.mode == "auto" else self.guidance.mode
+        if mode != "async":
+            return False
+        from rpnn.inference.cpu import physical_cores
+
+        if physical_cores() >= 2 or self.guidance.arrival_samples is not None:
+            return True
+        _log_once("one core: asynchronous guidance runs synchronously (planning waits)")
+        return False
+
+    def _solve_given(self, problem, rng, prob, run) -> PlanResult:
+        guide = self._guide(problem, prob)
+        res = self._rrt(guide.sampler).solve(problem, rng, **run)
+        return guide.result(res, self, res.time_s + guide.repair_s, inference=0.0, load=0.0,
+                            arrival=(0.0, 0), mode="sync", runtime=_NO_RUNTIME)  # fmt: skip
+
+    def _solve_sync(self, problem, rng, predictor, run) -> PlanResult:
+        prob, inference = self.predict_probabilities(problem)
+        guide = self._guide(problem, prob)
+        res = self._rrt(guide.sampler).solve(problem, rng, **run)
+        # planning starts once the region is there, so it arrives before any sample
+        return guide.result(
+            res, self, res.time_s + guide.repair_s, inference=inference,
+            load=float(predictor.load_time_s), arrival=(inference, 0), mode="sync",
+            runtime=_runtime(predictor),
+        )  # fmt: skip
+
+    def _solve_async(self, problem, rng, predictor, run) -> PlanResult:
+        done: dict = {}
+
+        def prepare():  # in the guidance thread: network, repair, the bound sampler
+            t0 = time.perf_counter()
+            prob = predictor.probabilities([problem])[0]
+            done["inference"] = time.perf_counter() - t0
+            done["guide"] = guide = self._guide(problem, prob)
+            return guide.sampler.bind(problem)
+
+        log = ArrivalLog()
+        future = _guidance_thread().submit(prepare)
+        before = self.kind.fallback()
+        sampler = ArrivingSampler(before, future, log, self.guidance.arrival_samples)
+        try:
+            res = self._rrt(sampler).solve(problem, rng, **run)
+        finally:
+            # the runtime cannot be interrupted: wait for it (off the clock) so that the
+            # next call does not share the network with this one
+            exc = future.exception()
+        if exc is not None:
+            raise exc
+        arrived = log.samples is not None
+        return done["guide"].result(
+            res, self, res.time_s, inference=done["inference"],
+            load=float(predictor.load_time_s),
+            arrival=(log.seconds, log.samples) if arrived else (None, None), mode="async",
+            runtime=_runtime(predictor), used=arrived,
+        )  # fmt: skip
+
+    def _rrt(self, sampler: Sampler) -> RRTStar:
+        return RRTStar(sampler, self.spec.rrt, name=self.name)
+
+    def _guide(self, problem: PlanningProblem, prob: np.ndarray) -> _Guide:
+        """The region after the row's repair and the sampler built from it."""
         t0 = time.perf_counter()
         prob, repair_extras = self._repair(problem, prob)
-        repair_time = time.perf_counter() - t0
+        repair_s = time.perf_counter() - t0
         sampler, cells = self._sampler(problem, prob)
-        rrt = RRTStar(sampler, self.spec.rrt, name=self.name)
-        res = rrt.solve(
-            problem, rng, c_star=c_star, termination=termination, record_tree=record_tree,
-            seed=seed,
-        )  # fmt: skip
-        plan_time = res.time_s + repair_time
-        extras = {
-            **res.extras,
-            "region_cells": cells,
-            "model": self.model,
-            **runtime,
-            **({"repair_time_s": repair_time, **repair_extras} if repair_extras else {}),
-        }
-        return dataclasses.replace(
-            res, time_s=plan_time, extras=extras, region=as_mask(prob),
-            inference_time_s=inference, load_time_s=load,
-            # Planning starts once the region is there, so it arrives before any sample.
-            region_arrival_s=inference, region_arrival_samples=0,
-        )  # fmt: skip
+        return _Guide(prob, sampler, cells, repair_s, repair_extras)
 
     def _repair(self, problem: PlanningProblem, prob: np.ndarray) -> tuple[np.ndarray, dict]:
         """The probabilities after the row's repair, and the repair's figures (none without)."""
@@ -359,3 +443,58 @@ class NeuralPlanner:
             type(fallback).__name__,
         )
         return fallback, 0
+
+
+_NO_RUNTIME = {"backend": None, "precision": None, "threads": None}
+
+
+def _runtime(predictor: RegionPredictor) -> dict:
+    return {k: getattr(predictor, k) for k in ("backend", "precision", "threads")}
+
+
+@dataclass(frozen=True, eq=False)
+class _Guide:
+    """A region ready to sample: probabilities after repair, its sampler and figures."""
+
+    prob: np.ndarray
+    sampler: Sampler
+    cells: int
+    repair_s: float
+    repair_extras: dict
+
+    def result(self, res: PlanResult, planner: NeuralPlanner, plan_time: float, *,
+               inference: float, load: float, arrival: tuple, mode: str, runtime: dict,
+               used: bool = True) -> PlanResult:  # fmt: skip
+        """``res`` of the RRT* run with the neural planner's fields."""
+        extras = {
+            **res.extras,
+            "region_cells": self.cells,
+            "model": planner.model,
+            **runtime,
+            **({"repair_time_s": self.repair_s, **self.repair_extras} if self.repair_extras
+               else {}),
+        }  # fmt: skip
+        return dataclasses.replace(
+            res, time_s=plan_time, extras={**extras, "region_used": used},
+            region=as_mask(self.prob),
+            inference_time_s=inference, load_time_s=load, region_arrival_s=arrival[0],
+            region_arrival_samples=arrival[1], guidance=mode,
+        )  # fmt: skip
+
+
+_THREAD: list[ThreadPoolExecutor] = []
+_LOGGED: set[str] = set()
+
+
+def _guidance_thread() -> ThreadPoolExecutor:
+    """The one thread that runs asynchronous guidance (so the runtime stays on it, warm,
+    and two runs never share a network at once)."""
+    if not _THREAD:
+        _THREAD.append(ThreadPoolExecutor(max_workers=1, thread_name_prefix="rpnn-guidance"))
+    return _THREAD[0]
+
+
+def _log_once(message: str) -> None:
+    if message not in _LOGGED:
+        _LOGGED.add(message)
+        logger.info(message)

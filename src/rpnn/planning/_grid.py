@@ -62,7 +62,7 @@ def _pop(heap_f, heap_v, size):
     return f, v, size
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def cheapest_path(free, cell_cost, sources, targets):
     """The cheapest cell path from any source cell to any target cell (A*).
 

@@ -2,12 +2,13 @@
 per sample.
 
 All state lives in NumPy arrays (no Python object per vertex) so the loop over samples
-runs in numba (``@njit(cache=True)``). :class:`Tree`, a :class:`typing.NamedTuple` of
-those arrays, is what the planner and the tests hold and what the kernel's entry points
-(:func:`add_root`, :func:`extend`, :func:`add_vertex`, :func:`neighbours`) take; its
-Python methods read a finished run. The vertices are indexed by the bucket k-d tree of
-:mod:`rpnn.planning._kdtree`. A near set is processed in increasing vertex index, so the
-tree does not depend on the index; the plain reference
+runs in numba (``@njit(cache=True)``; the entry points :func:`add_root` and :func:`extend`
+also ``nogil=True``, so asynchronous guidance's network runs beside them). :class:`Tree`,
+a :class:`typing.NamedTuple` of those arrays, is what the planner and the tests hold and
+what the kernel's entry points (:func:`add_root`, :func:`extend`, :func:`add_vertex`,
+:func:`neighbours`) take; its Python methods read a finished run. The vertices are
+indexed by the bucket k-d tree of :mod:`rpnn.planning._kdtree`. A near set is processed in
+increasing vertex index, so the tree does not depend on the index; the plain reference
 (``tests/reference/rrt_star_slow.py``) builds the same tree by brute force.
 
 Over 400 lines: the Tree's fields and the steps that fill them are read side by side,
@@ -347,7 +348,7 @@ def _update_best(cost, goal_nodes, goal_dist, trace_samples, trace_cost, ints, f
 # ----------------------------------------------------------------------------- RRT*
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def add_root(t, occ, x, y, gx, gy, goal_radius, target):
     """Insert the start ``(x, y)`` as vertex 0; it is a solution at once if it sees the
     goal ``(gx, gy)`` within ``goal_radius``.
@@ -361,7 +362,7 @@ def add_root(t, occ, x, y, gx, gy, goal_radius, target):
     )
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def extend(t, occ, samples, gx, gy, step, rule, coeff, goal_radius, target):
     """Run one RRT* iteration per sample until the target cost is reached.
 

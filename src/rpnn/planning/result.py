@@ -27,7 +27,8 @@ class PlanResult:
     vertices : int
         Vertices in the tree (start included).
     time_s : float
-        Planning wall-clock time (no model inference, no set-up outside the planner).
+        Planning wall-clock time (no set-up outside the planner); no model inference, except
+        with ``guidance == "async"``, where the network runs during the planning.
     first_solution_samples : int or None
         Samples drawn when the first solution was found.
     first_solution_time_s : float or None
@@ -60,7 +61,13 @@ class PlanResult:
         Seconds after the run started at which the region reached the sampler (``None``
         when no region was predicted).
     region_arrival_samples : int or None
-        Samples drawn before the region arrived (0 when planning waited for it).
+        Samples drawn before the region arrived (0 when planning waited for it; ``None``
+        when the run ended before it arrived).
+    guidance : {"sync", "async"} or None
+        How a neural planner's region reached it: ``"sync"`` = planning waited for the
+        network, ``"async"`` = planning started at once and the network ran beside it
+        (``time_s`` is then the run's whole wall-clock time, inference inside it).
+        ``None`` for a planner that uses no model.
     """
 
     planner: str
@@ -84,11 +91,18 @@ class PlanResult:
     load_time_s: float | None = None
     region_arrival_s: float | None = None
     region_arrival_samples: int | None = None
+    guidance: str | None = None
+
+    @property
+    def start_offset_s(self) -> float:
+        """Seconds from the call to the first sample: the inference when planning waited
+        for it, 0 when they overlapped (``guidance == "async"``) or no model ran."""
+        return 0.0 if self.guidance == "async" else (self.inference_time_s or 0.0)
 
     @property
     def total_time_s(self) -> float:
-        """Planning plus the region's inference: what a user waits for."""
-        return self.time_s + (self.inference_time_s or 0.0)
+        """What a user waits for: the start offset plus the planning."""
+        return self.start_offset_s + self.time_s
 
     @property
     def solved(self) -> bool:
@@ -113,7 +127,7 @@ class PlanResult:
         if self.inference_time_s is not None:
             d["inference_time_s"] = float(self.inference_time_s)
             d["total_time_s"] = float(self.total_time_s)
-        for name in ("load_time_s", "region_arrival_s", "region_arrival_samples"):
+        for name in ("load_time_s", "region_arrival_s", "region_arrival_samples", "guidance"):
             if getattr(self, name) is not None:
                 d[name] = getattr(self, name)
         d.update({k: v for k, v in self.extras.items() if k not in d})

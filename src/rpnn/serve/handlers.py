@@ -15,6 +15,7 @@ from PIL import Image
 
 from rpnn.api import PlanSettings, plan
 from rpnn.errors import ConfigError
+from rpnn.guided import Guidance
 from rpnn.maps.families import FAMILIES, MIN_SIDE, generate_map, sample_problem
 from rpnn.maps.grid import GridMap, PlanningProblem
 from rpnn.maps.io import render_problem_rgb
@@ -126,6 +127,7 @@ def plan_run(body: PlanIn, config: ServeConfig) -> dict:
         own["bias"] = body.bias
     settings = PlanSettings(
         termination=Termination(body.epsilon, body.max_samples, time_limit),
+        guidance=Guidance(mode=body.guidance) if entry.needs_model else None,
         planner=own, c_star=c_star, record_tree=body.tree,
     )  # fmt: skip
     if entry.needs_model:

@@ -53,6 +53,12 @@ class PlanIn(_Strict):
         description="optimal cost if known (from /api/oracle); computed when absent",
     )  # fmt: skip
     tree: bool = Field(default=True, description="return the tree's edges")
+    guidance: Literal["auto", "sync", "async"] = Field(
+        default="auto",
+        description="a neural planner's guidance mode: 'sync' plans once the region is "
+        "predicted, 'async' plans at once and switches to the region when it arrives, "
+        "'auto' the planner's own (rpnn-rrt-star: async)",
+    )
     region: Literal["none", "optimal"] = Field(
         default="none",
         description="'optimal': give the planner the exact region label (free cells near the "

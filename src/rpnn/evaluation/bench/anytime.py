@@ -2,8 +2,9 @@
 
 A run's best-cost trace (:class:`~rpnn.planning.PlanResult`: one point per improvement,
 its sample count and planning time) becomes the record fields of :func:`anytime_fields`.
-Every time here is the run's *total* time: a neural planner's inference comes first, so
-its trace times are shifted by its ``inference_time_s``. Before its first solution a run's
+Every time here is the run's *total* time: a neural planner's synchronous inference comes
+first, so its trace times are shifted by it (``PlanResult.start_offset_s``; 0 when the
+inference ran beside the planning). Before its first solution a run's
 cost is infinite; statistics over runs keep those runs (:func:`inf_quartiles` takes the
 empirical quantile, ``numpy.percentile(method="inverted_cdf")``, so a quartile is a cost
 some run had, or infinite while fewer than that share of runs had a solution).
@@ -38,7 +39,8 @@ def anytime_fields(
     res : PlanResult
     c_star : float
     offset_s : float
-        Time spent before planning (a neural planner's inference).
+        Time spent before planning (``PlanResult.start_offset_s``: a neural planner's
+        synchronous inference).
     checkpoints : sequence of float
         Where to read the best cost, in ``unit``.
     unit : {"samples", "time_s"}

@@ -41,7 +41,8 @@ class BenchConfig:
         Sample budget (default :data:`DEFAULT_MAX_SAMPLES`, or
         :data:`TIME_BUDGET_SAMPLE_CAP` with a time budget alone).
     time_limit_s : float, optional
-        Time budget per run (planning time; a neural planner's inference comes on top).
+        Time budget per run: planning time (a neural planner's synchronous inference
+        comes on top; asynchronous inference runs inside it).
     epsilon : float
         A run succeeds at ``cost <= (1 + epsilon) c*``; without ``anytime`` it stops there.
     anytime : bool
@@ -64,6 +65,8 @@ class BenchConfig:
         ``(model, checkpoint)`` pairs for the neural planners (default: bundled weights).
     rrt : RRTStarConfig
         Step, rewire factor and goal radius of every planner.
+    guidance : {"auto", "sync", "async"}
+        The neural planners' guidance mode (:attr:`rpnn.guided.Guidance.mode`).
     """
 
     sources: tuple[str, ...]
@@ -81,10 +84,16 @@ class BenchConfig:
     bias: float = DEFAULT_BIAS
     checkpoints: tuple[tuple[str, str], ...] = ()
     rrt: RRTStarConfig = field(default_factory=RRTStarConfig)
+    guidance: str = "auto"
 
     def __post_init__(self) -> None:
+        from rpnn.guided import GUIDANCE_MODES
         from rpnn.planners import PLANNERS
 
+        if self.guidance not in GUIDANCE_MODES:
+            raise ConfigError(
+                f"unknown guidance mode {self.guidance!r}; valid: {', '.join(GUIDANCE_MODES)}"
+            )
         if not self.sources:
             raise ConfigError("give at least one map source (--maps SOURCE ...)")
         if not self.planners:

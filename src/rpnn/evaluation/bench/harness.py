@@ -137,6 +137,9 @@ class RunSettings:
         not named: its bundled weights).
     backend, precision, threads
         How the models' networks run (:class:`rpnn.guided.Guidance`).
+    guidance : {"sync", "async", "auto"}
+        The neural planners' guidance mode (:attr:`rpnn.guided.Guidance.mode`): ``"sync"``
+        by default, so a seed gives the same record bit for bit (``rpnn reproduce``).
     anytime_record : bool
         Add the anytime fields (:func:`rpnn.evaluation.bench.anytime.anytime_fields`).
     checkpoint_unit, checkpoint_values
@@ -157,6 +160,7 @@ class RunSettings:
     backend: str = "auto"
     precision: str = "auto"
     threads: int | None = None
+    guidance: str = "sync"
     anytime_record: bool = True
     checkpoint_unit: str = "samples"
     checkpoint_values: tuple[float, ...] = ()
@@ -201,7 +205,7 @@ def _build_planner(head: dict, problem, oracle: dict, settings: RunSettings, job
     return make_planner(
         name, spec, checkpoint=dict(settings.checkpoints).get(entry.model),
         backend=settings.backend, precision=settings.precision, threads=settings.threads,
-        **job,
+        mode=settings.guidance, **job,
     )  # fmt: skip
 
 
@@ -235,7 +239,7 @@ def run_task(problem, oracle: dict, head: dict, settings: RunSettings,
     )  # fmt: skip
     out = {**head, **rec, **{k: res.extras.get(k) for k in settings.extras}}
     if settings.anytime_record:
-        out.update(anytime_fields(res, c_star, rec["inference_time_s"],
+        out.update(anytime_fields(res, c_star, res.start_offset_s,
                                   settings.checkpoint_values, settings.checkpoint_unit,
                                   RATIOS))  # fmt: skip
     if settings.record_tree:

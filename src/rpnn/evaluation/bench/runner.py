@@ -84,6 +84,7 @@ def run_settings(config: BenchConfig) -> RunSettings:
         bias=config.bias,
         rrt=config.rrt,
         checkpoints=config.checkpoints,
+        guidance=config.guidance,
         anytime_record=True,
         checkpoint_unit=config.checkpoint_unit,
         checkpoint_values=tuple(config.checkpoint_values()),

@@ -260,6 +260,16 @@ function verdict(res) {
 }
 window.rpnnVerdict = verdict;  // for the browser test
 
+// When a neural planner's region reached its sampler: 0 when planning waited for it
+// (sync), the samples drawn before it otherwise (async), or never when the run ended first.
+function arrival(res) {
+  if (!res.guidance) return "–";
+  if (res.region_arrival_samples === null || res.region_arrival_samples === undefined) {
+    return "after the run (unused)";
+  }
+  return res.guidance === "async" ? String(res.region_arrival_samples) : "0 (waited)";
+}
+
 function renderPanel() {
   for (const k of [0, 1]) {
     const res = state.results[k];
@@ -272,6 +282,7 @@ function renderPanel() {
       samples: res ? String(res.samples) : "",
       vertices: res ? String(res.vertices) : "",
       inference: res ? ms(res.inference_time_s) : "",
+      arrival: res ? arrival(res) : "",
       planning: res ? ms(res.time_s) : "",
       total: res ? ms(res.total_time_s === undefined ? res.time_s : res.total_time_s) : "",
     };
@@ -305,7 +316,7 @@ async function run() {
   state.cStar = oracle.cost; state.optimal = oracle.path;
   const settings = {
     seed: intValue("seed"), bias: floatValue("bias"), max_samples: intValue("budget"),
-    epsilon: floatValue("epsilon"), c_star: oracle.cost,
+    epsilon: floatValue("epsilon"), c_star: oracle.cost, guidance: $("guidance").value,
   };
   // A region planner is given the exact region (the training label); a neural one predicts.
   // One request at a time, so that no run's timings include another's work (or the first
