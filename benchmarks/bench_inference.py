@@ -7,6 +7,17 @@ Backends (what ``rpnn plan`` pays per prediction), bundled RPNN, CEMP test maps:
         --backends torch:f32,onnxruntime:f32,openvino:f32,openvino:bf16,auto \\
         --data /work/data/cemp --maps 100 --rounds 5 --threads 2
 
+int8 (``openvino:int8``) is the bundle's shipped int8 model (``benchmarks/quantize_int8.py``;
+the default bundle ``rpnn-general`` and ``rpnn`` have one). The path without bf16 on a CPU
+that has it is emulated by capping oneDNN's instruction set before OpenVINO loads, and
+labelled so (``--label``; each row records the kernels OpenVINO compiled, so the cap can
+be checked: ``brgconv_avx2_*`` instead of ``brgconv_avx512_*``; OpenVINO's own
+element-wise kernels ignore the cap):
+
+    ONEDNN_MAX_CPU_ISA=AVX2 .venv/bin/python benchmarks/bench_inference.py \
+        --backends openvino:f32,openvino:int8 --model rpnn-general --label "emulated AVX2" \
+        --data /work/data/cemp --out-backends benchmarks/results/bench_inference_avx2.json
+
 Every round gives each run in turn (the order rotates round by round, so load changes on
 a shared machine hit all runs alike) one block of ``RegionPredictor.predict`` calls over
 the maps: encoding, network, sigmoid, upsampling to the map, threshold. Blocks, not
@@ -28,6 +39,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import time
 from pathlib import Path
 
@@ -43,6 +55,19 @@ def _stats(times: list[float]) -> dict:
     ms = 1e3 * np.asarray(times)
     return {"median_ms": float(np.median(ms)), "p95_ms": float(np.percentile(ms, 95)),
             "n": len(ms)}  # fmt: skip
+
+
+def _kernels(pred) -> dict:
+    """Kernel name -> node count of an OpenVINO run's compiled model (empty for others)."""
+    if pred.backend != "openvino":
+        return {}
+    counts: dict[str, int] = {}
+    for request in pred.runner._ready.values():
+        for op in request.get_compiled_model().get_runtime_model().get_ops():
+            kind = op.get_rt_info()["primitiveType"].astype(str)
+            if not kind.startswith("unknown"):
+                counts[kind] = counts.get(kind, 0) + 1
+    return dict(sorted(counts.items(), key=lambda kv: -kv[1]))
 
 
 def bench_backends(args) -> None:
@@ -95,16 +120,19 @@ def bench_backends(args) -> None:
     rows = []
     for k, pred in runs.items():
         rows.append({"run": k, **pred.runtime(), "load_time_s": pred.load_time_s,
-                     "full": _stats(full[k]), "network": _stats(net[k])})  # fmt: skip
+                     "full": _stats(full[k]), "network": _stats(net[k]),
+                     "kernels": _kernels(pred)})  # fmt: skip
     meta = {"torch": torch.__version__, "onnxruntime": onnxruntime.__version__,
             "openvino": openvino.__version__, "model": args.model, "maps": len(problems),
             "map_shape": list(shape), "net_shape": list(net_shape), "rounds": args.rounds,
-            "glue": {k: _stats(v) for k, v in glue.items()}}  # fmt: skip
+            "glue": {k: _stats(v) for k, v in glue.items()}, "label": args.label,
+            "ONEDNN_MAX_CPU_ISA": os.environ.get("ONEDNN_MAX_CPU_ISA")}  # fmt: skip
     # One checkpoint, several runs: each row carries its backend, precision and threads.
     out = {"provenance": stamp(checkpoint=bundled_checkpoint(args.model)), "meta": meta,
            "rows": rows}  # fmt: skip
     Path(args.out_backends).write_text(json.dumps(out, indent=1) + "\n")
-    print(f"{args.model}, {shape[0]}x{shape[1]} maps at {net_shape[0]}x{net_shape[1]} px, "
+    label = f"{args.label}: " if args.label else ""
+    print(f"{label}{args.model}, {shape[0]}x{shape[1]} maps at {net_shape[0]}x{net_shape[1]} px, "
           f"{len(problems)} maps x {args.rounds} rounds, {args.threads} threads")  # fmt: skip
     print("| run | backend | precision | full path median (ms) | p95 (ms) | network median (ms) "
           "| network p95 (ms) |")  # fmt: skip
@@ -115,6 +143,10 @@ def bench_backends(args) -> None:
               f"{f['p95_ms']:.2f} | {n['median_ms']:.2f} | {n['p95_ms']:.2f} |")  # fmt: skip
     for k, v in meta["glue"].items():
         print(f"glue {k}: median {v['median_ms']:.3f} ms, p95 {v['p95_ms']:.3f} ms")
+    for r in rows:
+        if r["kernels"]:
+            top = ", ".join(f"{k} {n}" for k, n in list(r["kernels"].items())[:4])
+            print(f"kernels {r['run']}: {top}")
 
 
 def bench_models(args) -> None:
@@ -166,6 +198,7 @@ def main() -> None:
     ap.add_argument("--rounds", type=int, default=5)
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--out-backends", default="benchmarks/results/bench_inference_backends.json")
+    ap.add_argument("--label", default="", help='e.g. "emulated AVX2" (stored with the rows)')
     ap.add_argument("--models", default=",".join(MODELS))
     ap.add_argument("--widths", default="16,64")
     ap.add_argument("--resolutions", default="128,256")

@@ -1,15 +1,21 @@
 """Accuracy of every backend and precision against torch float32, per bundled model.
 
     rpnn generate --out /work/data/cemp --count 16000 --workers 2      # seed 0: the
-    .venv/bin/python benchmarks/verify_precision.py --data /work/data/cemp --write-provenance
+    rpnn generate --out /work/data/general --families all --count 20800 --seed 1 --workers 2
+    .venv/bin/python benchmarks/verify_precision.py --data /work/data/cemp \
+        --data /work/data/general --write-provenance
 
-On the CEMP test split (the dataset the bundled models were trained on), every run of
+On the test split of each bundle's own dataset (``--data`` may repeat; a bundle takes the
+one whose manifest SHA-256 its provenance records: CEMP, or the all-families set of
+``rpnn-general``), every run of
 ``--runs`` predicts each map; the mask agreement with torch float32 and the test Dice are
 compared with the accuracy rule of :mod:`rpnn.inference.precision` (>= 99.5 % of pixels,
 Dice within 0.2 points). ``--write-provenance`` records each run under the model's
 ``precision`` entry in ``src/rpnn/weights/provenance.json`` (``verified`` = the rule
-held), which is what ``precision="auto"`` reads. Prints a markdown table for
-BENCHMARKS.md.
+held), which is what ``precision="auto"`` reads; records of runs not made this time are
+kept. An ``openvino:int8`` run measures the bundle's shipped int8 model
+(``benchmarks/quantize_int8.py``) and its record names that model's ``int8_sha256``, so
+a re-quantized model needs verifying again. Prints a markdown table for BENCHMARKS.md.
 """
 
 from __future__ import annotations
@@ -39,7 +45,12 @@ def _versions() -> dict:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--data", required=True, help="the CEMP dataset (seed 0)")
+    ap.add_argument(
+        "--data",
+        action="append",
+        required=True,
+        help="a dataset (repeat: each model takes the one it was trained on)",
+    )
     ap.add_argument("--models", default=",".join(BUNDLED))
     ap.add_argument("--runs", default="onnxruntime:f32,openvino:f32,openvino:bf16")
     ap.add_argument("--split", default="test")
@@ -48,7 +59,7 @@ def main() -> None:
     ap.add_argument("--write-provenance", action="store_true")
     args = ap.parse_args()
     runs = [tuple(r.split(":")) for r in args.runs.split(",")]
-    ds = CempDataset(args.data)
+    datasets = [CempDataset(path) for path in args.data]
     versions = _versions()
     table = json.loads(PROVENANCE.read_text())
     rule = (f">= {100 * MIN_MASK_AGREEMENT:g} % of pixels agree with torch f32 and the test "
@@ -58,8 +69,15 @@ def main() -> None:
     print("|---|---|---|---:|---:|---:|---:|---:|---:|---|")
     for name in args.models.split(","):
         prov = provenance(name)
-        if ds.manifest.get("dataset_sha256") != prov["dataset_sha256"]:
-            raise SystemExit(f"{args.data} is not the dataset {name} was trained on")
+        ds = next(
+            (d for d in datasets if d.manifest.get("dataset_sha256") == prov["dataset_sha256"]),
+            None,
+        )
+        if ds is None:
+            raise SystemExit(
+                f"none of {args.data} is the dataset {name} was trained on: "
+                f"{prov['dataset_command']}"
+            )
         results = compare_backends(ds, bundled_checkpoint(name), runs, args.split,
                                    limit=args.limit, threads=args.threads)  # fmt: skip
         # The checkpoint, commit and CPU once per model; each record its backend and precision.
@@ -88,7 +106,11 @@ def main() -> None:
                 "provenance": made,
                 "command": "python benchmarks/verify_precision.py --data DATA --write-provenance",
             }
-        table[name]["precision"] = records
+            if r.precision == "int8":
+                records[record_key(r.backend, r.precision)]["int8_sha256"] = prov["int8"][
+                    "bin_sha256"
+                ]
+        table[name]["precision"] = {**table[name].get("precision", {}), **records}
     if args.write_provenance:
         atomic_write_json(PROVENANCE, table, indent=1, sort_keys=False)
 

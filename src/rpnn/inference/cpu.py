@@ -1,9 +1,15 @@
-"""How many threads inference uses: the machine's physical cores, or what the user says.
+"""What the CPU offers inference: how many threads, and which precisions run fast on it.
 
 :func:`resolve_threads` is the one rule every backend follows: an explicit count wins,
 then the :data:`THREADS_ENV` environment variable, then :func:`physical_cores` (hyper-
 threads share one core's vector units, so a second thread per core slows a convolution
 network down rather than up).
+
+:func:`native_precisions` says which reduced precisions this CPU runs natively, in the
+order ``precision="auto"`` prefers them (:data:`NATIVE_FLAGS`): bfloat16 on AMX or
+AVX-512 BF16, then int8 on VNNI (AVX-512 or AVX) or AVX2. The flags are the ones
+:func:`rpnn.provenance.cpu_info` reads for every benchmark record (one reader of
+``/proc/cpuinfo`` for both).
 
 Examples
 --------
@@ -11,6 +17,10 @@ Examples
 3
 >>> physical_cores() >= 1
 True
+>>> native_precisions({"avx2", "fma"}), native_precisions({"avx512_bf16", "avx512_vnni"})
+(('int8',), ('bf16', 'int8'))
+>>> native_precisions(set())
+()
 """
 
 from __future__ import annotations
@@ -20,13 +30,30 @@ from functools import cache
 from pathlib import Path
 
 from rpnn.errors import ConfigError
+from rpnn.provenance import cpu_info
 
-__all__ = ["THREADS_ENV", "physical_cores", "requested_threads", "resolve_threads"]
+__all__ = [
+    "NATIVE_FLAGS",
+    "THREADS_ENV",
+    "cpu_flags",
+    "native_precisions",
+    "physical_cores",
+    "requested_threads",
+    "resolve_threads",
+]
 
 #: Environment variable that sets the inference thread count (``--threads`` wins over it).
 THREADS_ENV = "RPNN_THREADS"
 
 _CPUINFO = Path("/proc/cpuinfo")
+
+#: Reduced precision -> the CPU flags (any one) that run it natively, in the order
+#: ``precision="auto"`` prefers them. int8 on plain AVX2 has no dot-product instruction
+#: but still beats float32 for these networks (BENCHMARKS.md, emulated AVX2).
+NATIVE_FLAGS: dict[str, tuple[str, ...]] = {
+    "bf16": ("amx_bf16", "avx512_bf16"),
+    "int8": ("amx_int8", "avx512_vnni", "avx_vnni", "avx2"),
+}
 
 
 def _usable_cpus() -> set[int]:
@@ -94,3 +121,26 @@ def resolve_threads(threads: int | None = None) -> int:
     """
     n = requested_threads(threads)
     return physical_cores() if n is None else n
+
+
+def cpu_flags() -> frozenset[str]:
+    """The vector flags of this CPU that decide inference speed
+    (:data:`rpnn.provenance.CPU_FLAGS`, as :func:`rpnn.provenance.cpu_info` reads them)."""
+    return frozenset(cpu_info()["flags"])
+
+
+def native_precisions(flags: set[str] | frozenset[str] | None = None) -> tuple[str, ...]:
+    """The reduced precisions a CPU runs natively, preferred first (:data:`NATIVE_FLAGS`).
+
+    Parameters
+    ----------
+    flags : set of str, optional
+        ``/proc/cpuinfo`` flag names (default: this CPU's, :func:`cpu_flags`).
+
+    Returns
+    -------
+    tuple of str
+        A sub-sequence of ``("bf16", "int8")``.
+    """
+    have = cpu_flags() if flags is None else flags
+    return tuple(p for p, need in NATIVE_FLAGS.items() if any(f in have for f in need))

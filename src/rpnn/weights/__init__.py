@@ -15,6 +15,13 @@ out: they are bound from the ``.safetensors`` when a model loads (see
 graph's file, SHA-256 and key, and the entry ``precision`` the reduced-precision runs
 verified on the test split of the bundle's own dataset (:mod:`rpnn.inference.precision`).
 
+Where a bundle has an int8 model, it ships as an OpenVINO IR (``<name>-int8.xml`` and
+``.bin``: the network with NNCF's quantize/dequantize nodes and its weights in int8), made
+offline from that checkpoint by ``benchmarks/quantize_int8.py``; the entry ``int8`` in
+``provenance.json`` names its files, their SHA-256s, the SHA-256 of the checkpoint it was
+quantized from and how it was calibrated. :func:`shipped_int8` finds it by the
+checkpoint's SHA-256, so a retrained checkpoint never runs another one's int8 model.
+
 Examples
 --------
 >>> sorted(BUNDLED)
@@ -38,6 +45,7 @@ from functools import cache
 from pathlib import Path
 
 from rpnn.errors import CheckpointError
+from rpnn.fileio import sha256_file
 
 __all__ = [
     "BUNDLED",
@@ -46,6 +54,7 @@ __all__ = [
     "default_checkpoint",
     "provenance",
     "shipped_graph",
+    "shipped_int8",
 ]
 
 _DIR = Path(__file__).resolve().parent
@@ -157,4 +166,43 @@ def shipped_graph(graph_key: str) -> Path | None:
         onnx = record.get("onnx") or {}
         if onnx.get("graph_key") == graph_key and (_DIR / onnx["file"]).is_file():
             return _DIR / onnx["file"]
+    return None
+
+
+@cache
+def _file_sha256(path: Path, mtime_ns: int, size: int) -> str:
+    return sha256_file(path)
+
+
+def _matches(path: Path, digest: str | None) -> bool:
+    if not digest or not path.is_file():
+        return False
+    stat = path.stat()
+    return _file_sha256(path, stat.st_mtime_ns, stat.st_size) == digest
+
+
+def shipped_int8(checkpoint_sha256: str) -> Path | None:
+    """The shipped int8 OpenVINO IR quantized from the checkpoint with this SHA-256.
+
+    Parameters
+    ----------
+    checkpoint_sha256 : str
+        SHA-256 of a ``.safetensors`` file.
+
+    Returns
+    -------
+    pathlib.Path or None
+        The IR's ``.xml`` (its ``.bin`` beside it) when a bundle of that checkpoint ships
+        one and both files have the SHA-256s its ``int8`` provenance entry records;
+        otherwise ``None``.
+    """
+    for record in _provenance_table().values():
+        ir = record.get("int8") or {}
+        if not ir or record.get("sha256") != checkpoint_sha256:
+            continue
+        if ir.get("checkpoint_sha256") != checkpoint_sha256:
+            continue
+        xml, weights = _DIR / ir["xml"], _DIR / ir["bin"]
+        if _matches(xml, ir.get("xml_sha256")) and _matches(weights, ir.get("bin_sha256")):
+            return xml
     return None

@@ -5,17 +5,20 @@ backend         runtime                      precisions    installed by
 ==============  ===========================  ============  ==========================
 ``torch``       torch, eager (reference)     f32           always (rpnn needs torch)
 ``onnxruntime`` ONNX Runtime, CPU            f32           ``pip install 'rpnn[onnxruntime]'``
-``openvino``    OpenVINO, CPU plugin         f32, bf16     the default install
+``openvino``    OpenVINO, CPU plugin         f32, bf16,    the default install
+                                             int8
 ==============  ===========================  ============  ==========================
 
 :func:`open_runner` picks one. ``backend="auto"`` tries :data:`AUTO_ORDER`, the fastest
 first (``benchmarks/bench_inference.py``, BENCHMARKS.md), skipping backends that are not
 installed or fail to load the model (one log line each); ``torch`` always works.
-``precision="auto"`` is float32 unless the backend offers a reduced precision that was
-verified for this checkpoint (:func:`rpnn.inference.precision.verified_record`) and the
-CPU runs it natively; a verified precision the CPU lacks falls back to float32 with one
-log line. An explicit backend or precision that cannot run raises
-:class:`~rpnn.errors.BackendError` naming what to install or choose.
+``precision="auto"`` chooses by what the CPU has (:func:`rpnn.inference.cpu.native_precisions`):
+bfloat16 on AMX or AVX-512 BF16, else int8 on VNNI or AVX2, else float32, each only where
+the backend offers it and it was verified for this checkpoint
+(:func:`rpnn.inference.precision.verified_record`; int8 also needs the checkpoint's own
+shipped int8 model); a verified precision the CPU lacks is skipped with one log line,
+and the choice is logged once at INFO. An explicit backend or precision that cannot run
+raises :class:`~rpnn.errors.BackendError` naming what to install or choose.
 """
 
 from __future__ import annotations
@@ -27,8 +30,8 @@ from pathlib import Path
 
 from rpnn.errors import BackendError, ConfigError
 from rpnn.inference.backends.base import Runner
-from rpnn.inference.cpu import requested_threads, resolve_threads
-from rpnn.inference.precision import PRECISIONS, REDUCED, verified_record
+from rpnn.inference.cpu import cpu_flags, native_precisions, requested_threads, resolve_threads
+from rpnn.inference.precision import PRECISIONS, REDUCED, int8_model, verified_record
 
 log = logging.getLogger(__name__)
 
@@ -54,7 +57,7 @@ class Backend:
     package : str
         The runtime's import name (whether it is installed).
     module : str
-        The rpnn module with ``load(model, info, *, precision, threads)`` and
+        The rpnn module with ``load(model, info, *, precision, threads, checkpoint)`` and
         ``supports(precision)``.
     extra : str or None
         The pip extra that installs it (``None``: always installed).
@@ -86,6 +89,7 @@ class Backend:
 
 _PKG = "rpnn.inference.backends"
 
+# fmt: off
 #: Backends by name.
 BACKENDS: dict[str, Backend] = {
     "torch": Backend("torch", "torch", f"{_PKG}.torch_backend"),
@@ -93,9 +97,11 @@ BACKENDS: dict[str, Backend] = {
         "onnxruntime", "onnxruntime", f"{_PKG}.onnxruntime_backend", extra="onnxruntime"
     ),
     "openvino": Backend(
-        "openvino", "openvino", f"{_PKG}.openvino_backend", extra="openvino", reduced=("bf16",)
+        "openvino", "openvino", f"{_PKG}.openvino_backend", extra="openvino",
+        reduced=("bf16", "int8"),
     ),
 }
+# fmt: on
 #: What ``backend=`` accepts.
 BACKEND_CHOICES: tuple[str, ...] = ("auto", *BACKENDS)
 #: ``auto``'s order: fastest first on the benchmark machine (BENCHMARKS.md).
@@ -122,6 +128,10 @@ def _not_installed(spec: Backend) -> BackendError:
     )
 
 
+#: What each reduced precision needs of the CPU, for messages.
+_NEEDS = {"bf16": "AMX or AVX-512 BF16", "int8": "VNNI or AVX2"}
+
+
 def _precision(spec: Backend, precision: str, checkpoint: Path | None) -> str:
     """The precision ``spec`` runs for a request (see the module docstring)."""
     if precision == "f32":
@@ -135,21 +145,40 @@ def _precision(spec: Backend, precision: str, checkpoint: Path | None) -> str:
             )
         if not spec.supports(precision):
             raise BackendError(
-                f"this CPU has no native {precision} (AMX or AVX-512 BF16): use --precision "
+                f"this CPU has no native {precision} ({_NEEDS[precision]}): use --precision "
                 "f32 or auto"
             )
+        if precision == "int8" and int8_model(checkpoint) is None:
+            raise BackendError(
+                "no int8 model ships for this checkpoint: an int8 model is quantized from "
+                "one checkpoint and ships for bundled models only (benchmarks/"
+                "quantize_int8.py makes them); use --precision auto or f32"
+            )
         return precision
+    native = native_precisions()
     for reduced in (p for p in REDUCED if p in spec.reduced):
         if checkpoint is None or verified_record(checkpoint, spec.name, reduced) is None:
             continue
-        if spec.supports(reduced):
+        if reduced in native and spec.supports(reduced):
             return reduced
         log.info(
-            "%s: %s was verified for this model but this CPU lacks native %s (AMX or "
-            "AVX-512 BF16); running f32",
-            spec.name, reduced, reduced,
+            "%s: %s was verified for this model but this CPU lacks native %s (%s)",
+            spec.name, reduced, reduced, _NEEDS[reduced],
         )  # fmt: skip
     return "f32"
+
+
+def _log_choice(runner: Runner) -> None:
+    """The one INFO line of ``precision="auto"``: what runs, and why."""
+    flags = ", ".join(sorted(cpu_flags())) or "none of interest"
+    if runner.precision == "f32":
+        why = "no reduced precision of this backend is verified for this model and native here"
+    else:
+        why = f"verified for this model, native on this CPU ({_NEEDS[runner.precision]})"
+    log.info(
+        "precision auto: %s runs %s (%s; CPU flags: %s)",
+        runner.backend, runner.precision, why, flags,
+    )  # fmt: skip
 
 
 def _candidates(backend: str, precision: str, device: str) -> tuple[str, ...]:
@@ -181,7 +210,8 @@ def open_runner(model, info: dict, checkpoint: str | Path | None = None, *,
     backend : str
         ``"auto"`` or a key of :data:`BACKENDS`.
     precision : str
-        ``"auto"``, ``"f32"`` or ``"bf16"`` (:data:`rpnn.inference.precision.PRECISIONS`).
+        ``"auto"``, ``"f32"``, ``"bf16"`` or ``"int8"``
+        (:data:`rpnn.inference.precision.PRECISIONS`).
     threads : int, optional
         Threads (default: ``$RPNN_THREADS``, else the physical cores;
         :func:`rpnn.inference.cpu.resolve_threads`).
@@ -219,7 +249,10 @@ def open_runner(model, info: dict, checkpoint: str | Path | None = None, *,
             chosen = _precision(spec, precision, path)
             # torch's thread count is process-wide: set it only when asked to.
             n = requested_threads(threads) if name == "torch" else resolved
-            return spec.impl().load(model, info, precision=chosen, threads=n)
+            runner = spec.impl().load(model, info, precision=chosen, threads=n, checkpoint=path)
+            if precision == "auto":
+                _log_choice(runner)
+            return runner
         except (BackendError, ConfigError):
             if backend != "auto":
                 raise

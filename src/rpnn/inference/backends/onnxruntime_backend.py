@@ -43,6 +43,6 @@ class OrtRunner(Runner):
         return session.run([OUTPUT], {INPUT: x})[0]
 
 
-def load(model, info: dict, *, precision: str, threads: int) -> OrtRunner:
+def load(model, info: dict, *, precision: str, threads: int, checkpoint=None) -> OrtRunner:
     """A session of the checkpoint's ONNX model with ``threads`` intra-op threads."""
     return OrtRunner(onnx_model(model, info), threads)

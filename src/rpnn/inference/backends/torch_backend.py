@@ -43,7 +43,8 @@ class TorchRunner(Runner):
         return logits.float().cpu().numpy()
 
 
-def load(model: torch.nn.Module, info: dict, *, precision: str, threads: int | None) -> TorchRunner:
+def load(model: torch.nn.Module, info: dict, *, precision: str, threads: int | None,
+         checkpoint=None) -> TorchRunner:  # fmt: skip
     """A runner of ``model`` (``threads=None`` keeps torch's own count: its physical cores,
     unless something in the process changed it)."""
     if precision != "f32":

@@ -1,0 +1,131 @@
+"""INT8 models of the bundled checkpoints for OpenVINO (NNCF post-training quantization).
+
+    .venv/bin/pip install 'rpnn[quantize]'          # NNCF: only this script needs it
+    rpnn generate --out /work/data/cemp --count 16000 --workers 2                # seed 0
+    rpnn generate --out /work/data/general --families all --count 20800 --seed 1 --workers 2
+    .venv/bin/python benchmarks/quantize_int8.py --data /work/data/cemp \\
+        --data /work/data/general --models rpnn,rpnn-general --write
+    .venv/bin/python benchmarks/verify_precision.py --data /work/data/cemp \\
+        --data /work/data/general --models rpnn,rpnn-general --runs openvino:int8 \\
+        --write-provenance
+
+Each bundle is calibrated on ``--maps`` maps drawn (``--seed``) from the *train* split of
+its own training dataset (the one whose manifest SHA-256 its provenance records: CEMP for
+``rpnn``, the all-families set for ``rpnn-general``), encoded at the bundle's resolution
+as ``rpnn plan`` encodes them. The recipe is :data:`rpnn.inference.quantize.DEFAULT_RECIPE`
+(the squeeze-and-excitation gates stay float32). ``--write`` puts the IR into
+``src/rpnn/weights/<bundle>-int8.xml/.bin`` and its ``int8`` entry (files, SHA-256s, the
+checkpoint's SHA-256, calibration, versions) into ``provenance.json``; then
+``verify_precision.py`` decides whether ``precision="auto"`` may use it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import tempfile
+import time
+from datetime import date
+from pathlib import Path
+
+import numpy as np
+import openvino
+
+from rpnn.data.reader import CempDataset
+from rpnn.fileio import atomic_write_json, sha256_file
+from rpnn.inference.quantize import DEFAULT_RECIPE, nncf_version, quantize_openvino, save_ir
+from rpnn.maps.encoding import encode_input, net_input_shape
+from rpnn.models.checkpoint import load_model
+from rpnn.weights import bundled_checkpoint, provenance
+
+WEIGHTS = Path(__file__).resolve().parents[1] / "src" / "rpnn" / "weights"
+PROVENANCE = WEIGHTS / "provenance.json"
+
+
+def own_dataset(paths: list[str], name: str) -> tuple[str, CempDataset]:
+    """The dataset (of ``paths``) that bundle ``name`` was trained on, by manifest SHA-256."""
+    want = provenance(name)["dataset_sha256"]
+    for path in paths:
+        ds = CempDataset(path)
+        if ds.manifest.get("dataset_sha256") == want:
+            return path, ds
+    raise SystemExit(
+        f"none of {paths} is the dataset {name} was trained on ({want[:12]}...): "
+        f"{provenance(name)['dataset_command']}"
+    )
+
+
+def calibration_inputs(ds: CempDataset, name: str, maps: int, seed: int) -> tuple[np.ndarray, list]:
+    """Encoded inputs of ``maps`` train-split maps drawn with ``seed`` (and their indices)."""
+    record = provenance(name)
+    train = ds.split_indices("train")
+    picked = np.sort(np.random.default_rng(seed).choice(train, size=min(maps, len(train)),
+                                                        replace=False))  # fmt: skip
+    shape = net_input_shape(tuple(record["map_shape"]), record["resolution"])
+    x = np.stack([encode_input(s.occupancy, s.start_xy, s.goal_xy, shape)
+                  for s in (ds[int(i)] for i in picked)])  # fmt: skip
+    return x.astype(np.float32), picked.tolist()
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument(
+        "--data",
+        action="append",
+        required=True,
+        help="a dataset (repeat: each bundle takes the one it was trained on)",
+    )
+    ap.add_argument("--models", default="rpnn,rpnn-general")
+    ap.add_argument("--maps", type=int, default=300, help="calibration maps (train split)")
+    ap.add_argument("--seed", type=int, default=0, help="which train maps calibrate")
+    ap.add_argument("--write", action="store_true", help="ship the IR and its provenance")
+    ap.add_argument("--out", help="folder for the IRs without --write (default: a temp dir)")
+    args = ap.parse_args()
+    import nncf  # only to quiet it (it logs one line per node it leaves unquantized)
+
+    nncf.set_log_level(logging.WARNING)
+
+    table = json.loads(PROVENANCE.read_text())
+    out_dir = WEIGHTS if args.write else Path(args.out or tempfile.mkdtemp(prefix="int8-"))
+    out_dir.mkdir(parents=True, exist_ok=True)
+    for name in args.models.split(","):
+        path, ds = own_dataset(args.data, name)
+        t0 = time.perf_counter()
+        x, picked = calibration_inputs(ds, name, args.maps, args.seed)
+        checkpoint = bundled_checkpoint(name)
+        model, info = load_model(checkpoint)
+        quantized = quantize_openvino(model, info, x, DEFAULT_RECIPE)
+        xml, weights = save_ir(quantized, out_dir / f"{name}-int8.xml")
+        seconds = time.perf_counter() - t0
+        entry = {
+            "xml": xml.name,
+            "bin": weights.name,
+            "xml_sha256": sha256_file(xml),
+            "bin_sha256": sha256_file(weights),
+            "checkpoint_sha256": sha256_file(checkpoint),
+            "recipe": DEFAULT_RECIPE.as_dict(),
+            "calibration": {
+                "split": "train",
+                "maps": len(picked),
+                "seed": args.seed,
+                "dataset_sha256": ds.manifest["dataset_sha256"],
+                "dataset_command": provenance(name)["dataset_command"],
+                "net_input": list(x.shape[1:]),
+            },
+            "nncf": nncf_version(),
+            "openvino": openvino.__version__,
+            "quantize_time_s": round(seconds, 1),
+            "date": date.today().isoformat(),
+            "command": "python benchmarks/quantize_int8.py --data DATA --models "
+            f"{name} --maps {args.maps} --seed {args.seed} --write",
+        }
+        print(f"{name}: {len(picked)} train maps of {path}, {seconds:.0f} s -> {xml} "
+              f"({weights.stat().st_size / 1e6:.2f} MB)", flush=True)  # fmt: skip
+        table[name]["int8"] = entry
+    if args.write:
+        atomic_write_json(PROVENANCE, table, indent=1, sort_keys=False)
+
+
+if __name__ == "__main__":
+    main()
