@@ -23,7 +23,8 @@ from rpnn.oracle import shortest_path
 
 SIDE = 48
 #: Fields that depend on the clock; the rest of a record depends only on its seed.
-TIMED = {"plan_time_s", "inference_time_s", "total_time_s", "first_solution_time_s", "time_to"}
+TIMED = {"plan_time_s", "inference_time_s", "total_time_s", "first_solution_time_s", "time_to",
+         "target_time_s", "region_arrival_s"}  # fmt: skip
 
 
 def _scenarios(family: str, seed: int, n: int):
@@ -255,6 +256,33 @@ def test_anytime_runs_to_the_budget(tmp_path):
                 assert t >= r["first_solution_time_s"] and n >= r["first_solution_samples"]
     report = (out / "report.md").read_text()
     assert "anytime: every planner runs to its budget" in report
+
+
+def test_success_within_a_time_budget_is_counted_from_the_target_times(tmp_path):
+    out = tmp_path / "out"
+    code, err = _bench(
+        "--maps", "maze:2", "forest:1", "--size", str(SIDE),
+        "--planners", "rrt-star,rpnn-rrt-star", "--guidance", "sync",
+        "--anytime", "--budget-time", "0.05", "--out", str(out),
+    )  # fmt: skip
+    assert code == 0, err
+    recs = _records(out)
+    for r in recs:  # the first total time at target, from the timed trace
+        hits = [t for t, c in zip(r["trace"]["time_s"], r["trace"]["cost"])
+                if c <= 1.03 * r["c_star"]]  # fmt: skip
+        assert r["target_time_s"] == (hits[0] if hits else None)
+        assert r["guidance"] == ("sync" if r["planner"] == "rpnn-rrt-star" else None)
+    summary = json.loads((out / "summary.json").read_text())
+    budgets = json.loads((out / "bench.json").read_text())["budgets_s"]
+    for p, s in summary["by_planner"].items():
+        mine = [r["target_time_s"] for r in recs if r["planner"] == p]
+        want = [sum(t is not None and t <= b for t in mine) / len(mine) for b in budgets]
+        assert list(s["within"].values()) == pytest.approx(want)
+        assert want == sorted(want)
+    report = (out / "report.md").read_text()
+    assert "## Success within a time budget" in report
+    assert "≤ 50 ms" in report and "≤ 100 ms" not in report  # up to the time limit only
+    assert (out / "figures" / "budget.png").is_file()
 
 
 def test_time_budget_checkpoints_are_in_seconds(tmp_path):

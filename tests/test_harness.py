@@ -169,14 +169,16 @@ def test_lazy_problems_read_on_demand():
 
 # ------------------------------------------------------------------- the configs
 
-#: The keys each experiment accepted under the old central whitelist (``EXPERIMENT_KEYS``).
+#: The keys each experiment accepted under the old central whitelist (``EXPERIMENT_KEYS``),
+#: plus those added since (Tables 1-3's training seeds, issue #25).
 _COMMON = {"dataset", "models", "seed", "train_preset", "train_overrides", "runs_dir"}
 _PLAN = {"planners", "epsilon", "max_samples", "bias", "warmup"}
 _REGION = {"split", "batch", "limit", "threshold"}
+_SEEDED = {"seeds", "train_missing", "train_command"}
 OLD_KEYS = {
-    "table1": _COMMON | _REGION | {"rows"},
-    "table2": _COMMON | _REGION | {"rows"},
-    "table3": _COMMON | _REGION,
+    "table1": _COMMON | _REGION | _SEEDED | {"rows"},
+    "table2": _COMMON | _REGION | _SEEDED | {"rows"},
+    "table3": _COMMON | _REGION | _SEEDED | {"rows"},
     "table4": _COMMON
     | _PLAN
     | {

@@ -31,6 +31,7 @@ def anytime_fields(
     checkpoints: Sequence[float],
     unit: str,
     ratios: Sequence[float],
+    target: float | None = None,
 ) -> dict:
     """The anytime fields of a run's record.
 
@@ -46,6 +47,9 @@ def anytime_fields(
     unit : {"samples", "time_s"}
     ratios : sequence of float
         Cost ratios ``cost / c*`` to time.
+    target : float, optional
+        The run's target cost ``(1 + epsilon) c*``: adds ``target_time_s``, the first total
+        time at which the best cost reached it (``None``: never, or an untimed trace).
 
     Returns
     -------
@@ -79,6 +83,9 @@ def anytime_fields(
         _key(v): None if axis is None else _finite(best_cost_at(axis, cost, [v])[0])
         for v in checkpoints
     }
+    if target is not None:
+        hit = np.flatnonzero(cost <= target)
+        out["target_time_s"] = None if not hit.size or times is None else float(times[hit[0]])
     out["trace"] = {
         "time_s": None if times is None else times.tolist(),
         "samples": samples.tolist(),

@@ -23,6 +23,10 @@ TIME_BUDGET_SAMPLE_CAP = 1_000_000
 CHECKPOINT_FRACTIONS = (0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0)
 #: Cost ratios ``cost / c*`` whose first time and sample count a run records.
 RATIOS = (1.01, 1.03, 1.10)
+#: Time budgets (seconds) at which the report counts the runs that reached their target
+#: ``(1 + epsilon) c*`` in total time (inference included): what a user with a deadline
+#: gets from each planner.
+BUDGETS_S = (0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0)
 
 
 @dataclass(frozen=True)

@@ -9,7 +9,10 @@ there is one group or more than :data:`MAX_GROUP_PANELS`):
 * ``anytime.png``: ``cost / c*`` against total time, the median over runs as a line and
   the quartiles as a band (:func:`rpnn.evaluation.bench.anytime.cost_curves`; a run
   without a solution yet counts as infinite, so a line starts once half the runs have a
-  path).
+  path);
+* ``budget.png`` (runs that record ``target_time_s``): the share of runs that reached
+  ``(1 + epsilon) c*`` within each total time, against that time budget (log axis), with
+  the report's budgets marked.
 """
 
 from __future__ import annotations
@@ -20,6 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from rpnn.evaluation.bench.anytime import cost_curves, time_grid
+from rpnn.evaluation.bench.summary import shown_budgets
 from rpnn.evaluation.figures import label, save_figure
 
 __all__ = ["MAX_GROUP_PANELS", "bench_figures"]
@@ -149,6 +153,37 @@ def anytime_curves(records, planners, groups, path: Path) -> Path:
     return save_figure(fig, path)
 
 
+def budget_curves(records, planners, groups, budgets, path: Path) -> Path:
+    """Success against the time budget: the empirical CDF of each planner's time to its
+    target, runs that never got there included (so a curve ends below 100 % then)."""
+    panels = _panels(records, groups)
+    fig, axes = _figure(1, len(panels), w=3.6)
+    times = [r["target_time_s"] for r in records if r.get("target_time_s") is not None]
+    lo = min([*times, *budgets, 1e-3]) * 0.8
+    hi = max([*times, *budgets, 1e-2]) * 1.2
+    grid = np.geomspace(lo, hi, 200)
+    for j, (title, recs) in enumerate(panels):
+        ax = axes[0][j]
+        for i, p in enumerate(planners):
+            mine = [r.get("target_time_s") for r in recs if r["planner"] == p]
+            if not mine:
+                continue
+            t = np.sort([x for x in mine if x is not None])
+            share = 100.0 * np.searchsorted(t, grid, side="right") / len(mine)
+            ax.plot(grid, share, color=f"C{i}", lw=1.5, label=label(p))
+        for b in budgets:
+            ax.axvline(b, color="0.7", lw=0.6, ls=":")
+        ax.set_xscale("log")
+        ax.set_ylim(0, 101)
+        ax.set_xlabel("time budget (s, total)")
+        ax.set_title(title, fontsize=9)
+        ax.grid(axis="y", alpha=0.3)
+    axes[0][0].set_ylabel("solved to target within budget (%)")
+    if axes[0][0].get_legend_handles_labels()[0]:
+        axes[0][0].legend(fontsize=7)
+    return save_figure(fig, path)
+
+
 def bench_figures(records: Sequence[dict], state: dict, folder: Path) -> dict[str, Path]:
     """Draw the three figures into ``folder``; ``{name: path}`` (none without records)."""
     if not records:
@@ -159,4 +194,13 @@ def bench_figures(records: Sequence[dict], state: dict, folder: Path) -> dict[st
         "boxplots": boxplots(records, planners, groups, folder / "boxplots.png"),
         "success": success_bars(records, planners, groups, folder / "success.png"),
         "anytime": anytime_curves(records, planners, groups, folder / "anytime.png"),
+        **(
+            {
+                "budget": budget_curves(
+                    records, planners, groups, shown_budgets(state), folder / "budget.png"
+                )
+            }
+            if shown_budgets(state) and any("target_time_s" in r for r in records)
+            else {}
+        ),  # fmt: skip
     }

@@ -241,7 +241,7 @@ def run_task(problem, oracle: dict, head: dict, settings: RunSettings,
     if settings.anytime_record:
         out.update(anytime_fields(res, c_star, res.start_offset_s,
                                   settings.checkpoint_values, settings.checkpoint_unit,
-                                  RATIOS))  # fmt: skip
+                                  RATIOS, settings.termination.target(c_star)))  # fmt: skip
     if settings.record_tree:
         out["_arrays"] = {"region": res.region, "tree": res.tree, "path_xy": res.path_xy}
     return out

@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from rpnn.evaluation.bench.figures import bench_figures
-from rpnn.evaluation.bench.summary import order_records, summarise
+from rpnn.evaluation.bench.summary import order_records, shown_budgets, summarise
 from rpnn.evaluation.report import (
     fmt_iqr,
     fmt_pct,
@@ -139,6 +139,26 @@ def _anytime(summary: dict, state: dict) -> str:
     )
 
 
+def _budgets(summary: dict, state: dict) -> str:
+    """Success within each budget, per map group then over all: what a deadline gets."""
+    budgets = shown_budgets(state)
+    head = ["planner", *(f"≤ {1e3 * b:g} ms" for b in budgets), "time to target (ms)"]
+    parts = []
+    panels = [(g, summary["by_group"][g]) for g in summary["groups"]]
+    if len(panels) > 1:
+        panels.append(("all problems", summary["by_planner"]))
+    for title, per in panels:
+        rows = [
+            [f"`{p}`", *(fmt_pct(s["within"][f"{b:g}"]) for b in budgets),
+             _inf(s["target_time_s"], 1e3)]
+            for p, s in per.items() if s.get("n") and "within" in s
+        ]  # fmt: skip
+        parts.append(
+            f"**{title}**\n\n" + markdown_table(head, rows, align="l" + "r" * (len(head) - 1))
+        )
+    return "\n".join(parts)
+
+
 def render_report(summary: dict, state: dict, prov: dict, figures: dict, extras: list[str]) -> str:
     """The markdown of ``report.md``."""
     claim = state["claim"]
@@ -178,6 +198,18 @@ def render_report(summary: dict, state: dict, prov: dict, figures: dict, extras:
         "## Anytime",
         "",
         _anytime(summary, state),
+    ]
+    if shown_budgets(state):
+        lines += [
+            "## Success within a time budget",
+            "",
+            f"The share of runs whose cost reached {1 + claim['epsilon']:g} c* within each "
+            "total time (inference included); time to target: median [IQR] over all runs, "
+            "∞ where fewer than that share got there.",
+            "",
+            _budgets(summary, state),
+        ]
+    lines += [
         "## Figures",
         "",
     ]

@@ -35,7 +35,7 @@ from pathlib import Path
 import numpy as np
 
 from rpnn.errors import ConfigError
-from rpnn.evaluation.bench.config import RATIOS, BenchConfig
+from rpnn.evaluation.bench.config import BUDGETS_S, RATIOS, BenchConfig
 from rpnn.evaluation.bench.harness import (
     JobList,
     PlanJob,
@@ -179,6 +179,7 @@ def _new_state(config: BenchConfig, resolved: Resolved, oracles: list[dict]) -> 
         "seeds": 0,
         "checkpoints": {"unit": config.checkpoint_unit, "values": config.checkpoint_values()},
         "ratios": list(RATIOS),
+        "budgets_s": list(BUDGETS_S),
         "problems": [{**p.meta(), **o} for p, o in zip(resolved.problems, oracles)],
         "skipped": resolved.skipped,
     }

@@ -4,7 +4,9 @@ Per planner, over all problems and per map group: :func:`rpnn.evaluation.stats.s
 (success and solved rates; median and quartiles of vertices, samples, times and
 ``cost / c*``), plus the anytime figures: first-solution time and ``cost / c*``, for each
 ratio of ``bench.json``'s ``ratios`` the share of runs that reached it and the quartiles of
-the time it took, and the quartiles of ``cost / c*`` at each checkpoint. The anytime
+the time it took, the quartiles of ``cost / c*`` at each checkpoint, and by time budget
+(``budgets_s``) the share of runs that reached their target ``(1 + epsilon) c*`` within it
+(``within``) with the quartiles of the time to it (``target_time_s``). The anytime
 quartiles count a run that never got there as infinite
 (:func:`~rpnn.evaluation.bench.anytime.inf_quartiles`; ``null`` in the JSON).
 """
@@ -16,7 +18,7 @@ from collections.abc import Sequence
 from rpnn.evaluation.bench.anytime import inf_quartiles
 from rpnn.evaluation.stats import quartiles, summarise_runs
 
-__all__ = ["order_records", "summarise"]
+__all__ = ["order_records", "shown_budgets", "summarise"]
 
 
 def order_records(records: Sequence[dict], state: dict) -> list[dict]:
@@ -30,6 +32,12 @@ def order_records(records: Sequence[dict], state: dict) -> list[dict]:
 def groups_of(state: dict) -> list[str]:
     """Map groups in problem order."""
     return list(dict.fromkeys(p["group"] for p in state["problems"]))
+
+
+def shown_budgets(state: dict) -> list[float]:
+    """The budgets of ``state`` up to its time limit (all of them without one)."""
+    limit = state["claim"].get("time_limit_s")
+    return [b for b in state.get("budgets_s", []) if limit is None or b <= limit * (1 + 1e-9)]
 
 
 def _ratio(cost, c_star):
@@ -54,6 +62,13 @@ def planner_stats(records: Sequence[dict], state: dict) -> dict:
         k: inf_quartiles(_ratio(r["cost_at"].get(k), r["c_star"]) for r in records)
         for k in (f"{v:g}" for v in state["checkpoints"]["values"])
     }
+    if "budgets_s" in state:  # benches made before the budgets have no target times
+        reached = [r.get("target_time_s") for r in records]
+        s["target_time_s"] = inf_quartiles(reached)
+        s["within"] = {
+            f"{b:g}": sum(t is not None and t <= b for t in reached) / n if n else None
+            for b in state["budgets_s"]
+        }
     return s
 
 
