@@ -148,13 +148,14 @@ def test_forced_arrival_is_deterministic_and_lands_on_a_batch_boundary():
 
 
 def test_a_free_run_replays_from_its_logged_arrival():
-    pred = _LabelPredictor(delay_s=0.02)
-    free = _solve(Guidance(predictor=pred, mode="async"))
-    assert free.guidance == "async" and free.extras["region_used"]
-    k = free.region_arrival_samples
-    assert k is not None and k % 64 == 0
-    replay = _solve(Guidance(predictor=_LabelPredictor(), mode="async", arrival_samples=k))
-    _same_run(free, replay)
+    free = _solve(Guidance(predictor=_LabelPredictor(), mode="async"))
+    assert free.guidance == "async"
+    k = free.region_arrival_samples  # None: the run ended first (a slow machine)
+    assert free.extras["region_used"] == (k is not None)
+    assert k is None or k % 64 == 0
+    again = Guidance(predictor=_LabelPredictor(), mode="async",
+                     arrival_samples=LONG.max_samples if k is None else k)  # fmt: skip
+    _same_run(free, _solve(again))
 
 
 def test_async_times_are_not_counted_twice():
@@ -163,15 +164,16 @@ def test_async_times_are_not_counted_twice():
     assert res.inference_time_s >= 0.01 and res.load_time_s == 0.5
     assert res.start_offset_s == 0.0
     assert res.total_time_s == res.time_s
-    assert 0 <= res.region_arrival_s <= res.time_s
+    if res.region_arrival_s is not None:  # None: the run ended first (a slow machine)
+        assert 0 <= res.region_arrival_s <= res.time_s
     d = res.to_dict()
     assert d["guidance"] == "async" and d["total_time_s"] == d["time_s"]
     assert pred.thread.startswith("rpnn-guidance")  # the network ran in the guidance thread
 
 
 def test_a_run_that_ends_before_the_region_arrives_says_so():
-    pred = _LabelPredictor(delay_s=0.3)
-    res = _solve(Guidance(predictor=pred, mode="async"), term=DEFAULT_TERM)  # solved at once
+    never = Guidance(predictor=_LabelPredictor(), mode="async", arrival_samples=10**6)
+    res = _solve(never, term=DEFAULT_TERM)  # solved long before sample 10^6
     assert res.success
     assert res.region_arrival_samples is None and res.region_arrival_s is None
     assert not res.extras["region_used"]
@@ -239,3 +241,72 @@ def test_harness_records_the_mode_and_a_total_that_counts_inference_once(mode):
 
 def test_experiments_run_synchronously_by_default():
     assert RunSettings(termination=LONG).guidance == "sync"
+
+
+# ================================================================ the worker process
+
+
+@pytest.fixture(scope="module")
+def real_predictor():
+    from rpnn.inference import RegionPredictor
+    from rpnn.weights import bundled_checkpoint
+
+    return RegionPredictor.load(bundled_checkpoint("rpnn"), threads=1)
+
+
+def test_a_predictor_without_a_file_gets_no_worker():
+    from rpnn.guided.worker import worker_for
+
+    assert worker_for(_LabelPredictor()) is None
+
+
+def test_the_worker_predicts_and_repairs_as_this_process_does(real_predictor):
+    from rpnn.guided import NEURAL_PLANNERS
+    from rpnn.guided.worker import worker_for
+
+    worker = worker_for(real_predictor, 1)
+    assert worker is worker_for(real_predictor, 1)  # one per configuration
+    assert worker.runtime == real_predictor.runtime()
+    repair = NEURAL_PLANNERS["rpnn-rrt-star"].repair
+    for name in ("wall-gap", "maze", "spiral"):
+        problem = case(name).problem
+        want = real_predictor.probabilities([problem])[0]
+        prob, figures = worker.probabilities(problem)
+        np.testing.assert_array_equal(prob, want)
+        assert figures["inference_time_s"] > 0
+        fixed, figures = worker.probabilities(problem, repair)
+        ref = repair.apply(want, problem)
+        np.testing.assert_array_equal(fixed, ref.prob)
+        assert figures["region_connected"] == ref.connected_before
+        assert figures["repair_cells"] == ref.added_cells
+
+
+def test_an_async_run_through_the_worker_replays_and_matches_sync(real_predictor):
+    sync = _solve(Guidance(predictor=real_predictor, mode="sync"), "forest")
+    at0 = _solve(Guidance(predictor=real_predictor, mode="async", arrival_samples=0), "forest")
+    _same_run(sync, at0)
+    assert at0.load_time_s > 0.1  # the worker's start and load
+    assert at0.extras["backend"] == real_predictor.backend
+    free = _solve(Guidance(predictor=real_predictor, mode="async"), "forest")
+    k = free.region_arrival_samples
+    replay = Guidance(predictor=real_predictor, mode="async", arrival_samples=k or LONG.max_samples)
+    _same_run(free, _solve(replay, "forest"))
+
+
+def test_a_worker_that_cannot_load_says_why(tmp_path):
+    from rpnn.errors import CheckpointError
+    from rpnn.guided.worker import PredictorWorker
+
+    bad = tmp_path / "broken.safetensors"
+    bad.write_bytes(b"not a checkpoint")
+    with pytest.raises(CheckpointError, match="broken.safetensors"):
+        PredictorWorker(bad, "auto", "auto", 1)
+
+
+def test_closing_the_workers_stops_their_processes(real_predictor):
+    from rpnn.guided import worker as w
+
+    worker = w.worker_for(real_predictor, 1)
+    proc = worker._proc
+    w.close_workers()
+    assert proc.poll() is not None and not w._WORKERS

@@ -299,14 +299,19 @@ def test_model_loads_once_per_process_and_not_at_all_when_shared(monkeypatch, pr
         return real(cls, checkpoint, **kw)
 
     monkeypatch.setattr(RegionPredictor, "load", classmethod(counting))
-    runs = [_solve(make_planner("rpnn-rrt-star"), p) for p in ("wall-gap", "forest", "rooms")]
+    planner = make_planner("rpnn-rrt-star", mode="sync")
+    runs = [_solve(planner, p) for p in ("wall-gap", "forest", "rooms")]
     assert [Path(c) for c in calls] == [default_checkpoint("rpnn").resolve()]
     assert len({r.load_time_s for r in runs}) == 1
     calls.clear()
     for name in AVAILABLE:
-        res = _solve(make_planner(name, guidance=Guidance(predictor=predictor)), "forest")
+        shared = Guidance(predictor=predictor, mode="sync")
+        res = _solve(make_planner(name, guidance=shared), "forest")
         assert res.load_time_s == predictor.load_time_s
     assert calls == []
+    load_predictor.cache_clear()
+    res = _solve(make_planner("rpnn-rrt-star", mode="async"), "forest")
+    assert res.guidance == "async" and calls == []  # the worker process loaded it
 
 
 def test_explicit_checkpoint_equals_bundled(predictor):

@@ -71,7 +71,7 @@ def replay(result: dict, budget: int) -> Guidance | None:
     (never, when the run ended first), so that the same seed gives the same run."""
     if result.get("guidance") != "async":
         return None
-    arrived = result["region_arrival_samples"]
+    arrived = result["region_arrival_samples"]  # None: it never arrived
     return Guidance(mode="async", arrival_samples=budget if arrived is None else arrived)
 
 

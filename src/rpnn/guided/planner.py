@@ -341,10 +341,10 @@ class NeuralPlanner:
         run = dict(c_star=c_star, termination=termination, record_tree=record_tree, seed=seed)
         if self.spec.region is not None:
             return self._solve_given(problem, rng, np.asarray(self.spec.region), run)
+        if self._asynchronous():
+            return self._solve_async(problem, rng, run)
         predictor = self.load()
         predictor.prepare(problem.map.shape)  # one-off per map shape: load time
-        if self._asynchronous():
-            return self._solve_async(problem, rng, predictor, run)
         return self._solve_sync(problem, rng, predictor, run)
 
     def _asynchronous(self) -> bool:
@@ -376,14 +376,46 @@ class NeuralPlanner:
             runtime=_runtime(predictor),
         )  # fmt: skip
 
-    def _solve_async(self, problem, rng, predictor, run) -> PlanResult:
+    def _async_source(self, map_shape) -> tuple:
+        """``(worker, predictor)``: the process that predicts (:mod:`rpnn.guided.worker`;
+        this process then loads no model), else the loaded predictor a thread runs (a
+        predictor without a checkpoint file, such as a test double). Both prepared for
+        ``map_shape`` (load time)."""
+        from rpnn.guided.worker import worker, worker_for
+        from rpnn.inference.backends import require
+        from rpnn.inference.cpu import physical_cores, requested_threads
+        from rpnn.weights import resolve_checkpoint
+
+        g = self.guidance
+        # the planner keeps a core: the network gets the others, unless told otherwise
+        threads = requested_threads(g.threads) or max(1, physical_cores() - 1)
+        if g.predictor is not None:
+            source = worker_for(g.predictor, threads)
+            if source is None:
+                g.predictor.prepare(map_shape)
+                return None, g.predictor
+        else:
+            require(g.backend, g.precision)  # this process's answer, before a child starts
+            path = resolve_checkpoint(g.checkpoint, self.model)
+            source = worker(path, g.backend, g.precision, threads)
+        source.prepare(map_shape)
+        return source, None
+
+    def _solve_async(self, problem, rng, run) -> PlanResult:
+        worker, predictor = self._async_source(problem.map.shape)
         done: dict = {}
 
         def prepare():  # in the guidance thread: network, repair, the bound sampler
-            t0 = time.perf_counter()
-            prob = predictor.probabilities([problem])[0]
-            done["inference"] = time.perf_counter() - t0
-            done["guide"] = guide = self._guide(problem, prob)
+            if worker is not None:  # network and repair in the worker process
+                prob, figures = worker.probabilities(problem, self.kind.repair)
+                done["inference"] = figures.pop("inference_time_s")
+                guide = self._guide(problem, prob, repaired=figures)
+            else:
+                t0 = time.perf_counter()
+                prob = predictor.probabilities([problem])[0]
+                done["inference"] = time.perf_counter() - t0
+                guide = self._guide(problem, prob)
+            done["guide"] = guide
             return guide.sampler.bind(problem)
 
         log = ArrivalLog()
@@ -399,23 +431,32 @@ class NeuralPlanner:
         if exc is not None:
             raise exc
         arrived = log.samples is not None
+        source = worker or predictor
         return done["guide"].result(
-            res, self, res.time_s, inference=done["inference"],
-            load=float(predictor.load_time_s),
+            res, self, res.time_s, inference=done["inference"], load=float(source.load_time_s),
             arrival=(log.seconds, log.samples) if arrived else (None, None), mode="async",
-            runtime=_runtime(predictor), used=arrived,
+            runtime=worker.runtime if worker else _runtime(predictor), used=arrived,
         )  # fmt: skip
 
     def _rrt(self, sampler: Sampler) -> RRTStar:
         return RRTStar(sampler, self.spec.rrt, name=self.name)
 
-    def _guide(self, problem: PlanningProblem, prob: np.ndarray) -> _Guide:
-        """The region after the row's repair and the sampler built from it."""
-        t0 = time.perf_counter()
-        prob, repair_extras = self._repair(problem, prob)
-        repair_s = time.perf_counter() - t0
+    def _guide(self, problem: PlanningProblem, prob: np.ndarray,
+               repaired: dict | None = None) -> _Guide:  # fmt: skip
+        """The region after the row's repair and the sampler built from it.
+
+        ``repaired``: the figures of a repair already applied to ``prob`` elsewhere
+        (:class:`rpnn.guided.worker.PredictorWorker`), with its ``repair_time_s``.
+        """
+        if repaired is not None:
+            extras = dict(repaired)
+            repair_s = float(extras.pop("repair_time_s", 0.0))
+        else:
+            t0 = time.perf_counter()
+            prob, extras = self._repair(problem, prob)
+            repair_s = time.perf_counter() - t0
         sampler, cells = self._sampler(problem, prob)
-        return _Guide(prob, sampler, cells, repair_s, repair_extras)
+        return _Guide(prob, sampler, cells, repair_s, extras)
 
     def _repair(self, problem: PlanningProblem, prob: np.ndarray) -> tuple[np.ndarray, dict]:
         """The probabilities after the row's repair, and the repair's figures (none without)."""

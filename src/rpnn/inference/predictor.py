@@ -27,6 +27,7 @@ from rpnn.inference.cpu import requested_threads
 from rpnn.maps.encoding import encode_input, label_at, net_input_shape, resample_label
 from rpnn.maps.grid import PlanningProblem
 from rpnn.models.checkpoint import BEST, load_model
+from rpnn.weights import resolve_checkpoint
 
 
 @dataclass(eq=False)
@@ -342,35 +343,3 @@ def _cached_predictor(path: str, mtime_ns: int, backend: str, precision: str,
 
 #: Forget every cached predictor (e.g. after replacing a checkpoint in place in a test).
 load_predictor.cache_clear = _cached_predictor.cache_clear  # type: ignore[attr-defined]
-
-
-def resolve_checkpoint(checkpoint: str | Path | None, model: str = "rpnn") -> Path:
-    """Where to load weights from: ``checkpoint``, or a bundled model's file.
-
-    Parameters
-    ----------
-    checkpoint : str, path or None
-        A ``.safetensors`` file or run directory; a bundle name (a key of
-        :data:`rpnn.weights.BUNDLED`: ``"rpnn"``, ``"unet"``, ...) that is not an
-        existing path means that bundled checkpoint; ``None`` means the library's default
-        for ``model`` (:func:`rpnn.weights.default_checkpoint`).
-    model : str
-        Model whose default checkpoint ``None`` stands for.
-
-    Returns
-    -------
-    pathlib.Path
-
-    Raises
-    ------
-    CheckpointError
-        If a bundled checkpoint is asked for that does not ship (the message lists those
-        that do).
-    """
-    from rpnn.weights import BUNDLED, bundled_checkpoint, default_checkpoint
-
-    if checkpoint is None:
-        return default_checkpoint(model)
-    if isinstance(checkpoint, str) and checkpoint in BUNDLED and not Path(checkpoint).exists():
-        return bundled_checkpoint(checkpoint)
-    return Path(checkpoint)

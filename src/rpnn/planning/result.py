@@ -124,11 +124,10 @@ class PlanResult:
             "target_cost": float(self.target_cost) if np.isfinite(self.target_cost) else None,
             "seed": self.seed,
         }
-        if self.inference_time_s is not None:
+        if self.inference_time_s is not None:  # a neural planner: all its fields, None too
             d["inference_time_s"] = float(self.inference_time_s)
             d["total_time_s"] = float(self.total_time_s)
-        for name in ("load_time_s", "region_arrival_s", "region_arrival_samples", "guidance"):
-            if getattr(self, name) is not None:
+            for name in ("load_time_s", "region_arrival_s", "region_arrival_samples", "guidance"):
                 d[name] = getattr(self, name)
         d.update({k: v for k, v in self.extras.items() if k not in d})
         if with_trace:

@@ -48,6 +48,7 @@ from rpnn.errors import CheckpointError
 from rpnn.fileio import sha256_file
 
 __all__ = [
+    "resolve_checkpoint",
     "BUNDLED",
     "DEFAULT_BUNDLE",
     "bundled_checkpoint",
@@ -86,6 +87,36 @@ def default_checkpoint(model: str = "rpnn") -> Path:
         If nothing of ``model`` ships.
     """
     return bundled_checkpoint(DEFAULT_BUNDLE.get(model, model))
+
+
+def resolve_checkpoint(checkpoint: str | Path | None, model: str = "rpnn") -> Path:
+    """Where to load weights from: ``checkpoint``, or a bundled model's file.
+
+    Parameters
+    ----------
+    checkpoint : str, path or None
+        A ``.safetensors`` file or run directory; a bundle name (a key of
+        :data:`BUNDLED`: ``"rpnn"``, ``"unet"``, ...) that is not an existing path means
+        that bundled checkpoint; ``None`` means the library's default for ``model``
+        (:func:`default_checkpoint`).
+    model : str
+        Model whose default checkpoint ``None`` stands for.
+
+    Returns
+    -------
+    pathlib.Path
+
+    Raises
+    ------
+    CheckpointError
+        If a bundled checkpoint is asked for that does not ship (the message lists those
+        that do).
+    """
+    if checkpoint is None:
+        return default_checkpoint(model)
+    if isinstance(checkpoint, str) and checkpoint in BUNDLED and not Path(checkpoint).exists():
+        return bundled_checkpoint(checkpoint)
+    return Path(checkpoint)
 
 
 def _check_model(model: str) -> None:

@@ -44,6 +44,7 @@ __all__ = [
     "check_choice",
     "installed_backends",
     "open_runner",
+    "require",
 ]
 
 
@@ -114,6 +115,23 @@ def check_choice(backend: str, precision: str) -> None:
         raise ConfigError(f"unknown backend {backend!r}; valid: {', '.join(BACKEND_CHOICES)}")
     if precision not in PRECISIONS:
         raise ConfigError(f"unknown precision {precision!r}; valid: {', '.join(PRECISIONS)}")
+
+
+def require(backend: str, precision: str = "auto") -> None:
+    """Check a backend choice before anything loads: known names, and an explicit
+    backend's runtime installed (what :func:`open_runner` would raise, raised early, e.g.
+    before a worker process starts; :mod:`rpnn.guided.worker`).
+
+    Raises
+    ------
+    ConfigError
+        An unknown backend or precision name.
+    BackendError
+        An explicit backend that is not installed (the message names its extra).
+    """
+    check_choice(backend, precision)
+    if backend != "auto" and not BACKENDS[backend].installed():
+        raise _not_installed(BACKENDS[backend])
 
 
 def installed_backends() -> list[str]:
