@@ -35,6 +35,7 @@ class GridMap:
 
     occupancy: np.ndarray
     _components: np.ndarray | None = field(default=None, init=False, repr=False, compare=False)
+    _free_rc: np.ndarray | None = field(default=None, init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         occ = np.asarray(self.occupancy)
@@ -93,6 +94,20 @@ class GridMap:
             labels.setflags(write=False)
             object.__setattr__(self, "_components", labels)
         return self._components  # type: ignore[return-value]
+
+    def free_cells(self) -> np.ndarray:
+        """The free cells, computed once per map (every sampler binds to them).
+
+        Returns
+        -------
+        ndarray of shape (N, 2), int64
+            ``(row, col)`` of each free cell in row-major order; read-only.
+        """
+        if self._free_rc is None:
+            cells = np.argwhere(~self.occupancy)
+            cells.setflags(write=False)
+            object.__setattr__(self, "_free_rc", cells)
+        return self._free_rc  # type: ignore[return-value]
 
     def is_free(self, xy) -> bool:
         """Whether the point ``(x, y)`` lies strictly inside free space."""

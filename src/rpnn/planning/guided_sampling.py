@@ -38,7 +38,7 @@ __all__ = ["AdaptiveShare", "FixedShare", "GuidedSampler", "ProbabilitySampler"]
 
 def _weights(problem: PlanningProblem, prob, gamma: float) -> tuple[np.ndarray, np.ndarray]:
     """Free cells with positive weight ``p^gamma`` and the cumulative weights."""
-    p = np.asarray(prob, dtype=np.float64)
+    p = np.asarray(prob)
     if p.shape != problem.map.shape:
         raise InvalidProblemError(
             f"probability map has shape {p.shape} but the map is {problem.map.shape}; "
@@ -46,9 +46,12 @@ def _weights(problem: PlanningProblem, prob, gamma: float) -> tuple[np.ndarray, 
         )
     if not (np.all(np.isfinite(p)) and p.min(initial=0.0) >= 0.0 and p.max(initial=0.0) <= 1.0):
         raise InvalidProblemError("probabilities must lie in [0, 1] (a sigmoid output)")
-    w = np.where(problem.map.occupancy, 0.0, p**gamma)
-    cells = np.argwhere(w > 0)
-    return cells, np.cumsum(w[cells[:, 0], cells[:, 1]])
+    free = problem.map.free_cells()  # row-major, as argwhere over the grid would give them
+    flat = free[:, 0] * p.shape[1] + free[:, 1]
+    w = np.ravel(p).take(flat).astype(np.float64)
+    w = w * w if gamma == 2.0 else w**gamma  # the robust planner's p^2, without pow
+    keep = w > 0
+    return free[keep], np.cumsum(w[keep])
 
 
 @dataclass

@@ -139,8 +139,7 @@ class UniformSampler:
             raise ConfigError(f"goal_bias must be in [0, 1), got {self.goal_bias}")
 
     def bind(self, problem: PlanningProblem) -> _BoundUniform:
-        free = np.argwhere(~problem.map.occupancy)
-        return _BoundUniform(free, problem.goal, self.goal_bias)
+        return _BoundUniform(problem.map.free_cells(), problem.goal, self.goal_bias)
 
 
 def as_mask(region) -> np.ndarray:
@@ -202,8 +201,7 @@ class RegionSampler:
             raise ConfigError(f"region bias b_h must be in [0, 1], got {self.bias}")
 
     def bind(self, problem: PlanningProblem) -> _BoundRegion:
-        free = np.argwhere(~problem.map.occupancy)
-        return _BoundRegion(free, _region_cells(problem, self.mask), self.bias)
+        return _BoundRegion(problem.map.free_cells(), _region_cells(problem, self.mask), self.bias)
 
 
 @dataclass(frozen=True)
@@ -241,7 +239,7 @@ class InformedSampler:
 
     def bind(self, problem: PlanningProblem) -> _BoundInformed:
         occ = problem.map.occupancy
-        return _BoundInformed(occ, np.argwhere(~occ), _Ellipse(problem.start, problem.goal))
+        return _BoundInformed(occ, problem.map.free_cells(), _Ellipse(problem.start, problem.goal))
 
 
 @dataclass(frozen=True)
