@@ -59,3 +59,11 @@ def test_point_on_free_grid_line_belongs_to_its_component():
     assert m.component_of((1.0, 1.5)) == 0  # on the wall
     assert m.component_of((0.5, 1.0)) == m.component_of((0.5, 2.5)) != 0
     assert m.component_of((0.5, 1.0)) != m.component_of((2.5, 1.0))
+
+
+def test_free_cells_are_argwhere_of_free_space_computed_once():
+    occ = np.random.default_rng(3).random((9, 13)) < 0.4
+    m = GridMap(occ)
+    cells = m.free_cells()
+    np.testing.assert_array_equal(cells, np.argwhere(~occ))
+    assert m.free_cells() is cells and not cells.flags.writeable
