@@ -29,7 +29,14 @@ import numpy as np
 
 from rpnn.errors import BackendError, ConfigError
 
-__all__ = ["DEFAULT_RECIPE", "Int8Recipe", "nncf_version", "quantize_openvino", "save_ir"]
+__all__ = [
+    "ACCURATE_RECIPE",
+    "DEFAULT_RECIPE",
+    "Int8Recipe",
+    "nncf_version",
+    "quantize_openvino",
+    "save_ir",
+]
 
 _PRESETS = ("mixed", "performance")
 
@@ -48,16 +55,24 @@ class Int8Recipe:
         NNCF would).
     fast_bias_correction : bool
         NNCF's fast bias correction (``False``: the slower, layer-by-layer one).
+    max_dice_drop : float or None
+        ``None``: plain post-training quantization. A fraction (0.001 = 0.1 points):
+        NNCF's accuracy-aware quantization (``nncf.quantize_with_accuracy_control``)
+        returns layers to float32, the most harmful first, until the Dice on the
+        validation maps (the *val* split, never the test split) drops by at most this.
     """
 
     preset: str = "mixed"
     ignored_types: tuple[str, ...] = ("ReduceMean", "MatMul", "Sigmoid", "Multiply")
     fast_bias_correction: bool = True
+    max_dice_drop: float | None = None
 
     def __post_init__(self) -> None:
         if self.preset not in _PRESETS:
             raise ConfigError(f"unknown preset {self.preset!r}; valid: {', '.join(_PRESETS)}")
         object.__setattr__(self, "ignored_types", tuple(self.ignored_types))
+        if self.max_dice_drop is not None and not 0 <= self.max_dice_drop < 1:
+            raise ConfigError(f"max_dice_drop must be in [0, 1), got {self.max_dice_drop}")
 
     def as_dict(self) -> dict:
         """JSON-ready fields (for ``provenance.json``)."""
@@ -68,6 +83,9 @@ class Int8Recipe:
 
 #: The recipe of the shipped int8 models: the squeeze-and-excitation gates stay float32.
 DEFAULT_RECIPE = Int8Recipe()
+#: The same, plus accuracy control on the val split's Dice (at most 0.02 points lost: the
+#: test split's Dice drop was larger than the val split's for ``rpnn-general``).
+ACCURATE_RECIPE = Int8Recipe(max_dice_drop=0.0002)
 
 
 def _nncf():
@@ -86,8 +104,25 @@ def nncf_version() -> str:
     return _nncf().__version__
 
 
+def _dice_of(validation, threshold: float = 0.5):
+    """NNCF's validation function: mean Dice of a compiled model on ``validation``."""
+    from rpnn.inference.predictor import _to_map
+    from rpnn.metrics import dice
+
+    def validate(compiled, items) -> float:
+        out = compiled.outputs[0]
+        scores = []
+        for x, region, occupancy in items:
+            prob = _to_map(compiled(x)[out], region.shape)[0]
+            prob[occupancy] = 0.0
+            scores.append(dice(prob >= threshold, region))
+        return float(np.mean(scores))
+
+    return validate
+
+
 def quantize_openvino(model, info: Mapping, calibration: np.ndarray,
-                      recipe: Int8Recipe = DEFAULT_RECIPE):  # fmt: skip
+                      recipe: Int8Recipe = DEFAULT_RECIPE, validation=None):  # fmt: skip
     """An int8 OpenVINO model of a loaded checkpoint, calibrated on ``calibration``.
 
     Parameters
@@ -99,6 +134,9 @@ def quantize_openvino(model, info: Mapping, calibration: np.ndarray,
     calibration : ndarray of shape (N, C, H, W), float32
         Encoded network inputs (:func:`rpnn.maps.encoding.encode_input`) of training maps.
     recipe : Int8Recipe
+    validation : sequence of (ndarray, ndarray, ndarray), optional
+        For ``recipe.max_dice_drop``: ``(x (1, C, H, W), region (H, W) bool, occupancy
+        (H, W) bool)`` of validation maps (the val split).
 
     Returns
     -------
@@ -110,7 +148,8 @@ def quantize_openvino(model, info: Mapping, calibration: np.ndarray,
     BackendError
         If NNCF is not installed.
     ConfigError
-        If ``calibration`` is empty or not ``(N, C, H, W)``.
+        If ``calibration`` is empty or not ``(N, C, H, W)``, or accuracy control has no
+        validation maps.
     """
     import openvino as ov
 
@@ -124,14 +163,21 @@ def quantize_openvino(model, info: Mapping, calibration: np.ndarray,
     preset = {"mixed": nncf.QuantizationPreset.MIXED,
               "performance": nncf.QuantizationPreset.PERFORMANCE}[recipe.preset]  # fmt: skip
     ignored = nncf.IgnoredScope(types=list(recipe.ignored_types), validate=False)
-    return nncf.quantize(
-        base,
-        nncf.Dataset(list(x), lambda item: item[None]),
-        preset=preset,
-        subset_size=len(x),
-        fast_bias_correction=recipe.fast_bias_correction,
-        ignored_scope=ignored if recipe.ignored_types else None,
-    )
+    settings = {
+        "preset": preset,
+        "subset_size": len(x),
+        "fast_bias_correction": recipe.fast_bias_correction,
+        "ignored_scope": ignored if recipe.ignored_types else None,
+    }
+    data = nncf.Dataset(list(x), lambda item: item[None])
+    if recipe.max_dice_drop is None:
+        return nncf.quantize(base, data, **settings)
+    if not validation:
+        raise ConfigError("accuracy-aware quantization needs validation maps (the val split)")
+    return nncf.quantize_with_accuracy_control(
+        base, data, nncf.Dataset(list(validation)), validation_fn=_dice_of(validation),
+        max_drop=recipe.max_dice_drop, drop_type=nncf.DropType.ABSOLUTE, **settings,
+    )  # fmt: skip
 
 
 def save_ir(quantized, xml: str | Path) -> tuple[Path, Path]:
