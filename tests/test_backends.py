@@ -178,7 +178,9 @@ def test_bf16_only_where_verified_and_the_cpu_has_it(tmp_path, monkeypatch, capl
     record = verified_record(bundled_checkpoint("rpnn"), "openvino", "bf16")
     assert record is not None and record["mask_agreement"] >= MIN_MASK_AGREEMENT
     assert abs(record["dice_delta_points"]) <= 0.2 and record["count"] > 1000
-    assert _load("rpnn", "openvino", "auto").precision == ("bf16" if BF16 else "f32")
+    # bf16 first where the CPU has it, else the verified int8 model (tests/test_int8.py).
+    fallback = "int8" if BACKENDS["openvino"].supports("int8") else "f32"
+    assert _load("rpnn", "openvino", "auto").precision == ("bf16" if BF16 else fallback)
     assert _load("rpnn", "onnxruntime", "auto").precision == "f32"
 
     # Another checkpoint of the same architecture: not verified, so f32.
