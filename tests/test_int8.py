@@ -295,3 +295,16 @@ def test_quantize_openvino_makes_an_ir_that_openvino_alone_runs(tmp_path, proble
         Int8Recipe(max_dice_drop=2.0)
     with pytest.raises(ConfigError, match="val split"):
         quantize_openvino(model, info, x[:2], Int8Recipe(max_dice_drop=0.001))
+
+
+def test_an_isa_cap_takes_the_precisions_above_it_away(monkeypatch):
+    from rpnn.inference import cpu
+
+    flags = frozenset({"avx2", "fma", "avx512f", "avx512_vnni", "avx512_bf16"})
+    monkeypatch.setattr(cpu, "cpu_info", lambda: {"flags": sorted(flags)})
+    assert cpu.native_precisions(cpu.cpu_flags()) == ("bf16", "int8")
+    monkeypatch.setenv("ONEDNN_MAX_CPU_ISA", "avx2")
+    assert cpu.cpu_flags() == {"avx2", "fma"}
+    assert cpu.native_precisions(cpu.cpu_flags()) == ("int8",)
+    monkeypatch.setenv("ONEDNN_MAX_CPU_ISA", "AVX512_CORE_VNNI")
+    assert "avx512_bf16" not in cpu.cpu_flags() and "avx512_vnni" in cpu.cpu_flags()

@@ -133,7 +133,8 @@ def stamp(predictor=None, *, checkpoint: str | os.PathLike | None = None) -> dic
     dict
         ``date`` (UTC, ISO 8601), ``rpnn_version``, ``commit``, ``dirty``, ``python``,
         ``platform``, ``cpu`` (:func:`cpu_info`), ``checkpoint`` (its path),
-        ``checkpoint_sha256``, ``backend``, ``precision``, ``threads``.
+        ``checkpoint_sha256``, ``backend``, ``precision``, ``threads``, ``isa_cap`` (the
+        ``ONEDNN_MAX_CPU_ISA`` cap a run emulated a smaller CPU with, else ``None``).
     """
     from rpnn.version import __version__
 
@@ -150,4 +151,5 @@ def stamp(predictor=None, *, checkpoint: str | os.PathLike | None = None) -> dic
         "backend": getattr(predictor, "backend", None),
         "precision": getattr(predictor, "precision", None),
         "threads": getattr(predictor, "threads", None),
+        "isa_cap": os.environ.get("ONEDNN_MAX_CPU_ISA") or None,
     }

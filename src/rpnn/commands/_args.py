@@ -118,8 +118,9 @@ def add_inference_args(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--precision",
         default="auto",
-        choices=["auto", "f32", "bf16"],
-        help="auto (default): f32 unless bf16 was verified for the model and the CPU has it",
+        choices=["auto", "f32", "bf16", "int8"],
+        help="auto (default): bf16 (AMX/AVX-512 BF16) or int8 (VNNI/AVX2) where verified "
+        "for the model and native on this CPU, else f32",
     )
     p.add_argument(
         "--threads",

@@ -263,12 +263,25 @@ def _serve(stdin: BinaryIO, stdout: BinaryIO) -> None:
         kind, arg = request
         try:
             if kind == "prepare":
-                pred.prepare(arg)
+                _warm_up(pred, arg)
                 _send(stdout, ("ok", None))
             else:
                 _send(stdout, ("ok", _predict(pred, files, *arg)))
         except Exception as exc:  # noqa: BLE001 - sent back and raised in the parent
             _send(stdout, ("error", exc))
+
+
+def _warm_up(pred, shape) -> None:
+    """Compile for ``shape`` and run once, the repair too: a first request pays no JIT or
+    cold runtime (load time, not inference time)."""
+    from rpnn.maps.grid import GridMap
+    from rpnn.planning.repair import RegionRepair
+
+    pred.prepare(shape)
+    h, w = int(shape[0]), int(shape[1])
+    problem = PlanningProblem(GridMap(np.zeros((h, w), dtype=bool)), (0.5, 0.5), (w - 0.5, h - 0.5))
+    prob = pred.probabilities([problem])[0]
+    RegionRepair().apply(prob * 0.0, problem)  # an empty region: the repair's whole path
 
 
 def _predict(pred, files: dict, stem: str, shape, start, goal, repair) -> dict:

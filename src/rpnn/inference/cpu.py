@@ -33,6 +33,7 @@ from rpnn.errors import ConfigError
 from rpnn.provenance import cpu_info
 
 __all__ = [
+    "ISA_CAPS",
     "NATIVE_FLAGS",
     "THREADS_ENV",
     "cpu_flags",
@@ -123,10 +124,28 @@ def resolve_threads(threads: int | None = None) -> int:
     return physical_cores() if n is None else n
 
 
+#: oneDNN's instruction-set cap (``ONEDNN_MAX_CPU_ISA``, which OpenVINO's CPU plugin obeys)
+#: -> the flags it takes away: under a cap the precisions it removes are not native either.
+ISA_CAPS: dict[str, tuple[str, ...]] = {
+    "SSE41": ("avx", "avx2", "avx_vnni", "avx512", "amx"),
+    "AVX": ("avx2", "avx_vnni", "avx512", "amx"),
+    "AVX2": ("avx_vnni", "avx512", "amx"),
+    "AVX2_VNNI": ("avx512", "amx"),
+    "AVX512_CORE": ("avx512_vnni", "avx512_bf16", "amx"),
+    "AVX512_CORE_VNNI": ("avx512_bf16", "amx"),
+    "AVX512_CORE_BF16": ("amx",),
+}
+
+
 def cpu_flags() -> frozenset[str]:
     """The vector flags of this CPU that decide inference speed
-    (:data:`rpnn.provenance.CPU_FLAGS`, as :func:`rpnn.provenance.cpu_info` reads them)."""
-    return frozenset(cpu_info()["flags"])
+    (:data:`rpnn.provenance.CPU_FLAGS`, as :func:`rpnn.provenance.cpu_info` reads them),
+    less those an ``ONEDNN_MAX_CPU_ISA`` cap takes away (:data:`ISA_CAPS`; how a machine
+    with bf16 emulates one without)."""
+    flags = frozenset(cpu_info()["flags"])
+    cap = os.environ.get("ONEDNN_MAX_CPU_ISA", "").strip().upper()
+    gone = ISA_CAPS.get(cap, ())
+    return frozenset(f for f in flags if not any(f.startswith(g) for g in gone))
 
 
 def native_precisions(flags: set[str] | frozenset[str] | None = None) -> tuple[str, ...]:
