@@ -39,7 +39,7 @@ def test_plan_neural_json(maps, capsys, planner, suffix):
     assert NEURAL_KEYS <= set(rec) and "region" not in rec
     assert rec["planner"] == planner and rec["model"] == "rpnn" and rec["region_cells"] > 0
     offset = rec["inference_time_s"] if rec["guidance"] == "sync" else 0.0
-    assert rec["guidance"] == ("async" if planner == "rpnn-rrt-star" else "sync")
+    assert rec["guidance"] == "sync"  # rpnn plan's default: one run, no worker process
     assert rec["total_time_s"] == pytest.approx(offset + rec["time_s"])
     assert rec["inference_time_s"] > 0 and rec["load_time_s"] > 0
     assert rec["success"] and rec["cost"] <= 1.03 * c_star + 1e-9
@@ -111,3 +111,13 @@ def test_predict_bad_checkpoint_and_model(maps, capsys):
     assert exc.value.code == 2
     assert "invalid choice" in capsys.readouterr().err
     assert _predict(tmp, "--checkpoint", "unet") == 0  # a bundled model's name
+
+
+def test_plan_async_reports_the_arrival(maps, capsys):
+    tmp, _ = maps
+    args = ("--planner", "rpnn-rrt-star", "--guidance", "async", "--seed", "2")
+    assert _plan(tmp / "map.png", *args, "--json") == 0
+    rec = json.loads(capsys.readouterr().out)
+    assert rec["guidance"] == "async" and rec["total_time_s"] == rec["time_s"]
+    assert _plan(tmp / "map.png", *args) == 0
+    assert "beside the planning: region arrived" in capsys.readouterr().out

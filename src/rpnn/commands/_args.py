@@ -129,16 +129,16 @@ def add_inference_args(p: argparse.ArgumentParser) -> None:
     )
 
 
-def add_guidance_arg(p: argparse.ArgumentParser, default: str = "auto") -> None:
+def add_guidance_arg(p: argparse.ArgumentParser, default: str = "auto", why: str = "") -> None:
     """``--guidance``: whether a neural planner plans while its network runs
     (:attr:`rpnn.guided.Guidance.mode`; the names of :data:`rpnn.guided.GUIDANCE_MODES`)."""
     p.add_argument(
         "--guidance",
         default=default,
         choices=["auto", "sync", "async"],
-        help="sync: plan once the region is predicted; async: plan at once, switching to "
-        "the region when it arrives; auto (default): the planner's own (rpnn-rrt-star: "
-        "async, the others sync; one core: sync)",
+        help="sync: plan once the region is predicted; async: plan at once while a worker "
+        "process predicts, switching to the region when it arrives; auto: the planner's own "
+        f"(rpnn-rrt-star: async, the others sync; one core: sync). Default: {default}{why}",
     )
 
 
