@@ -185,8 +185,15 @@ def test_the_network_failing_in_its_thread_raises_in_the_caller():
         _solve(Guidance(predictor=_LabelPredictor(fail=True), mode="async"))
 
 
-def test_auto_is_async_for_the_robust_planner_and_sync_for_the_paper():
+def test_auto_is_each_planners_own_mode(monkeypatch):
+    import dataclasses
+
+    from rpnn.guided import NEURAL_PLANNERS
+
     pred = _LabelPredictor()
+    assert _solve(Guidance(predictor=pred)).guidance == "sync"  # every row today
+    row = NEURAL_PLANNERS["rpnn-rrt-star"]
+    monkeypatch.setitem(NEURAL_PLANNERS, "rpnn-rrt-star", dataclasses.replace(row, mode="async"))
     assert _solve(Guidance(predictor=pred)).guidance == "async"
     paper = _solve(Guidance(predictor=pred), planner="rpnn-rrt-star-paper")
     assert paper.guidance == "sync" and paper.region_arrival_samples == 0

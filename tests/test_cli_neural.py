@@ -39,7 +39,7 @@ def test_plan_neural_json(maps, capsys, planner, suffix):
     assert NEURAL_KEYS <= set(rec) and "region" not in rec
     assert rec["planner"] == planner and rec["model"] == "rpnn" and rec["region_cells"] > 0
     offset = rec["inference_time_s"] if rec["guidance"] == "sync" else 0.0
-    assert rec["guidance"] == "sync"  # rpnn plan's default: one run, no worker process
+    assert rec["guidance"] == "sync"  # auto: the planner's own mode
     assert rec["total_time_s"] == pytest.approx(offset + rec["time_s"])
     assert rec["inference_time_s"] > 0 and rec["load_time_s"] > 0
     assert rec["success"] and rec["cost"] <= 1.03 * c_star + 1e-9

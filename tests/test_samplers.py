@@ -464,3 +464,19 @@ def test_empty_region(cls):
         with pytest.raises(InvalidProblemError, match="no free cell") as err:
             cls(mask).bind(c.problem)
         assert isinstance(err.value, RpnnError)
+
+
+def test_ellipse_cells_within_equals_the_plain_test_on_every_cell():
+    """The bounding-box shortcut of the informed proposal keeps exactly the cells the full
+    test keeps (so the probability sampler's draws do not change)."""
+    from rpnn.planning.samplers import _Ellipse
+
+    rng = np.random.default_rng(0)
+    for _ in range(200):
+        h, w = (int(v) for v in rng.integers(5, 120, 2))
+        cells = np.argwhere(rng.random((h, w)) < 0.7)
+        s, g = rng.random(2) * [w, h], rng.random(2) * [w, h]
+        e = _Ellipse(s, g)
+        c = float(np.hypot(*(g - s))) * (1 + rng.random() * 0.5) + rng.random() * 2
+        want = e.contains(cells[:, ::-1] + 0.5, c)
+        np.testing.assert_array_equal(e.cells_within(cells, c), want)

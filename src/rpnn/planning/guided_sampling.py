@@ -60,10 +60,12 @@ class _BoundProbability:
     cum: np.ndarray
     informed: _BoundInformed
     #: proposal cells for the informed set of ``proposal_cost`` (a superset of the cells
-    #: meeting every smaller ellipse), refreshed when the ellipse has halved
+    #: meeting every smaller ellipse); narrowed when the last batch accepted less than
+    #: :data:`_MIN_ACCEPTANCE` of its proposals and the ellipse has shrunk since
     proposal_cost: float = math.inf
     proposal_rc: np.ndarray | None = None
     proposal_cum: np.ndarray | None = None
+    acceptance: float = 1.0
 
     def _weighted(self, rng, cells_rc, cum, n):
         pick = cells_rc[np.searchsorted(cum, rng.random(n) * cum[-1], side="right")]
@@ -71,20 +73,19 @@ class _BoundProbability:
         return np.stack([pick[:, 1] + u[:, 0], pick[:, 0] + u[:, 1]], axis=1)
 
     def _refresh(self, c_best: float) -> None:
-        e = self.informed.ellipse
         if self.proposal_rc is None:
             self.proposal_rc, self.proposal_cum = self.cells_rc, self.cum
-        elif e.area(c_best) > 0.5 * e.area(self.proposal_cost):
-            return
+        if self.acceptance >= _MIN_ACCEPTANCE or c_best >= self.proposal_cost:
+            return  # the guide's mass lies mostly inside: narrowing would cost more than it saves
         # a point of a cell lies within sqrt(1/2) of its centre, which moves the sum of the
         # distances to the foci by at most sqrt(2); a smaller ellipse's cells are among the
         # last proposal's
-        centres = self.proposal_rc[:, ::-1] + 0.5
-        keep = e.contains(centres, c_best + math.sqrt(2.0))
+        keep = self.informed.ellipse.cells_within(self.proposal_rc, c_best + math.sqrt(2.0))
         weights = np.diff(self.proposal_cum, prepend=0.0)[keep]
         self.proposal_cost = c_best
         self.proposal_rc = self.proposal_rc[keep]
         self.proposal_cum = np.cumsum(weights)
+        self.acceptance = 1.0
 
     def draw(self, rng, n, c_best):
         if len(self.cells_rc) == 0:
@@ -95,13 +96,25 @@ class _BoundProbability:
         if len(self.proposal_rc) == 0:
             return self.informed.draw(rng, n, c_best)
         e = self.informed.ellipse
-        return _rejection(
-            rng,
-            n,
-            lambda g, m: self._weighted(g, self.proposal_rc, self.proposal_cum, m),
-            lambda pts: e.contains(pts, c_best),
-            lambda g, m: self.informed.draw(g, m, c_best),
-        )
+        tally = [0, 0]  # proposed, inside
+
+        def propose(g, m):
+            tally[0] += m
+            return self._weighted(g, self.proposal_rc, self.proposal_cum, m)
+
+        def accept(pts):
+            inside = e.contains(pts, c_best)
+            tally[1] += int(inside.sum())
+            return inside
+
+        out = _rejection(rng, n, propose, accept, lambda g, m: self.informed.draw(g, m, c_best))
+        self.acceptance = tally[1] / max(tally[0], 1)
+        return out
+
+
+#: Below this share of proposals inside the informed set, the proposal cells are narrowed
+#: to the set's (a full pass over them); above it rejection alone is cheaper.
+_MIN_ACCEPTANCE = 0.5
 
 
 @dataclass(frozen=True, eq=False)

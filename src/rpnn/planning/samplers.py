@@ -92,6 +92,34 @@ class _Ellipse:
     def contains(self, pts: np.ndarray, c: float) -> np.ndarray:
         return np.hypot(*(pts - self.start).T) + np.hypot(*(pts - self.goal).T) <= c
 
+    def half_extent(self, c: float) -> tuple[float, float]:
+        """Half width and half height of the set's axis-aligned bounding box."""
+        a, b = self.axes(c)
+        d = self.goal - self.start
+        n = float(np.hypot(*d))
+        cos, sin = (d / n) if n > 0 else (1.0, 0.0)
+        return (
+            float(np.sqrt((a * cos) ** 2 + (b * sin) ** 2)),
+            float(np.sqrt((a * sin) ** 2 + (b * cos) ** 2)),
+        )
+
+    def cells_within(self, cells_rc: np.ndarray, c: float) -> np.ndarray:
+        """Which of ``cells_rc`` (row-major sorted, ``(N, 2)``) have their centre in the
+        set of cost ``c``: a bool mask, the exact test run only inside the bounding box
+        (the rows by bisection, the sort makes them one slice)."""
+        hx, hy = self.half_extent(c)
+        cx, cy = 0.5 * (self.start + self.goal)
+        rows = cells_rc[:, 0]
+        lo = int(np.searchsorted(rows, cy - hy - 0.5, side="left"))
+        hi = int(np.searchsorted(rows, cy + hy - 0.5, side="right"))
+        keep = np.zeros(len(cells_rc), dtype=bool)
+        part = cells_rc[lo:hi]
+        near = np.abs(part[:, 1] + 0.5 - cx) <= hx
+        idx = np.flatnonzero(near)
+        centres = part[idx][:, ::-1] + 0.5
+        keep[lo + idx[self.contains(centres, c)]] = True
+        return keep
+
 
 def _rejection(rng, n: int, propose, accept, fallback) -> np.ndarray:
     """Draw ``n`` points by proposing and accepting; top up from ``fallback`` if stuck."""
