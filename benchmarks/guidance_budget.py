@@ -24,10 +24,12 @@ Sets (each its own ``rpnn bench`` folder under ``--out``, so every set has its r
     512 x 512 maps of the seven CEMP families (``FAMILY:COUNT`` sources of ``rpnn bench``),
     ``--problems`` in all.
 
-Planners: ``rrt-star``, ``informed-rrt-star``, ``rpnn-rrt-star`` (``--guidance auto``:
-asynchronous, the library's default, and again ``sync``: planning waits for the network,
-as before this issue), ``rpnn-rrt-star-paper``, ``ompl-bit-star`` and ``region-rrt-star``
-(given the exact region: the ceiling). Every run stops at 1.03 c* or at 200 ms of
+Planners: ``rrt-star``, ``informed-rrt-star``, ``rpnn-rrt-star`` (``--guidance auto``,
+the library's default: synchronous; and again ``async``: planning starts at once while a
+worker process predicts), ``rpnn-rrt-star-paper``, ``ompl-bit-star`` and
+``region-rrt-star`` (given the exact region: the ceiling). The first runs of this issue
+(``reports/bench/budget-*-first``) had the asynchronous mode as the default and an older
+informed proposal; their second mode is labelled ``(sync)``. Every run stops at 1.03 c* or at 200 ms of
 planning; what counts is the *total* time to 1.03 c* (``target_time_s``: inference
 included), so "success within B" is the share of runs with ``target_time_s <= B``. A run
 that stops at its target has the same trajectory up to it as one that goes on (same
@@ -96,8 +98,8 @@ def run(args) -> None:
     """One ``rpnn bench`` per set and guidance mode, into ``out/<set>[-sync]``."""
     rpnn = str(Path(sys.executable).with_name("rpnn"))
     for name in args.only or SETS:
-        for mode, planners in (("auto", PLANNERS), ("sync", ("rpnn-rrt-star",))):
-            out = args.out / (name if mode == "auto" else f"{name}-sync")
+        for mode, planners in (("auto", PLANNERS), ("async", ("rpnn-rrt-star",))):
+            out = args.out / (name if mode == "auto" else f"{name}-async")
             cmd = [
                 rpnn, "bench", "--maps", *_sources(args, name),
                 "--planners", ",".join(planners), "--guidance", mode,
@@ -110,11 +112,12 @@ def run(args) -> None:
 
 
 def _summaries(folder: Path) -> dict:
-    """``set -> planner label -> summary``, the sync runs as ``rpnn-rrt-star (sync)``."""
+    """``set -> planner label -> summary``; the second guidance mode's runs are labelled
+    ``rpnn-rrt-star (async)`` (benches from before the default turned sync: ``(sync)``)."""
     out = {}
     for name in SETS:
         per = {}
-        for sub, suffix in ((name, ""), (f"{name}-sync", " (sync)")):
+        for sub, suffix in ((name, ""), (f"{name}-async", " (async)"), (f"{name}-sync", " (sync)")):
             path = folder / sub / "summary.json"
             if path.is_file():
                 s = json.loads(path.read_text())
