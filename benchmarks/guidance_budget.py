@@ -29,8 +29,8 @@ the library's default: synchronous; and again ``async``: planning starts at once
 worker process predicts), ``rpnn-rrt-star-paper``, ``ompl-bit-star`` and
 ``region-rrt-star`` (given the exact region: the ceiling). The first runs of this issue
 (``reports/bench/budget-*-first``) had the asynchronous mode as the default and an older
-informed proposal; their second mode is labelled ``(sync)``. Every run stops at 1.03 c* or at 200 ms of
-planning; what counts is the *total* time to 1.03 c* (``target_time_s``: inference
+informed proposal; their second mode is labelled ``(sync)``. Every run stops at 1.03 c*
+or at 200 ms of planning; what counts is the *total* time to 1.03 c* (``target_time_s``: inference
 included), so "success within B" is the share of runs with ``target_time_s <= B``. A run
 that stops at its target has the same trajectory up to it as one that goes on (same
 seed), so this equals the anytime count at a fraction of its cost.
