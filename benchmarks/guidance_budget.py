@@ -25,11 +25,10 @@ Sets (each its own ``rpnn bench`` folder under ``--out``, so every set has its r
     ``--problems`` in all.
 
 Planners: ``rrt-star``, ``informed-rrt-star``, ``rpnn-rrt-star`` (``--guidance auto``,
-the library's default: synchronous; and again ``async``: planning starts at once while a
-worker process predicts), ``rpnn-rrt-star-paper``, ``ompl-bit-star`` and
-``region-rrt-star`` (given the exact region: the ceiling). The first runs of this issue
-(``reports/bench/budget-*-first``) had the asynchronous mode as the default and an older
-informed proposal; their second mode is labelled ``(sync)``. Every run stops at 1.03 c*
+then again ``--guidance async``; each labelled with the mode its runs had),
+``rpnn-rrt-star-paper``, ``ompl-bit-star`` and ``region-rrt-star`` (given the exact
+region: the ceiling). The first runs of this issue (``reports/bench/budget-*-first``) had
+an older informed proposal of the probability sampler. Every run stops at 1.03 c*
 or at 200 ms of planning; what counts is the *total* time to 1.03 c* (``target_time_s``: inference
 included), so "success within B" is the share of runs with ``target_time_s <= B``. A run
 that stops at its target has the same trajectory up to it as one that goes on (same
@@ -111,18 +110,30 @@ def run(args) -> None:
     (args.out / "label.txt").write_text(args.label + "\n")
 
 
+def _modes(bench: Path) -> dict:
+    """``planner -> guidance mode`` its runs in ``bench`` had (neural planners only)."""
+    modes = {}
+    with open(bench / "records.jsonl") as f:
+        for line in f:
+            r = json.loads(line)
+            if r.get("guidance") and r["planner"] not in modes:
+                modes[r["planner"]] = r["guidance"]
+    return modes
+
+
 def _summaries(folder: Path) -> dict:
-    """``set -> planner label -> summary``; the second guidance mode's runs are labelled
-    ``rpnn-rrt-star (async)`` (benches from before the default turned sync: ``(sync)``)."""
+    """``set -> planner label -> summary``; ``rpnn-rrt-star`` is labelled with the guidance
+    mode its runs had (``rpnn-rrt-star (sync)``, ``rpnn-rrt-star (async)``)."""
     out = {}
     for name in SETS:
         per = {}
-        for sub, suffix in ((name, ""), (f"{name}-async", " (async)"), (f"{name}-sync", " (sync)")):
+        for sub in (name, f"{name}-async", f"{name}-sync"):
             path = folder / sub / "summary.json"
-            if path.is_file():
-                s = json.loads(path.read_text())
-                for p, stats in s["by_planner"].items():
-                    per[p + suffix] = stats
+            if not path.is_file():
+                continue
+            modes = _modes(folder / sub)
+            for p, stats in json.loads(path.read_text())["by_planner"].items():
+                per[f"{p} ({modes[p]})" if p == "rpnn-rrt-star" else p] = stats
         if per:
             out[name] = per
     return out

@@ -96,10 +96,12 @@ def test_plan_region_planner_and_neural_planner(problem):
     assert given.inference_time_s == 0
     neural = rpnn.plan(problem, "rpnn-rrt-star")
     assert neural.success and neural.region.shape == (64, 64)
-    assert neural.guidance == "sync"  # auto: the planner's own mode
-    assert neural.total_time_s == pytest.approx(neural.inference_time_s + neural.time_s)
+    assert neural.guidance == "async"  # the robust planner's own mode: no wait for the network
+    assert neural.total_time_s == neural.time_s
+    waited = rpnn.plan(problem, "rpnn-rrt-star", settings=PlanSettings(guidance=SYNC))
+    assert waited.total_time_s == pytest.approx(waited.inference_time_s + waited.time_s)
     beside = rpnn.plan(problem, "rpnn-rrt-star", settings=PlanSettings(guidance=ASYNC))
-    assert beside.guidance == "async" and beside.total_time_s == beside.time_s
+    assert beside.guidance == "async"
 
 
 def test_plan_caches_the_predictor_and_accepts_a_loaded_one(problem, monkeypatch):

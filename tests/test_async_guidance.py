@@ -191,10 +191,10 @@ def test_auto_is_each_planners_own_mode(monkeypatch):
     from rpnn.guided import NEURAL_PLANNERS
 
     pred = _LabelPredictor()
-    assert _solve(Guidance(predictor=pred)).guidance == "sync"  # every row today
+    assert _solve(Guidance(predictor=pred)).guidance == "async"  # the robust planner's
     row = NEURAL_PLANNERS["rpnn-rrt-star"]
-    monkeypatch.setitem(NEURAL_PLANNERS, "rpnn-rrt-star", dataclasses.replace(row, mode="async"))
-    assert _solve(Guidance(predictor=pred)).guidance == "async"
+    monkeypatch.setitem(NEURAL_PLANNERS, "rpnn-rrt-star", dataclasses.replace(row, mode="sync"))
+    assert _solve(Guidance(predictor=pred)).guidance == "sync"
     paper = _solve(Guidance(predictor=pred), planner="rpnn-rrt-star-paper")
     assert paper.guidance == "sync" and paper.region_arrival_samples == 0
 

@@ -178,10 +178,11 @@ def test_plan_with_a_neural_planner_reports_its_region_and_times(client):
     }
     body = client.post("/api/plan", json=request).json()
     assert body["success"] and body["tree"] is None
-    assert body["guidance"] == "sync"  # auto: the planner's own mode, as in rpnn.plan
-    assert body["total_time_s"] == pytest.approx(body["inference_time_s"] + body["time_s"])
-    beside = client.post("/api/plan", json={**request, "guidance": "async"}).json()
-    assert beside["guidance"] == "async" and beside["total_time_s"] == beside["time_s"]
+    assert body["guidance"] == "async"  # auto: the planner's own mode, as in rpnn.plan
+    assert body["total_time_s"] == body["time_s"] and body["inference_time_s"] > 0
+    waited = client.post("/api/plan", json={**request, "guidance": "sync"}).json()
+    assert waited["guidance"] == "sync"
+    assert waited["total_time_s"] == pytest.approx(waited["inference_time_s"] + waited["time_s"])
     region = decode_map(**body["region"], max_side=128).occupancy  # a mask travels as a map
     assert (
         region.shape == (64, 64)

@@ -270,9 +270,10 @@ def test_generate_place_run_two_planners_and_read_the_panel(page):
         assert page.text_content(f"#r-result-{k}") == verdict(want, c_star)
     assert float(page.text_content("#r-inference-1")) > 0  # the neural planner's column
     assert page.text_content("#r-inference-0") == "–"
-    assert results[1]["guidance"] == "sync"  # the page's auto: the planner's own mode
+    assert results[1]["guidance"] in ("sync", "async")  # auto: async unless one core
     assert page.text_content("#r-arrival-0") == "–"
-    assert page.text_content("#r-arrival-1") == "0 (waited)"
+    arrival = page.text_content("#r-arrival-1")
+    assert arrival == str(results[1]["region_arrival_samples"]) or "unused" in arrival
     assert page.evaluate("rpnnState.heat[1] !== null && rpnnState.heat[0] === null")
 
     assert page.locator("#intro").is_hidden()  # the example's words went with its map

@@ -137,9 +137,8 @@ def add_guidance_arg(p: argparse.ArgumentParser, default: str = "auto", why: str
         default=default,
         choices=["auto", "sync", "async"],
         help="sync: plan once the region is predicted; async: plan at once while a worker "
-        "process predicts, switching to the region when it arrives (pays at budgets of "
-        "~10 ms and below); auto: the planner's own (sync for every planner today). "
-        f"Default: {default}{why}",
+        "process predicts, switching to the region when it arrives; auto: the planner's "
+        f"own (rpnn-rrt-star: async, the others sync; one core: sync). Default: {default}{why}",
     )
 
 

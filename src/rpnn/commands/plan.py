@@ -94,7 +94,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     add_inference_args(p)
     # One run in a fresh process: starting the worker process of asynchronous guidance
     # costs about 2 s of wall clock to hide a few ms (BENCHMARKS.md, "Guidance that pays").
-    add_guidance_arg(p, "auto", why=" (async starts a worker process: ~2 s for one run)")
+    add_guidance_arg(p, "sync", why=" (a single run; async starts a worker process, ~2 s)")
     p.add_argument("--seed", type=int, default=0, help="seed (0)")
     p.add_argument("--json", action="store_true", help="print the result as one JSON object")
     p.add_argument("--plot", help="write a PNG: map, region, tree, path")

@@ -185,9 +185,10 @@ class NeuralKind:
     summary : str
         One line saying what it is.
     mode : {"sync", "async"}
-        Its guidance mode under ``Guidance(mode="auto")``. Every row is ``"sync"``: on the
-        2-core CPUs measured, asynchronous guidance wins only at budgets of 10 ms and
-        below (BENCHMARKS.md, "Guidance that pays at every budget").
+        Its guidance mode under ``Guidance(mode="auto")``: ``"async"`` for the robust
+        planner (on 2 cores it solves more within 5-10 ms and as many from 20 ms on;
+        BENCHMARKS.md, "Guidance that pays at every budget"), ``"sync"`` for the paper's
+        planners, as the paper runs them.
     """
 
     model: str
@@ -205,6 +206,7 @@ NEURAL_PLANNERS: dict[str, NeuralKind] = {
         "rpnn", robust_sampler, InformedSampler, RegionRepair(),
         samples="p^2 of the repaired region, adaptive share from b_h, else informed",
         summary="robust RPNN guidance: repair, probability sampling, adaptive share",
+        mode="async",
     ),
     "rpnn-rrt-star-paper": NeuralKind(
         "rpnn", summary="the paper's RPNN-RRT*: hard mask, fixed b_h"
@@ -245,13 +247,13 @@ class NeuralPlanner:
     >>> c_star = shortest_path(problem).cost
     >>> res = planner.solve(problem, np.random.default_rng(0), c_star=c_star)
     >>> res.success, res.region.shape, res.extras["model"], res.guidance
-    (True, (64, 64), 'rpnn', 'sync')
+    (True, (64, 64), 'rpnn', 'async')
+    >>> res.total_time_s == res.time_s  # the network ran beside the planning
+    True
+    >>> waits = NeuralPlanner("rpnn-rrt-star", guidance=Guidance(mode="sync"))
+    >>> res = waits.solve(problem, np.random.default_rng(0), c_star=c_star)
     >>> res.total_time_s == res.inference_time_s + res.time_s, res.region_arrival_samples
     (True, 0)
-    >>> beside = NeuralPlanner("rpnn-rrt-star", guidance=Guidance(mode="async"))
-    >>> res = beside.solve(problem, np.random.default_rng(0), c_star=c_star)
-    >>> res.guidance, res.total_time_s == res.time_s  # the network ran beside the planning
-    ('async', True)
     """
 
     name: str
