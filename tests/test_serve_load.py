@@ -18,6 +18,7 @@ import pytest
 
 import rpnn
 from rpnn.api import PlanSettings
+from rpnn.guided import Guidance
 from rpnn.maps import GridMap, PlanningProblem
 from rpnn.maps.families import FAMILIES
 from rpnn.oracle import shortest_path
@@ -63,13 +64,13 @@ def test_concurrent_plans_are_all_answered_correctly():
             "max_samples": 1500,
             "c_star": c_star,
             "tree": False,
+            "guidance": "sync",  # a seed's run is the same run only synchronously
         }
         for name, seed in runs
     ]
+    sync = PlanSettings(c_star=c_star, guidance=Guidance(mode="sync"))
     expected = {
-        run: rpnn.plan(
-            problem, run[0], seed=run[1], max_samples=1500, settings=PlanSettings(c_star=c_star)
-        )
+        run: rpnn.plan(problem, run[0], seed=run[1], max_samples=1500, settings=sync)
         for run in set(runs)
     }
     with background_server(ServeConfig(port=0, workers=4)) as url:
