@@ -57,6 +57,7 @@ import time
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
+from functools import cache
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -346,9 +347,7 @@ class NeuralPlanner:
             return self._solve_given(problem, rng, np.asarray(self.spec.region), run)
         if self._asynchronous():
             return self._solve_async(problem, rng, run)
-        predictor = self.load()
-        predictor.prepare(problem.map.shape)  # one-off per map shape: load time
-        return self._solve_sync(problem, rng, predictor, run)
+        return self._solve_sync(problem, rng, run)
 
     def _asynchronous(self) -> bool:
         """Whether this run overlaps planning and inference (two cores needed)."""
@@ -368,8 +367,9 @@ class NeuralPlanner:
         return guide.result(res, self, res.time_s + guide.repair_s, inference=0.0, load=0.0,
                             arrival=(0.0, 0), mode="sync", runtime=_NO_RUNTIME)  # fmt: skip
 
-    def _solve_sync(self, problem, rng, predictor, run) -> PlanResult:
-        prob, inference = self.predict_probabilities(problem)
+    def _solve_sync(self, problem, rng, run) -> PlanResult:
+        prob, inference = self.predict_probabilities(problem)  # loads and prepares first
+        predictor = self.load()
         guide = self._guide(problem, prob)
         res = self._rrt(guide.sampler).solve(problem, rng, **run)
         # planning starts once the region is there, so it arrives before any sample
@@ -526,19 +526,13 @@ class _Guide:
         )  # fmt: skip
 
 
-_THREAD: list[ThreadPoolExecutor] = []
-_LOGGED: set[str] = set()
-
-
+@cache
 def _guidance_thread() -> ThreadPoolExecutor:
     """The one thread that runs asynchronous guidance (so the runtime stays on it, warm,
     and two runs never share a network at once)."""
-    if not _THREAD:
-        _THREAD.append(ThreadPoolExecutor(max_workers=1, thread_name_prefix="rpnn-guidance"))
-    return _THREAD[0]
+    return ThreadPoolExecutor(max_workers=1, thread_name_prefix="rpnn-guidance")
 
 
+@cache
 def _log_once(message: str) -> None:
-    if message not in _LOGGED:
-        _LOGGED.add(message)
-        logger.info(message)
+    logger.info(message)

@@ -91,13 +91,10 @@ class BenchConfig:
     guidance: str = "auto"
 
     def __post_init__(self) -> None:
-        from rpnn.guided import GUIDANCE_MODES
+        from rpnn.guided import Guidance
         from rpnn.planners import PLANNERS
 
-        if self.guidance not in GUIDANCE_MODES:
-            raise ConfigError(
-                f"unknown guidance mode {self.guidance!r}; valid: {', '.join(GUIDANCE_MODES)}"
-            )
+        Guidance(mode=self.guidance)  # the one check of the mode (ConfigError naming them)
         if not self.sources:
             raise ConfigError("give at least one map source (--maps SOURCE ...)")
         if not self.planners:
