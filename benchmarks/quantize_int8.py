@@ -35,6 +35,7 @@ from pathlib import Path
 import numpy as np
 import openvino
 
+from _bundles import own_dataset
 from rpnn.data.reader import CempDataset
 from rpnn.fileio import atomic_write_json, sha256_file
 from rpnn.inference import RegionPredictor
@@ -51,19 +52,6 @@ from rpnn.weights import bundled_checkpoint, provenance
 
 WEIGHTS = Path(__file__).resolve().parents[1] / "src" / "rpnn" / "weights"
 PROVENANCE = WEIGHTS / "provenance.json"
-
-
-def own_dataset(paths: list[str], name: str) -> tuple[str, CempDataset]:
-    """The dataset (of ``paths``) that bundle ``name`` was trained on, by manifest SHA-256."""
-    want = provenance(name)["dataset_sha256"]
-    for path in paths:
-        ds = CempDataset(path)
-        if ds.manifest.get("dataset_sha256") == want:
-            return path, ds
-    raise SystemExit(
-        f"none of {paths} is the dataset {name} was trained on ({want[:12]}...): "
-        f"{provenance(name)['dataset_command']}"
-    )
 
 
 def _encoder(name: str):

@@ -24,7 +24,7 @@ import argparse
 import json
 from pathlib import Path
 
-from rpnn.data.reader import CempDataset
+from _bundles import own_dataset
 from rpnn.evaluation.regions import compare_backends
 from rpnn.fileio import atomic_write_json
 from rpnn.inference.precision import MAX_DICE_DELTA_POINTS, MIN_MASK_AGREEMENT, record_key
@@ -59,7 +59,6 @@ def main() -> None:
     ap.add_argument("--write-provenance", action="store_true")
     args = ap.parse_args()
     runs = [tuple(r.split(":")) for r in args.runs.split(",")]
-    datasets = [CempDataset(path) for path in args.data]
     versions = _versions()
     table = json.loads(PROVENANCE.read_text())
     rule = (f">= {100 * MIN_MASK_AGREEMENT:g} % of pixels agree with torch f32 and the test "
@@ -69,15 +68,7 @@ def main() -> None:
     print("|---|---|---|---:|---:|---:|---:|---:|---:|---|")
     for name in args.models.split(","):
         prov = provenance(name)
-        ds = next(
-            (d for d in datasets if d.manifest.get("dataset_sha256") == prov["dataset_sha256"]),
-            None,
-        )
-        if ds is None:
-            raise SystemExit(
-                f"none of {args.data} is the dataset {name} was trained on: "
-                f"{prov['dataset_command']}"
-            )
+        _, ds = own_dataset(args.data, name)
         results = compare_backends(ds, bundled_checkpoint(name), runs, args.split,
                                    limit=args.limit, threads=args.threads)  # fmt: skip
         # The checkpoint, commit and CPU once per model; each record its backend and precision.
