@@ -118,6 +118,14 @@ def success_bars(records, planners, groups, path: Path) -> Path:
     return save_figure(fig, path)
 
 
+def _finish(fig, axes, ylabel: str, path: Path) -> Path:
+    """The first panel's y label and legend (when anything was drawn), then save."""
+    axes[0][0].set_ylabel(ylabel)
+    if axes[0][0].get_legend_handles_labels()[0]:
+        axes[0][0].legend(fontsize=7)
+    return save_figure(fig, path)
+
+
 def anytime_curves(records, planners, groups, path: Path) -> Path:
     panels = _panels(records, groups)
     fig, axes = _figure(1, len(panels), w=3.6)
@@ -147,10 +155,7 @@ def anytime_curves(records, planners, groups, path: Path) -> Path:
         ax.set_xlabel("total time (s)")
         ax.set_title(title, fontsize=9)
         ax.grid(which="both", alpha=0.3)
-    axes[0][0].set_ylabel("cost / c*  (median, IQR)")
-    if axes[0][0].get_legend_handles_labels()[0]:
-        axes[0][0].legend(fontsize=7)
-    return save_figure(fig, path)
+    return _finish(fig, axes, "cost / c*  (median, IQR)", path)
 
 
 def budget_curves(records, planners, groups, budgets, path: Path) -> Path:
@@ -178,10 +183,7 @@ def budget_curves(records, planners, groups, budgets, path: Path) -> Path:
         ax.set_xlabel("time budget (s, total)")
         ax.set_title(title, fontsize=9)
         ax.grid(axis="y", alpha=0.3)
-    axes[0][0].set_ylabel("solved to target within budget (%)")
-    if axes[0][0].get_legend_handles_labels()[0]:
-        axes[0][0].legend(fontsize=7)
-    return save_figure(fig, path)
+    return _finish(fig, axes, "solved to target within budget (%)", path)
 
 
 def bench_figures(records: Sequence[dict], state: dict, folder: Path) -> dict[str, Path]:
