@@ -100,6 +100,7 @@ Determinism
 
 from __future__ import annotations
 
+import contextlib
 import math
 import time
 from dataclasses import dataclass, field
@@ -120,7 +121,8 @@ from rpnn.planning.spec import PlannerSpec
 from rpnn.planning.termination import Termination
 
 __all__ = ["BIT_SAMPLES_PER_BATCH", "OMPL_PLANNERS", "OmplKind", "OmplPlanner",
-           "ompl_rewire_factor"]  # fmt: skip
+           "make_ompl_planner", "ompl_budget", "ompl_quiet", "ompl_rewire_factor",
+           "ompl_seed", "run_tracked", "samples_per_batch"]  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -183,6 +185,69 @@ def ompl_rewire_factor(rewire_factor: float, free_fraction: float, dim: int = 2)
     1.0
     """
     return float(rewire_factor * (2.0 ** (dim - 1) * free_fraction) ** (1.0 / dim))
+
+
+def ompl_seed(rng: np.random.Generator) -> int:
+    """The seed of OMPL's generators for one run, drawn from ``rng`` (module notes,
+    "Determinism"); pass it to ``ompl.util.RNG.setSeed`` before the run's space exists."""
+    return int(rng.integers(1, 2**31))
+
+
+@contextlib.contextmanager
+def ompl_quiet():
+    """OMPL's console output off inside the block (restored after)."""
+    _, _, ou = bindings()
+    log_level = ou.getLogLevel()
+    ou.setLogLevel(ou.LOG_NONE)
+    try:
+        yield
+    finally:
+        ou.setLogLevel(log_level)
+
+
+def samples_per_batch(term: Termination) -> int:
+    """BIT*'s samples per batch under ``term``."""
+    return min(BIT_SAMPLES_PER_BATCH, term.max_samples)
+
+
+def ompl_budget(kind: OmplKind, term: Termination) -> int:
+    """Sample budget in the planner's unit (iterations, or BIT* batches)."""
+    if kind.batched:
+        return max(term.max_samples // samples_per_batch(term), 1)
+    return term.max_samples
+
+
+def make_ompl_planner(kind: OmplKind, si, step: float, rewire: float, term: Termination,
+                      k_nearest: bool):  # fmt: skip
+    """The OMPL planner of ``kind`` on ``si`` with our settings (module notes, "The same
+    parameters"): range ``step``, goal bias 0, k-nearest or radius, the rewire factor;
+    BIT*: radius rule, :func:`samples_per_batch`, no range."""
+    _, og, _ = bindings()
+    cls = getattr(og, kind.ompl_class)
+    if kind.batched:
+        planner = cls(si, kind.ompl_class)
+        planner.setUseKNearest(False)
+        planner.setRewireFactor(rewire)
+        planner.setSamplesPerBatch(samples_per_batch(term))
+        return planner
+    planner = cls(si)
+    planner.setRange(step)
+    planner.setGoalBias(0.0)
+    planner.setKNearest(k_nearest)
+    planner.setRewireFactor(rewire)
+    return planner
+
+
+def run_tracked(planner, tracker: TerminationTracker) -> float:
+    """``planner.solve`` stopped by ``tracker``; the wall time of the solve (seconds)."""
+    ob, _, _ = bindings()
+    t0 = time.perf_counter()
+    tracker.t0 = t0
+    ptc = ob.PlannerTerminationCondition(tracker)
+    planner.solve(ptc)
+    elapsed = time.perf_counter() - t0
+    tracker.observe(elapsed)  # a change in the very last iteration (RRT* may break itself)
+    return elapsed
 
 
 @dataclass(frozen=True, eq=False)
@@ -262,15 +327,10 @@ class OmplPlanner:
         PlanResult
             ``extras`` holds ``callback_time_s`` and call counts (see the module notes).
         """
-        _, _, ou = bindings()
         term = termination or Termination()
-        ompl_seed = int(rng.integers(1, 2**31))
-        log_level = ou.getLogLevel()
-        ou.setLogLevel(ou.LOG_NONE)
-        try:
-            return self._solve(problem, term, c_star, record_tree, seed, ompl_seed)
-        finally:
-            ou.setLogLevel(log_level)
+        seed_ompl = ompl_seed(rng)
+        with ompl_quiet():
+            return self._solve(problem, term, c_star, record_tree, seed, seed_ompl)
 
     # ------------------------------------------------------------------ internals
 
@@ -296,20 +356,15 @@ class OmplPlanner:
         rewire = (
             cfg.rewire_factor if k_nearest else ompl_rewire_factor(cfg.rewire_factor, free_fraction)
         )
-        planner = self._make_planner(si, cfg, rewire, term, k_nearest)
+        planner = make_ompl_planner(self.kind, si, cfg.step, rewire, term, k_nearest)
         planner.setProblemDefinition(pdef)
         planner.setup()
 
         tracker = TerminationTracker(
-            planner, si, goal, target, term, stats, bit=batched, budget=self._budget(term),
-            per_batch=self._samples_per_batch(term),
+            planner, si, goal, target, term, stats, bit=batched,
+            budget=ompl_budget(self.kind, term), per_batch=samples_per_batch(term),
         )  # fmt: skip
-        t0 = time.perf_counter()
-        tracker.t0 = t0
-        ptc = ob.PlannerTerminationCondition(tracker)
-        planner.solve(ptc)
-        elapsed = time.perf_counter() - t0
-        tracker.observe(elapsed)  # a change in the very last iteration (RRT* may break itself)
+        elapsed = run_tracked(planner, tracker)
 
         samples = tracker.samples()
         path = tracker.best_path
@@ -337,11 +392,7 @@ class OmplPlanner:
             path, cost = np.zeros((0, 2)), math.inf
         else:
             cost = path_length(path)
-        trace_samples = np.asarray(tracker.trace_samples, dtype=np.int64)
-        trace_cost = np.asarray(tracker.trace_cost, dtype=np.float64)
-        trace_time = np.asarray(tracker.trace_time, dtype=np.float64)
-        if len(trace_cost) and np.isfinite(cost) and abs(trace_cost[-1] - cost) <= 1e-9:
-            trace_cost[-1] = cost  # OMPL's summed cost vs ours, to the last bit
+        trace_samples, trace_cost, trace_time = tracker.trace_arrays(cost)
         extras = {
             "callback_time_s": stats.time_s,
             "state_checks": stats.states,
@@ -371,29 +422,3 @@ class OmplPlanner:
             tree=tree,
             extras=extras,
         )
-
-    def _budget(self, term: Termination) -> int:
-        """Sample budget in the planner's unit (iterations, or BIT* batches)."""
-        if self.kind.batched:
-            return max(term.max_samples // self._samples_per_batch(term), 1)
-        return term.max_samples
-
-    @staticmethod
-    def _samples_per_batch(term: Termination) -> int:
-        return min(BIT_SAMPLES_PER_BATCH, term.max_samples)
-
-    def _make_planner(self, si, cfg, rewire: float, term: Termination, k_nearest: bool):
-        _, og, _ = bindings()
-        cls = getattr(og, self.kind.ompl_class)
-        if self.kind.batched:
-            planner = cls(si, self.kind.ompl_class)
-            planner.setUseKNearest(False)
-            planner.setRewireFactor(rewire)
-            planner.setSamplesPerBatch(self._samples_per_batch(term))
-            return planner
-        planner = cls(si)
-        planner.setRange(cfg.step)
-        planner.setGoalBias(0.0)
-        planner.setKNearest(k_nearest)
-        planner.setRewireFactor(rewire)
-        return planner

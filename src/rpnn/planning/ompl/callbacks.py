@@ -163,6 +163,27 @@ class TerminationTracker:
         self.trace_time: list[float] = []
         self.reached = False
 
+    def goal_path(self) -> tuple[np.ndarray, float] | None:
+        """RRT*'s complete best path (its best goal vertex's path, the final segment to
+        the goal appended) and that path's cost; ``None`` while it holds no goal vertex.
+
+        The one place that knows the state space: the car adapter
+        (:mod:`rpnn.planning.ompl.car`) overrides it for poses and steering curves.
+        """
+        path = best_goal_path(self.planner, self.si, self.goal)
+        return None if path is None else (path, path_length(path))
+
+    def trace_arrays(self, cost: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The trace ``(samples, cost, time_s)`` as arrays; the last cost is set to the
+        result's ``cost`` when the two agree to 1e-9 (OMPL's summed cost vs ours, to the
+        last bit)."""
+        samples = np.asarray(self.trace_samples, dtype=np.int64)
+        costs = np.asarray(self.trace_cost, dtype=np.float64)
+        times = np.asarray(self.trace_time, dtype=np.float64)
+        if len(costs) and np.isfinite(cost) and abs(costs[-1] - cost) <= 1e-9:
+            costs[-1] = cost
+        return samples, costs, times
+
     def samples(self) -> int:
         if self.bit:
             return min(int(self.planner.numBatches()), self.budget) * self.per_batch
@@ -194,10 +215,10 @@ class TerminationTracker:
         if self.bit:
             full, path = c, None
         else:
-            path = best_goal_path(self.planner, self.si, self.goal)
-            if path is None:  # pragma: no cover - bestCost finite means a goal vertex exists
+            found = self.goal_path()
+            if found is None:  # pragma: no cover - bestCost finite means a goal vertex exists
                 return
-            full = path_length(path)
+            path, full = found
         if not full < self.best_cost:
             return
         self.best_cost = full

@@ -6,20 +6,26 @@ import numpy as np
 
 from rpnn.planning.ompl.bindings import bindings
 
-__all__ = ["best_goal_path", "bit_tree", "states_xy", "tree_edges"]
+__all__ = ["best_goal_path", "bit_tree", "read_xy", "states_xy", "tree_edges"]
 
 
-def states_xy(path) -> np.ndarray:
-    """The states of an ``og.PathGeometric``: ndarray of shape (N, 2)."""
-    n = path.getStateCount()
-    out = np.empty((n, 2))
-    for i in range(n):
-        s = path.getState(i)
-        out[i, 0], out[i, 1] = s[0], s[1]
-    return out
+def read_xy(s) -> tuple[float, float]:
+    """A ``RealVectorStateSpace(2)`` state as ``(x, y)`` (the default ``read`` below; the
+    car adapter reads SE(2) states as ``(x, y, theta)``)."""
+    return s[0], s[1]
 
 
-def best_goal_path(planner, si, goal: np.ndarray) -> np.ndarray | None:
+def _rows(rows: list) -> np.ndarray:
+    """Equal-length coordinate tuples as ndarray (N, D) (``(0, 2)`` when there are none)."""
+    return np.asarray(rows, dtype=np.float64) if rows else np.zeros((0, 2))
+
+
+def states_xy(path, read=read_xy) -> np.ndarray:
+    """The states of an ``og.PathGeometric``: ndarray of shape (N, 2) (N, len(read(s)))."""
+    return _rows([read(path.getState(i)) for i in range(path.getStateCount())])
+
+
+def best_goal_path(planner, si, goal: np.ndarray, read=read_xy) -> np.ndarray | None:
     """Root-to-goal-vertex path of RRT*'s best goal vertex, plus the exact goal.
 
     Parameters
@@ -27,6 +33,9 @@ def best_goal_path(planner, si, goal: np.ndarray) -> np.ndarray | None:
     planner : og.RRTstar or og.InformedRRTstar
     si : ob.SpaceInformation
     goal : ndarray of shape (2,), float64
+        (Of shape ``(len(read(s)),)`` with another ``read``.)
+    read : callable
+        A state to its coordinates (:func:`read_xy`).
 
     Returns
     -------
@@ -43,7 +52,7 @@ def best_goal_path(planner, si, goal: np.ndarray) -> np.ndarray | None:
     pts = []
     while True:
         s = pd.getVertex(i).getState()
-        pts.append((s[0], s[1]))
+        pts.append(read(s))
         parents = pd.getIncomingEdges(i)
         if not parents:
             break
@@ -76,15 +85,13 @@ def bit_tree(parents: dict) -> tuple[np.ndarray, int]:
     return np.stack([parent, child], axis=1), len(parents) + 1
 
 
-def tree_edges(pd) -> np.ndarray:
-    """Tree edges ``[[x0, y0], [x1, y1]]`` of an ``ob.PlannerData``: ndarray (E, 2, 2)."""
+def tree_edges(pd, read=read_xy) -> np.ndarray:
+    """Tree edges ``[[x0, y0], [x1, y1]]`` of an ``ob.PlannerData``: ndarray (E, 2, 2)
+    (E, 2, len(read(s)) with another ``read``)."""
     n = pd.numVertices()
-    xy = np.empty((n, 2))
-    for i in range(n):
-        s = pd.getVertex(i).getState()
-        xy[i, 0], xy[i, 1] = s[0], s[1]
+    xy = _rows([read(pd.getVertex(i).getState()) for i in range(n)])
     edges = [(i, j) for i in range(n) for j in pd.getEdges(i)]
     if not edges:
-        return np.zeros((0, 2, 2))
+        return np.zeros((0, 2, xy.shape[1]))
     ij = np.asarray(edges, dtype=np.int64)
     return np.stack([xy[ij[:, 0]], xy[ij[:, 1]]], axis=1)
