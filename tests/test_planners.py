@@ -52,6 +52,9 @@ from rpnn.planning import (
 )
 from rpnn.planning import _rrt_kernel as kernel
 
+#: The point robot's planners (the car's have their own suite, tests/test_car_planners.py).
+POINT_PLANNERS = [n for n, e in PLANNERS.items() if e.space == "r2"]
+
 # ============================================================ kernel vs plain reference
 
 
@@ -593,7 +596,7 @@ def check_contract(res: PlanResult, name: str, c: Case, term: Termination, c_sta
 
 
 @pytest.mark.parametrize("problem", PROBLEMS)
-@pytest.mark.parametrize("name", list(PLANNERS))
+@pytest.mark.parametrize("name", POINT_PLANNERS)
 def test_contract(name, problem):
     c = case(problem)
     res = solved(name, problem)
@@ -605,7 +608,7 @@ def test_contract(name, problem):
         assert res.solved or (problem == "maze" and "region" not in name)
 
 
-@pytest.mark.parametrize("name", list(PLANNERS))
+@pytest.mark.parametrize("name", POINT_PLANNERS)
 def test_same_seed_same_result_other_seed_differs(name):
     differ = 0
     for problem in ("wall-gap", "narrow_gaps", "forest", "bugtrap"):
@@ -622,7 +625,7 @@ def test_same_seed_same_result_other_seed_differs(name):
     assert differ >= 3
 
 
-@pytest.mark.parametrize("name", list(PLANNERS))
+@pytest.mark.parametrize("name", POINT_PLANNERS)
 def test_record_tree(name):
     c = case("forest")
     p = planner(name, c)
@@ -642,7 +645,7 @@ def test_record_tree(name):
     assert all(tuple(v) in nodes for v in res.path_xy[:-1].tolist())
 
 
-@pytest.mark.parametrize("name", list(PLANNERS))
+@pytest.mark.parametrize("name", POINT_PLANNERS)
 def test_generous_epsilon_succeeds_early(name):
     for problem in ("wall-gap", "forest", "bugtrap"):
         c = case(problem)
@@ -655,7 +658,7 @@ def test_generous_epsilon_succeeds_early(name):
         assert res.samples < term.max_samples
 
 
-@pytest.mark.parametrize("name", list(PLANNERS))
+@pytest.mark.parametrize("name", POINT_PLANNERS)
 def test_without_c_star_runs_the_whole_budget(name):
     c = case("spiral")
     term = Termination(max_samples=600)
@@ -666,7 +669,7 @@ def test_without_c_star_runs_the_whole_budget(name):
     assert res.success == res.solved
 
 
-@pytest.mark.parametrize("name", list(PLANNERS))
+@pytest.mark.parametrize("name", POINT_PLANNERS)
 def test_to_dict_has_the_cli_keys(name):
     res = solved(name, "wall-gap")
     d = res.to_dict()
@@ -681,7 +684,7 @@ def test_to_dict_has_the_cli_keys(name):
     assert trace["time_s"] == res.trace_time_s.tolist()
 
 
-@pytest.mark.parametrize("name", [n for n in PLANNERS if "region" in n])
+@pytest.mark.parametrize("name", [n for n in POINT_PLANNERS if "region" in n])
 def test_region_planner_without_region_is_a_config_error(name):
     _skip_unavailable(name)
     c = case("wall-gap")

@@ -26,9 +26,11 @@ import numpy as np
 from rpnn.errors import ConfigError
 from rpnn.guided import Guidance
 from rpnn.maps.grid import PlanningProblem
+from rpnn.maps.poses import CarProblem
 from rpnn.oracle import resolve_c_star
-from rpnn.planners import make_planner
+from rpnn.planners import PLANNERS, make_planner, planner_entry
 from rpnn.planning import PlanResult, Termination
+from rpnn.planning.car import check_car_problem
 
 if TYPE_CHECKING:
     from rpnn.inference import RegionPredictor
@@ -59,7 +61,9 @@ class PlanSettings:
     c_star : "auto", float or None
         The optimal cost the target is relative to: ``"auto"`` computes it exactly
         (:func:`rpnn.oracle.shortest_path`) when the termination has a target, a number
-        is used as given, ``None`` runs the whole budget (``success`` = solved).
+        is used as given, ``None`` runs the whole budget (``success`` = solved). A car has
+        no exact optimum: give its reference cost ``c_ref`` as a number; ``"auto"`` is
+        then ``None``.
     record_tree : bool
         Keep the tree's edges in ``result.tree`` (for plots).
 
@@ -80,8 +84,8 @@ class PlanSettings:
 
 
 def plan(
-    problem: PlanningProblem,
-    planner: str = "rrt-star",
+    problem: PlanningProblem | CarProblem,
+    planner: str | None = None,
     *,
     seed: int = 0,
     max_samples: int | None = None,
@@ -94,13 +98,17 @@ def plan(
 
     Parameters
     ----------
-    problem : PlanningProblem
-        Map, start and goal.
-    planner : str
-        Registry name: ``"rrt-star"``, ``"informed-rrt-star"``, ``"rpnn-rrt-star"``
-        (region predicted by the bundled general RPNN, robust guidance),
-        ``"rpnn-rrt-star-paper"`` (the paper's hard mask and fixed ``b_h``),
-        ``"region-rrt-star"`` (needs a region in ``settings``), ``"ompl-rrt-star"``, ...
+    problem : PlanningProblem or CarProblem
+        Map, start and goal: points for a point robot, poses ``(x, y, theta)`` and a
+        :class:`~rpnn.maps.poses.CarRobot` for a car.
+    planner : str, optional
+        Registry name: ``"rrt-star"`` (the default for a point robot),
+        ``"informed-rrt-star"``, ``"rpnn-rrt-star"`` (region predicted by the bundled
+        general RPNN, robust guidance), ``"rpnn-rrt-star-paper"`` (the paper's hard mask
+        and fixed ``b_h``), ``"region-rrt-star"`` (needs a region in ``settings``),
+        ``"ompl-rrt-star"``, ...; for a car ``"car-rrt-star"`` (its default),
+        ``"car-informed-rrt-star"``, ``"car-corridor-rrt-star"``, ``"ompl-car-rrt-star"``, ...
+        (the entries whose ``space`` is ``"se2"``).
     seed : int
         Seed of the run's ``numpy.random.Generator``; same seed, same result.
     max_samples : int, optional
@@ -140,7 +148,8 @@ def plan(
         An explicit backend that is not installed (the message names the extra) or a
         precision this CPU or backend cannot run.
     UnreachableGoalError
-        If the goal cannot be reached from the start.
+        If the goal cannot be reached from the start (a car: not even by the footprint's
+        inscribed disc, :func:`rpnn.planning.car.check_car_problem`).
 
     Examples
     --------
@@ -167,17 +176,38 @@ def plan(
     settings = settings or PlanSettings()
     termination = _termination(settings.termination, max_samples, epsilon, time_limit)
     guidance = _guidance(settings.guidance, checkpoint)
-    problem.check_reachable()
-    built = make_planner(planner, guidance=guidance, **settings.planner)
+    car = isinstance(problem, CarProblem)
+    planner = planner or ("car-rrt-star" if car else "rrt-star")
+    _check_space(planner, car)
     c_star = settings.c_star if termination.epsilon is not None else None
+    if car:
+        check_car_problem(problem)
+        c_star = None if c_star == "auto" else resolve_c_star(c_star, None)
+    else:
+        problem.check_reachable()
+        c_star = resolve_c_star(c_star, problem)
+    built = make_planner(planner, guidance=guidance, **settings.planner)
     return built.solve(
         problem,
         np.random.default_rng(seed),
-        c_star=resolve_c_star(c_star, problem),
+        c_star=c_star,
         termination=termination,
         record_tree=settings.record_tree,
         seed=seed,
     )
+
+
+def _check_space(planner: str, car: bool) -> None:
+    """A car planner for a car problem, a point planner for a point one."""
+    space = planner_entry(planner).space
+    if car and space != "se2":
+        cars = ", ".join(n for n, e in PLANNERS.items() if e.space == "se2")
+        raise ConfigError(f"planner {planner!r} plans for a point robot; for a car use {cars}")
+    if not car and space == "se2":
+        raise ConfigError(
+            f"planner {planner!r} plans for a car: give a CarProblem (a map, two poses "
+            "(x, y, theta) and a CarRobot; rpnn plan --robot car)"
+        )
 
 
 def _termination(typed: Termination | None, max_samples, epsilon, time_limit) -> Termination:

@@ -19,6 +19,7 @@ import numpy as np
 
 from rpnn.maps.encoding import GOAL_RGB, START_RGB
 from rpnn.maps.grid import GridMap, PlanningProblem
+from rpnn.maps.poses import CarProblem
 
 __all__ = ["REGION_RGBA", "render_problem", "save_problem_figure"]
 
@@ -30,7 +31,7 @@ TREE_COLOR = "0.55"
 
 def _unpack(problem_or_grid):
     """(occupancy, start_xy or None, goal_xy or None)."""
-    if isinstance(problem_or_grid, PlanningProblem):
+    if isinstance(problem_or_grid, (PlanningProblem, CarProblem)):
         p = problem_or_grid
         return p.map.occupancy, p.start_xy, p.goal_xy
     if isinstance(problem_or_grid, GridMap):
@@ -53,6 +54,7 @@ def render_problem(
     tree=None,
     start_xy=None,
     goal_xy=None,
+    footprints=None,
     path_width: float = 1.6,
     marker_size: float = 7.0,
 ):
@@ -66,7 +68,7 @@ def render_problem(
     Parameters
     ----------
     ax : matplotlib.axes.Axes
-    problem_or_grid : PlanningProblem, GridMap or ndarray of shape (H, W), bool
+    problem_or_grid : PlanningProblem, CarProblem, GridMap or ndarray of shape (H, W), bool
         A problem supplies the start and goal unless ``start_xy``/``goal_xy`` are given.
     path_xy : ndarray of shape (N, 2), float, optional
         Path vertices ``(x, y)``.
@@ -76,6 +78,9 @@ def render_problem(
         Tree edges as segments ``[[x0, y0], [x1, y1]]``.
     start_xy, goal_xy : array_like of shape (2,), optional
         Override (or supply, for a bare map) the start and goal.
+    footprints : sequence of ndarray of shape (K, 2), optional
+        Polygons drawn as outlines over the path (a car's footprint along it,
+        :meth:`rpnn.maps.poses.Footprint.polygon`).
     path_width, marker_size : float
         Line width of the path and size of the start/goal markers, in points.
 
@@ -114,6 +119,12 @@ def render_problem(
     if path_xy is not None:
         p = np.asarray(path_xy, dtype=np.float64).reshape(-1, 2)
         ax.plot(p[:, 0], p[:, 1], color=PATH_COLOR, lw=path_width, zorder=3)
+    if footprints is not None:
+        from matplotlib.collections import PolyCollection
+
+        polys = [np.asarray(q, dtype=np.float64) for q in footprints]
+        ax.add_collection(PolyCollection(polys, facecolors="none", edgecolors=PATH_COLOR,
+                                         linewidths=0.6, alpha=0.7, zorder=3))  # fmt: skip
     for xy, rgb in ((start, START_RGB), (goal, GOAL_RGB)):
         if xy is not None:
             x, y = np.asarray(xy, dtype=np.float64).reshape(2)

@@ -18,6 +18,20 @@ def point(text: str) -> tuple[float, float]:
         ) from None
 
 
+def point_or_pose(text: str) -> tuple[float, ...]:
+    """Parse ``"X,Y"`` (a point) or ``"X,Y,THETA"`` (a car's pose, THETA in radians)."""
+    parts = text.split(",")
+    try:
+        if len(parts) not in (2, 3):
+            raise ValueError
+        return tuple(float(v) for v in parts)
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"expected X,Y (a point) or X,Y,THETA (a car's pose, THETA in radians) in cell "
+            f"units, e.g. 12.5,40.5 or 12.5,40.5,1.57; got {text!r}"
+        ) from None
+
+
 def _number(text: str, cast, ok, what: str):
     """Parse ``text`` with ``cast`` and check ``ok(value)``; one message for both failures."""
     try:

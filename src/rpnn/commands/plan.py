@@ -10,9 +10,11 @@ from rpnn.commands._args import (
     add_guidance_arg,
     add_inference_args,
     inference_kwargs,
-    point,
+    point_or_pose,
+    positive_float,
     positive_int,
 )
+from rpnn.errors import ConfigError
 
 
 def _c_star(text: str) -> str | float | None:
@@ -43,17 +45,34 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         ),
     )
     p.add_argument("--map", required=True, help="map file: .png (RGB or black/white), .map, .npy")
-    p.add_argument("--start", type=point, help="start X,Y in cell units")
-    p.add_argument("--goal", type=point, help="goal X,Y in cell units")
+    p.add_argument(
+        "--start", type=point_or_pose,
+        help="start X,Y in cell units; a car's X,Y,THETA (THETA in radians, from +x to +y)",
+    )  # fmt: skip
+    p.add_argument("--goal", type=point_or_pose, help="goal X,Y, or X,Y,THETA for a car")
     p.add_argument("--scen", help="Moving AI .scen file (with --index)")
     p.add_argument("--index", type=int, help="scenario index in --scen")
     p.add_argument(
         "--planner",
-        default="rrt-star",
         choices=list(PLANNERS),
         metavar="NAME",
-        help=f"one of: {', '.join(PLANNERS)} (rrt-star)",
+        help=f"one of: {', '.join(PLANNERS)} (rrt-star; car-rrt-star for --robot car)",
     )
+    car = p.add_argument_group("car-like robot (--robot car)")
+    car.add_argument(
+        "--robot", choices=("point", "car"), default="point",
+        help="point (the paper's problems) or car: poses X,Y,THETA, Dubins or Reeds-Shepp "
+        "curves, a footprint (point)",
+    )  # fmt: skip
+    car.add_argument("--turning-radius", type=positive_float, help="turning radius in cells")
+    car.add_argument(
+        "--reverse", action="store_true", help="the car may reverse (Reeds-Shepp; else Dubins)"
+    )
+    car.add_argument(
+        "--footprint", default="3,1.5,0.75",
+        help="LENGTH,WIDTH[,OFFSET] rectangle or disc:RADIUS[,OFFSET], cells; OFFSET: the "
+        "shape's centre ahead of the reference point (3,1.5,0.75)",
+    )  # fmt: skip
     p.add_argument(
         "--region",
         help="region mask PNG (white = region), for region planners; a neural planner "
@@ -109,13 +128,17 @@ def run(args: argparse.Namespace) -> int:
     from rpnn.planners import planner_entry
     from rpnn.planning import Termination
 
+    car = args.robot == "car"
+    args.planner = args.planner or ("car-rrt-star" if car else "rrt-star")
     entry = planner_entry(args.planner)
-    problem = load_problem(
-        args.map, start_xy=args.start, goal_xy=args.goal, scen_path=args.scen,
-        scen_index=args.index,
+    problem = _car_problem(args) if car else load_problem(
+        args.map, start_xy=_point(args.start, "--start"), goal_xy=_point(args.goal, "--goal"),
+        scen_path=args.scen, scen_index=args.index,
     )  # fmt: skip
     region = load_mask_png(args.region) if args.region else None
-    c_star = resolve_c_star(args.c_star, problem)
+    # a car has no exact optimum: only a given reference cost sets a target
+    c_star = (None if args.c_star == "auto" else args.c_star) if car else (
+        resolve_c_star(args.c_star, problem))  # fmt: skip
     own = {"step": args.step, "goal_radius": args.goal_radius}
     if args.bias is not None:
         own["bias"] = args.bias  # refused, with the valid settings, by a planner without one
@@ -138,7 +161,7 @@ def run(args: argparse.Namespace) -> int:
         save_problem_figure(
             args.plot, problem, path_xy=result.path_xy if result.solved else None,
             region=result.region if result.region is not None else region, tree=result.tree,
-            title=title, width_in=5.0,
+            footprints=_footprints(problem, result) if car else None, title=title, width_in=5.0,
         )  # fmt: skip
     if args.json:
         record = result.to_dict()
@@ -147,6 +170,42 @@ def run(args: argparse.Namespace) -> int:
     else:
         _print_summary(result, c_star)
     return 0
+
+
+def _point(xy, flag: str):
+    if xy is not None and len(xy) != 2:
+        raise ConfigError(f"{flag} takes X,Y for a point robot; a pose X,Y,THETA needs --robot car")
+    return xy
+
+
+def _car_problem(args: argparse.Namespace):
+    """The car problem of ``rpnn plan --robot car``."""
+    from rpnn.maps.io import load_map
+    from rpnn.maps.poses import CarProblem, CarRobot, Footprint
+
+    if args.scen is not None:
+        raise ConfigError("--scen holds point problems; give a car's --start and --goal poses")
+    if args.turning_radius is None:
+        raise ConfigError("--robot car needs --turning-radius R (cells)")
+    for flag, pose in (("--start", args.start), ("--goal", args.goal)):
+        if pose is None or len(pose) != 3:
+            raise ConfigError(f"--robot car needs {flag} X,Y,THETA (THETA in radians)")
+    robot = CarRobot(args.turning_radius, Footprint.parse(args.footprint), reverse=args.reverse)
+    return CarProblem(load_map(args.map), args.start, args.goal, robot)
+
+
+def _footprints(problem, result, every: float = 4.0) -> list:
+    """The footprint every ``every`` cells of arc length along a car's path."""
+    if not result.solved:
+        return []
+    from rpnn.geometry import steering as st
+
+    fp, r = problem.robot.footprint, problem.robot.turning_radius
+    polys = []
+    for a, b in zip(result.poses[:-1], result.poses[1:], strict=True):
+        path = st.steering_path(problem.robot.steering, a, b, r)
+        polys += [fp.polygon(q) for q in path.poses(every)[:-1]]
+    return [*polys, fp.polygon(result.poses[-1])]
 
 
 def _print_summary(result, c_star: float | None) -> None:

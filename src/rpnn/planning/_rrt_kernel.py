@@ -40,7 +40,7 @@ from rpnn.planning import _kdtree
 from rpnn.planning._kdtree import KdTree
 
 __all__ = ["RULE_KNEAREST", "RULE_RADIUS", "Tree", "add_root", "add_vertex", "extend",
-           "neighbours", "new_tree"]  # fmt: skip
+           "link_vertex", "neighbours", "new_tree", "reparent", "update_best"]  # fmt: skip
 
 # Indices into ``Tree.ints`` (numba compiles module-level ints as constants).
 N_VERTICES = 0
@@ -201,14 +201,14 @@ def new_tree(capacity: int) -> Tree:
 @njit(cache=True)
 def add_vertex(t, x, y, par, c):
     """Append a vertex at ``(x, y)`` under ``par`` (-1: none) with cost ``c``; its index."""
-    v = _link_vertex(t.xy, t.parent, t.cost, t.first_child, t.next_sibling, t.ints, x, y, par, c)
+    v = link_vertex(t.xy, t.parent, t.cost, t.first_child, t.next_sibling, t.ints, x, y, par, c)
     box, node, split, next_point, n_nodes, q_stack, q_bound = t.index
     _kdtree.insert(t.xy, v, box, node, split, next_point, n_nodes, q_stack, q_bound)
     return v
 
 
 @njit(cache=True)
-def _link_vertex(xy, parent, cost, first_child, next_sibling, ints, x, y, par, c):
+def link_vertex(xy, parent, cost, first_child, next_sibling, ints, x, y, par, c):
     """Append a vertex to the arrays and to its parent's children (not to the index)."""
     v = ints[N_VERTICES]
     xy[v, 0] = x
@@ -256,6 +256,19 @@ def _shift_subtree(cost, first_child, next_sibling, stack, v, delta):
             stack[top] = w
             top += 1
             w = next_sibling[w]
+
+
+@njit(cache=True)
+def reparent(parent, cost, first_child, next_sibling, stack, u, v, c):
+    """Rewire: make ``v`` the parent of ``u`` at cost-to-come ``c`` (below ``u``'s), and
+    move ``u``'s subtree's costs by the same amount (the RRT* kernels of both spaces)."""
+    _unlink_child(parent, first_child, next_sibling, u)
+    parent[u] = v
+    next_sibling[u] = first_child[v]
+    first_child[v] = u
+    delta = c - cost[u]
+    cost[u] = c
+    _shift_subtree(cost, first_child, next_sibling, stack, u, delta)
 
 
 # ------------------------------------------------------------------------ near sets
@@ -323,7 +336,7 @@ def _join_goal(occ, xy, goal_nodes, goal_dist, ints, v, gx, gy, goal_radius):
 
 
 @njit(cache=True)
-def _update_best(cost, goal_nodes, goal_dist, trace_samples, trace_cost, ints, flts, target):
+def update_best(cost, goal_nodes, goal_dist, trace_samples, trace_cost, ints, flts, target):
     """Refresh the best solution after a change; whether the target is reached."""
     if ints[N_GOAL] == 0:
         return False
@@ -357,7 +370,7 @@ def add_root(t, occ, x, y, gx, gy, goal_radius, target):
     """
     add_vertex(t, x, y, -1, 0.0)
     _join_goal(occ, t.xy, t.goal_nodes, t.goal_dist, t.ints, 0, gx, gy, goal_radius)
-    return _update_best(
+    return update_best(
         t.cost, t.goal_nodes, t.goal_dist, t.trace_samples, t.trace_cost, t.ints, t.flts, target
     )
 
@@ -440,7 +453,7 @@ def extend(t, occ, samples, gx, gy, step, rule, coeff, goal_radius, target):
                     near_free[j] = 0
         if best_p < 0:
             continue
-        v = _link_vertex(xy, parent, cost, first_child, next_sibling, ints, sx, sy, best_p, best_c)
+        v = link_vertex(xy, parent, cost, first_child, next_sibling, ints, sx, sy, best_p, best_c)
         _kdtree.insert(xy, v, box, node, split, next_point, n_nodes, q_stack, q_bound)
         # Rewire: route near vertices through v where that is shorter.
         changed = False
@@ -454,17 +467,11 @@ def extend(t, occ, samples, gx, gy, step, rule, coeff, goal_radius, target):
                 if near_free[j] == -1:  # ChooseParent did not need to test it
                     free = segment_is_free(occ, sx, sy, xy[u, 0], xy[u, 1])
                 if free:
-                    _unlink_child(parent, first_child, next_sibling, u)
-                    parent[u] = v
-                    next_sibling[u] = first_child[v]
-                    first_child[v] = u
-                    delta = c - cost[u]
-                    cost[u] = c
-                    _shift_subtree(cost, first_child, next_sibling, stack, u, delta)
+                    reparent(parent, cost, first_child, next_sibling, stack, u, v, c)
                     changed = True
         if _join_goal(occ, xy, goal_nodes, goal_dist, ints, v, gx, gy, goal_radius):
             changed = True
-        if changed and _update_best(
+        if changed and update_best(
             cost, goal_nodes, goal_dist, trace_samples, trace_cost, ints, flts, target
         ):
             return i + 1

@@ -36,6 +36,7 @@ __all__ = [
     "NEEDS",
     "REWIRE_FACTOR",
     "RRT_PARAMS",
+    "SPACES",
     "STEP",
     "Param",
     "PlannerEntry",
@@ -44,6 +45,10 @@ __all__ = [
 #: What a planner needs besides the problem: nothing, a region (mask or probabilities),
 #: or a model that predicts the region.
 NEEDS = ("nothing", "region", "model")
+#: The state spaces a planner plans in: points ``(x, y)`` (a
+#: :class:`~rpnn.maps.grid.PlanningProblem`) or car poses ``(x, y, theta)`` (a
+#: :class:`~rpnn.maps.poses.CarProblem`).
+SPACES = ("r2", "se2")
 
 
 @dataclass(frozen=True)
@@ -140,6 +145,8 @@ class PlannerEntry:
         The pip extra it needs (``"ompl"``), ``None`` when the default install runs it.
     summary : str
         One line saying what it is.
+    space : str
+        One of :data:`SPACES`: what it plans for, a point robot or a car.
     """
 
     name: str
@@ -150,10 +157,13 @@ class PlannerEntry:
     model: str | None = None
     extra: str | None = None
     summary: str = ""
+    space: str = "r2"
 
     def __post_init__(self) -> None:
         if self.needs not in NEEDS:
             raise ConfigError(f"planner {self.name!r}: needs must be one of {NEEDS}")
+        if self.space not in SPACES:
+            raise ConfigError(f"planner {self.name!r}: space must be one of {SPACES}")
         if (self.needs == "model") != (self.model is not None):
             raise ConfigError(f"planner {self.name!r}: a model is given exactly when needed")
 
@@ -193,5 +203,6 @@ class PlannerEntry:
             "sampler": self.sampler,
             "extra": self.extra,
             "summary": self.summary,
+            "space": self.space,
             "params": [p.describe() for p in self.params],
         }

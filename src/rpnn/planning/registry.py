@@ -13,8 +13,9 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
+from rpnn.planning.car import CarRRTStar, CorridorSampler
 from rpnn.planning.entry import BIAS, RRT_PARAMS, PlannerEntry
-from rpnn.planning.ompl import OMPL_PLANNERS, OmplPlanner
+from rpnn.planning.ompl import OMPL_CAR_PLANNERS, OMPL_PLANNERS, OmplCarPlanner, OmplPlanner
 from rpnn.planning.rrt_star import RRTStar
 from rpnn.planning.samplers import (
     InformedSampler,
@@ -37,6 +38,14 @@ def _ours(name: str, needs: str, sampler: str, make_sampler: Callable[[PlannerSp
     return PlannerEntry(name, needs, sampler, build, params, summary=summary)
 
 
+def _car(name: str, sampler: str, make_sampler: Callable[[PlannerSpec], Sampler], summary: str,
+         params=RRT_PARAMS) -> PlannerEntry:  # fmt: skip
+    def build(spec: PlannerSpec, guidance=None) -> CarRRTStar:
+        return CarRRTStar(make_sampler(spec), spec.rrt, name=name)
+
+    return PlannerEntry(name, "nothing", sampler, build, params, summary=summary, space="se2")
+
+
 def _ompl(name: str) -> PlannerEntry:
     kind = OMPL_PLANNERS[name]
 
@@ -46,6 +55,18 @@ def _ompl(name: str) -> PlannerEntry:
     return PlannerEntry(
         name, "region" if kind.region else "nothing", kind.sampler, build, RRT_PARAMS,
         extra="ompl", summary=f"OMPL's {kind.ompl_class} through the adapter",
+    )  # fmt: skip
+
+
+def _ompl_car(name: str) -> PlannerEntry:
+    kind = OMPL_CAR_PLANNERS[name]
+
+    def build(spec: PlannerSpec, guidance=None) -> OmplCarPlanner:
+        return OmplCarPlanner(name, spec)
+
+    return PlannerEntry(
+        name, "nothing", kind.sampler, build, RRT_PARAMS, extra="ompl",
+        summary=f"OMPL's {kind.ompl_class} in its Dubins / Reeds-Shepp space", space="se2",
     )  # fmt: skip
 
 
@@ -65,5 +86,15 @@ BASE_PLANNERS: dict[str, PlannerEntry] = {
               lambda s: RegionInformedSampler(s.need_region("region-informed-rrt-star"), s.bias),
               "Informed RRT* sampling a given region mask"),
         *(_ompl(name) for name in OMPL_PLANNERS),
+        _car("car-rrt-star", "uniform positions, uniform headings", lambda s: UniformSampler(),
+             "RRT* for a car: Dubins or Reeds-Shepp curves, footprint checked along them"),
+        _car("car-informed-rrt-star", "uniform, then the Euclidean informed ellipse",
+             lambda s: InformedSampler(), "Informed RRT* for a car (the ellipse is admissible)"),
+        _car("car-corridor-rrt-star",
+             "the point robot's optimal path widened, share b_h, else uniform",
+             lambda s: CorridorSampler(s.bias),
+             "car RRT* guided by the exact point-robot path (the oracle): geometric guidance",
+             (*RRT_PARAMS, BIAS)),
+        *(_ompl_car(name) for name in OMPL_CAR_PLANNERS),
     )
 }  # fmt: skip

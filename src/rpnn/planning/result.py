@@ -68,6 +68,10 @@ class PlanResult:
         network, ``"async"`` = planning started at once and the network ran beside it
         (``time_s`` is then the run's whole wall-clock time, inference inside it).
         ``None`` for a planner that uses no model.
+    poses : ndarray of shape (K, 3), float64 or None
+        A car planner's path as its waypoint poses ``(x, y, theta)`` (start, tree
+        vertices, goal), joined by steering curves; ``path_xy`` is then those curves
+        sampled densely, and ``cost`` their exact arc length. ``None`` for a point robot.
     """
 
     planner: str
@@ -92,6 +96,7 @@ class PlanResult:
     region_arrival_s: float | None = None
     region_arrival_samples: int | None = None
     guidance: str | None = None
+    poses: np.ndarray | None = None
 
     @property
     def start_offset_s(self) -> float:
@@ -129,6 +134,8 @@ class PlanResult:
             d["total_time_s"] = float(self.total_time_s)
             for name in ("load_time_s", "region_arrival_s", "region_arrival_samples", "guidance"):
                 d[name] = getattr(self, name)
+        if self.poses is not None:
+            d["poses"] = self.poses.tolist()
         d.update({k: v for k, v in self.extras.items() if k not in d})
         if with_trace:
             d["trace"] = {

@@ -51,12 +51,14 @@ _TREE_DECIMALS = 3  # a thousandth of a cell is below a pixel at any zoom
 
 
 def planners() -> list[dict]:
-    """Every planner of the registry, read at request time: ``name``, ``neural``,
-    ``model``, ``needs_region`` and the entry's own description (``needs``, ``sampler``,
-    ``extra``, ``summary``, ``params``)."""
+    """Every point-robot planner of the registry, read at request time: ``name``,
+    ``neural``, ``model``, ``needs_region`` and the entry's own description (``needs``,
+    ``sampler``, ``extra``, ``summary``, ``params``, ``space``). The car planners
+    (``space == "se2"``) are not offered: the page places points, not poses, yet."""
     return [
         {**e.describe(), "neural": e.needs_model, "needs_region": e.needs_region}
         for e in PLANNERS.values()
+        if e.space == "r2"
     ]
 
 

@@ -65,6 +65,13 @@ with the map; each draws its feature scale (1 to 30 cells at 256) per map:
     Spanning-tree mazes with corridors 1-16 and walls 1-4 cells wide (one of each per map).
     Free fraction in ``[0.15, 0.97]``.
 
+For car-like robots (mix ``car``, with five of the families above):
+
+``parking``
+    Parking lots: double rows of bays (about 7 x 12 cells at 256) between aisles, a share
+    of them holding a parked car, inside an outer wall with entrances. Free fraction in
+    ``[0.4, 0.95]``.
+
 Randomness comes only from the ``rng`` argument: the same generator state gives the
 same map.
 
@@ -92,6 +99,7 @@ from rpnn.maps.families.forest import forest
 from rpnn.maps.families.game import game
 from rpnn.maps.families.maze import maze
 from rpnn.maps.families.maze_wide import maze_wide
+from rpnn.maps.families.parking import parking
 from rpnn.maps.families.rooms import rooms
 from rpnn.maps.families.sampling import ProblemSamplerConfig, sample_problem
 from rpnn.maps.families.traps import bugtrap, spiral
@@ -99,6 +107,7 @@ from rpnn.maps.families.walls import narrow_gaps, zigzag
 from rpnn.maps.grid import GridMap
 
 __all__ = [
+    "CAR_FAMILIES",
     "CEMP_FAMILIES",
     "FAMILIES",
     "FAMILY_MIXES",
@@ -117,6 +126,7 @@ __all__ = [
     "maze",
     "maze_wide",
     "narrow_gaps",
+    "parking",
     "resolve_families",
     "rooms",
     "sample_problem",
@@ -139,6 +149,7 @@ FAMILIES: dict[str, Family] = {
     "game": game,
     "field": field,
     "maze_wide": maze_wide,
+    "parking": parking,
 }
 """Registry of map families: name -> ``family(shape, rng, **params) -> (H, W) bool``."""
 
@@ -156,10 +167,15 @@ CEMP_FAMILIES: tuple[str, ...] = (
 GENERAL_FAMILIES: tuple[str, ...] = ("city", "floorplan", "cave", "game", "field", "maze_wide")
 """The six general families (street maps, floor plans, caves, game maps, fields, mazes)."""
 
+CAR_FAMILIES: tuple[str, ...] = ("parking", "city", "floorplan", "rooms", "cave", "forest")
+"""Where the car-like robot's problem sets come from: parking lots, city blocks, corridors,
+rooms, caves and forests (``benchmarks/car_sets.py``)."""
+
 FAMILY_MIXES: dict[str, tuple[str, ...]] = {
     "cemp": CEMP_FAMILIES,
     "general": GENERAL_FAMILIES,
     "all": CEMP_FAMILIES + GENERAL_FAMILIES,
+    "car": CAR_FAMILIES,
 }
 """Named sets of families for ``rpnn generate --families``: name -> family names."""
 
