@@ -82,6 +82,7 @@ def test_k_nearest_under_the_steering_metric_is_exact(kind):
     n = t.n_vertices
     near = np.zeros(n + 2, dtype=np.int64)
     near_d = np.zeros(n + 2)
+    hkey, hid = np.zeros(3 * n + 8), np.zeros(3 * n + 8, dtype=np.int64)
     for _ in range(150):
         px, py = rng.uniform(0, 40, 2)
         pt = rng.uniform(-math.pi, math.pi)
@@ -90,10 +91,11 @@ def test_k_nearest_under_the_steering_metric_is_exact(kind):
         kmax, max_d = int(rng.integers(1, 40)), float(rng.choice([4.0, 10.0, np.inf]))
         expect = [int(v) for v in order if d[v] <= max_d][:kmax]
         k = kernel.near_set(t.xy, theta, kind, 2.5, px, py, pt, kmax, max_d, near, near_d,
-                            *t.index)  # fmt: skip
+                            hkey, hid, *t.index)  # fmt: skip
         assert near[:k].tolist() == sorted(expect)
         np.testing.assert_allclose(near_d[:k], d[near[:k]], rtol=0, atol=0)
-        nn, dn = kernel.nearest(t.xy, theta, kind, 2.5, px, py, pt, near, near_d, *t.index)
+        nn, dn = kernel.nearest(t.xy, theta, kind, 2.5, px, py, pt, near, near_d, hkey, hid,
+                                *t.index)  # fmt: skip
         assert nn == order[0] and dn == d[order[0]]
 
 
@@ -114,10 +116,11 @@ def test_kernel_builds_the_reference_tree(reverse):
     t = new_tree(m + 1)
     theta = np.zeros(m + 1)
     sd = np.zeros(m + 2)
+    hkey, hid = np.zeros(3 * m + 8), np.zeros(3 * m + 8, dtype=np.int64)
     start, goal = np.array(problem.start), np.array(problem.goal)
     state = build_cspace(occ, fp, 32).state
     kernel.add_root(t, theta, occ, fp, state, start, goal, kind, 3.0, goal_radius, ds, -np.inf)
-    kernel.extend(t, theta, sd, occ, fp, state, samples, goal, kind, 3.0, step, coeff,
+    kernel.extend(t, theta, sd, hkey, hid, occ, fp, state, samples, goal, kind, 3.0, step, coeff,
                   goal_radius, ds, -np.inf)  # fmt: skip
     ref = car_rrt_slow.car_rrt_star(
         occ, fp, start, goal, samples, kind=kind, radius=3.0, step=step, coeff=coeff,

@@ -10,11 +10,11 @@ state space:
   ``u`` by ``cost[u] + d(u -> new)``, Rewire by ``cost[new] + d(new -> u)``.
 * **Neighbours are exact under the steering metric.** The k-d tree indexes positions, and
   the Euclidean distance is a lower bound of every steering length (so are the turn,
-  ``R |dtheta|``, and the sideways offsets, :func:`_may_be_within`), so a subtree or a
-  vertex whose bound exceeds the k-th smallest steering length found so far cannot be
-  nearer. :func:`k_nearest` walks the tree once with that
-  pruning; the answer does not depend on the index (ties go to the lower vertex index),
-  which the plain reference (``tests/reference/car_rrt_slow.py``) checks by brute force.
+  ``R |dtheta|``, and the sideways offsets, :func:`_lower_bound`), so a subtree or a vertex
+  whose bound exceeds the k-th smallest steering length found so far cannot be nearer.
+  :func:`k_nearest` walks the tree best-first by those bounds; the answer does not depend
+  on the index (ties go to the lower vertex index), which the plain reference
+  (``tests/reference/car_rrt_slow.py``) checks by brute force.
 * **A motion is a curve**, checked at arc-length spacing ``ds`` (the footprint's
   :meth:`~rpnn.maps.poses.Footprint.check_step`) with the per-heading C-space lookup of
   :mod:`rpnn.planning.cspace` (exact where a bin is ambiguous). ChooseParent tests the
@@ -39,9 +39,9 @@ from rpnn.planning._kdtree import (
     _CHILD,
     _HEAD,
     _after,
+    _box_d2,
     _heap_push,
     _heap_replace_top,
-    _push_children,
 )
 from rpnn.planning._rrt_kernel import (
     N_GOAL,
@@ -78,92 +78,132 @@ def motion_is_free(occ, fp, state, x0, y0, t0, types, lengths, radius, ds):
 
 
 @njit(cache=True, inline="always")
-def _lateral_reach(s, radius):
-    """The largest sideways offset (in the start's frame) a path of length ``s`` with
-    curvature at most ``1 / radius`` reaches, forwards, backwards or both: its heading
-    turns at most ``t / radius`` by arc length ``t``, so the offset is at most the integral
-    of ``sin(min(t / radius, pi / 2))``."""
-    quarter = 0.5 * np.pi * radius
-    if s <= quarter:
-        return radius * (1.0 - np.cos(s / radius))
-    return radius + (s - quarter)
+def _side_bound(offset, radius):
+    """The shortest curve with curvature at most ``1 / radius`` (forwards, backwards or
+    both) that ends ``offset`` sideways of its start's heading line: its heading turns at
+    most ``t / radius`` by arc length ``t``, so by length ``s`` it is at most
+    ``radius (1 - cos(s / radius))`` sideways while ``s <= pi radius / 2``, and gains at
+    most ``1`` per unit of length after that."""
+    if offset <= radius:
+        return radius * np.arccos(1.0 - offset / radius)
+    return 0.5 * np.pi * radius + (offset - radius)
 
 
 @njit(cache=True, inline="always")
-def _may_be_within(xy, theta, v, px, py, pt, radius, lim):
-    """Whether a steering curve from vertex ``v`` to ``(px, py, pt)`` may be at most
-    ``lim`` long, by four lower bounds of its length (each valid for Dubins and
-    Reeds–Shepp): the straight distance, the turn ``radius |dtheta|``, and the sideways
-    offset of each end in the other's frame (:func:`_lateral_reach`)."""
-    lim = lim * (1.0 + _SLACK) + _SLACK
+def _lower_bound(xy, theta, v, px, py, pt, radius):
+    """A lower bound of every steering length from vertex ``v`` to ``(px, py, pt)``, for
+    Dubins and Reeds–Shepp alike: the largest of the straight distance, the turn
+    ``radius |dtheta|`` and the sideways offset of each end from the other's heading line
+    (:func:`_side_bound`)."""
     dx = px - xy[v, 0]
     dy = py - xy[v, 1]
-    if dx * dx + dy * dy > lim * lim:
-        return False
-    if radius * abs((pt - theta[v] + np.pi) % (2.0 * np.pi) - np.pi) > lim:
-        return False
-    side = _lateral_reach(lim, radius) * (1.0 + _SLACK) + _SLACK
-    if abs(np.cos(theta[v]) * dy - np.sin(theta[v]) * dx) > side:
-        return False
-    return abs(np.cos(pt) * dy - np.sin(pt) * dx) <= side
+    lb = max(np.hypot(dx, dy), radius * abs((pt - theta[v] + np.pi) % (2.0 * np.pi) - np.pi))
+    lb = max(lb, _side_bound(abs(np.cos(theta[v]) * dy - np.sin(theta[v]) * dx), radius))
+    lb = max(lb, _side_bound(abs(np.cos(pt) * dy - np.sin(pt) * dx), radius))
+    return lb * (1.0 - _SLACK) - _SLACK
+
+
+@njit(cache=True, inline="always")
+def _min_push(key, ids, n, k, i):
+    """Push ``(k, i)`` on the min-heap of ``n`` entries; the new size."""
+    j = n
+    key[j] = k
+    ids[j] = i
+    while j > 0:
+        p = (j - 1) // 2
+        if key[p] <= key[j]:
+            break
+        key[p], key[j] = key[j], key[p]
+        ids[p], ids[j] = ids[j], ids[p]
+        j = p
+    return n + 1
+
+
+@njit(cache=True, inline="always")
+def _min_pop(key, ids, n):
+    """Drop the smallest entry of the min-heap of ``n`` entries; the new size."""
+    n -= 1
+    key[0] = key[n]
+    ids[0] = ids[n]
+    j = 0
+    while True:
+        small = j
+        for c in (2 * j + 1, 2 * j + 2):
+            if c < n and key[c] < key[small]:
+                small = c
+        if small == j:
+            return n
+        key[small], key[j] = key[j], key[small]
+        ids[small], ids[j] = ids[j], ids[small]
+        j = small
 
 
 @njit(cache=True)
-def k_nearest(xy, theta, kind, radius, px, py, pt, kmax, max_d, near, near_d,
+def k_nearest(xy, theta, kind, radius, px, py, pt, kmax, max_d, near, near_d, hkey, hid,
               box, node, split, next_point, n_nodes, q_stack, q_bound):  # fmt: skip
     """The ``kmax`` vertices of smallest ``(d(v -> query), index)`` with ``d <= max_d``
     under the steering metric ``d``; their count.
 
-    One depth-first walk of the k-d tree: a node is skipped when the Euclidean distance to
-    its box exceeds the current ``kmax``-th smallest steering length (or ``max_d``), a
-    vertex when a lower bound does (:func:`_may_be_within`), and only the vertices left
-    get a steering length. ``near`` (int64) and ``near_d`` (float64) receive them in heap order (the
-    largest first).
+    A best-first walk of the k-d tree: k-d nodes (keyed by the Euclidean distance to their
+    box) and vertices (keyed by :func:`_lower_bound`) leave one min-heap in increasing key,
+    and a vertex gets its steering length when it leaves; the walk ends once the smallest
+    key exceeds the ``kmax``-th smallest length found (or ``max_d``), so only vertices
+    whose lower bound is below the answer are ever steered to. ``near`` (int64) and
+    ``near_d`` (float64) receive them in heap order (the largest first); ``hkey``,
+    ``hid`` (room for ``3 capacity + 2``) are the walk's heap, node ``u`` stored as
+    ``-u - 1``.
     """
     k = 0
-    q_stack[0] = 0
-    q_bound[0] = 0.0
-    top = 1
-    while top > 0:
-        top -= 1
-        u = q_stack[top]
-        lim = (near_d[0] if k == kmax else max_d) * (1.0 + _SLACK)
-        if q_bound[top] > lim * lim:
+    n = _min_push(hkey, hid, 0, 0.0, -1)
+    while n > 0:
+        key = hkey[0]
+        item = hid[0]
+        n = _min_pop(hkey, hid, n)
+        lim = near_d[0] if k == kmax else max_d
+        if key > lim:
+            break
+        if item >= 0:
+            d = st.distance(kind, xy[item, 0], xy[item, 1], theta[item], px, py, pt, radius)
+            if d <= max_d:
+                if k < kmax:
+                    _heap_push(near, near_d, k, item, d)
+                    k += 1
+                elif _after(near_d[0], near[0], d, item):
+                    _heap_replace_top(near, near_d, k, item, d)
             continue
-        if node[u, _CHILD] >= 0:
-            top = _push_children(box, node, split, q_stack, q_bound, u, px, py, top)
+        u = -item - 1
+        c = node[u, _CHILD]
+        if c >= 0:
+            for w in (c, c + 1):
+                bound = np.sqrt(_box_d2(box, w, px, py)) * (1.0 - _SLACK) - _SLACK
+                if bound <= lim:
+                    n = _min_push(hkey, hid, n, bound, -w - 1)
             continue
         v = node[u, _HEAD]
         while v >= 0:
-            lim = near_d[0] if k == kmax else max_d
-            if _may_be_within(xy, theta, v, px, py, pt, radius, lim):
-                d = st.distance(kind, xy[v, 0], xy[v, 1], theta[v], px, py, pt, radius)
-                if d <= max_d:
-                    if k < kmax:
-                        _heap_push(near, near_d, k, v, d)
-                        k += 1
-                    elif _after(near_d[0], near[0], d, v):
-                        _heap_replace_top(near, near_d, k, v, d)
+            bound = _lower_bound(xy, theta, v, px, py, pt, radius)
+            if bound <= lim:
+                n = _min_push(hkey, hid, n, bound, v)
             v = next_point[v]
     return k
 
 
 @njit(cache=True)
-def nearest(xy, theta, kind, radius, sx, sy, st_, near, near_d, box, node, split, next_point,
-            n_nodes, q_stack, q_bound):  # fmt: skip
+def nearest(xy, theta, kind, radius, sx, sy, st_, near, near_d, hkey, hid, box, node, split,
+            next_point, n_nodes, q_stack, q_bound):  # fmt: skip
     """The vertex of smallest steering length ``d(v -> sample)`` (ties: lowest index) and
     that length."""
-    k_nearest(xy, theta, kind, radius, sx, sy, st_, 1, np.inf, near, near_d,
+    k_nearest(xy, theta, kind, radius, sx, sy, st_, 1, np.inf, near, near_d, hkey, hid,
               box, node, split, next_point, n_nodes, q_stack, q_bound)  # fmt: skip
     return near[0], near_d[0]
 
 
 @njit(cache=True)
-def near_set(xy, theta, kind, radius, nx, ny, nt, kmax, max_d, near, near_d,
+def near_set(xy, theta, kind, radius, nx, ny, nt, kmax, max_d, near, near_d, hkey, hid,
              box, node, split, next_point, n_nodes, q_stack, q_bound):  # fmt: skip
     """:func:`k_nearest` to the new pose, ascending by vertex index (the order the near set
     is processed in, so the tree does not depend on the index); its size."""
-    k = k_nearest(xy, theta, kind, radius, nx, ny, nt, kmax, max_d, near, near_d,
+    k = k_nearest(xy, theta, kind, radius, nx, ny, nt, kmax, max_d, near, near_d, hkey, hid,
                   box, node, split, next_point, n_nodes, q_stack, q_bound)  # fmt: skip
     order = np.argsort(near[:k])
     near[:k] = near[:k][order].copy()
@@ -210,7 +250,7 @@ def add_root(t, theta, occ, fp, state, start, goal, kind, radius, goal_radius, d
 
 
 @njit(cache=True, nogil=True)
-def extend(t, theta, sd, occ, fp, state, samples, goal, kind, radius, step, coeff,
+def extend(t, theta, sd, hkey, hid, occ, fp, state, samples, goal, kind, radius, step, coeff,
            goal_radius, ds, target):  # fmt: skip
     """Run one RRT* iteration per sample pose until the target cost is reached.
 
@@ -222,6 +262,8 @@ def extend(t, theta, sd, occ, fp, state, samples, goal, kind, radius, step, coef
         The vertices' headings.
     sd : ndarray of shape (capacity + 1,), float64
         Scratch: the steering lengths of a neighbour query.
+    hkey, hid : ndarray of shape (3 capacity + 2,), float64 and int64
+        Scratch: the heap of a neighbour query (:func:`k_nearest`).
     occ : ndarray of shape (H, W), bool
     fp : ndarray of shape (4,), float64
         :meth:`rpnn.maps.poses.Footprint.kernel_params`.
@@ -263,7 +305,7 @@ def extend(t, theta, sd, occ, fp, state, samples, goal, kind, radius, step, coef
     for i in range(m):
         ints[SAMPLES] += 1
         sx, sy, stt = samples[i, 0], samples[i, 1], samples[i, 2]
-        nn, d = nearest(xy, theta, kind, radius, sx, sy, stt, near, near_d,
+        nn, d = nearest(xy, theta, kind, radius, sx, sy, stt, near, near_d, hkey, hid,
                         box, node, split, next_point, n_nodes, q_stack, q_bound)  # fmt: skip
         if d <= _EPS:
             continue
@@ -276,7 +318,7 @@ def extend(t, theta, sd, occ, fp, state, samples, goal, kind, radius, step, coef
             continue
         n_all = ints[N_VERTICES] + 1.0
         kmax = int(np.ceil(coeff * np.log(n_all)))
-        k = near_set(xy, theta, kind, radius, sx, sy, stt, kmax, step, near, near_d,
+        k = near_set(xy, theta, kind, radius, sx, sy, stt, kmax, step, near, near_d, hkey, hid,
                      box, node, split, next_point, n_nodes, q_stack, q_bound)  # fmt: skip
         best_p, best_c = _choose_parent(occ, fp, state, xy, theta, cost, near, near_d, k, nn,
                                         sx, sy, stt, kind, radius, ds, types, lengths)  # fmt: skip

@@ -249,6 +249,8 @@ class CarRRTStar:
         tree = new_tree(term.max_samples + 1)
         theta = np.zeros(term.max_samples + 1)
         sd = np.zeros(term.max_samples + 2)
+        hkey = np.zeros(3 * term.max_samples + 8)
+        hid = np.zeros(3 * term.max_samples + 8, dtype=np.int64)
         start = np.array(problem.start)
         goal = np.array(problem.goal)
         target = term.target(c_star)
@@ -262,7 +264,7 @@ class CarRRTStar:
             n = min(cfg.batch, term.max_samples - tree.samples)
             xy = draw(rng, n, tree.best_cost)
             pts = np.column_stack([xy, self.heading.draw(rng, n)])
-            kernel.extend(tree, theta, sd, occ, fp, cspace.state, pts, goal, kind, r,
+            kernel.extend(tree, theta, sd, hkey, hid, occ, fp, cspace.state, pts, goal, kind, r,
                           cfg.step, coeff, cfg.goal_radius, ds, stop_at)  # fmt: skip
             trace_time += [time.perf_counter() - t0] * (tree.trace_len - len(trace_time))
             if first_time is None and tree.first_solution is not None:
