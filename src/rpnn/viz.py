@@ -26,6 +26,7 @@ __all__ = ["REGION_RGBA", "render_problem", "save_problem_figure"]
 REGION_RGBA = (0.55, 0.0, 0.0, 0.6)
 """Colour of a promising region in figures (deep red, semi-transparent; paper Fig. 6/7)."""
 PATH_COLOR = "#ff1a1a"
+FOOTPRINT_COLOR = "#1f3a93"
 TREE_COLOR = "0.55"
 
 
@@ -123,8 +124,8 @@ def render_problem(
         from matplotlib.collections import PolyCollection
 
         polys = [np.asarray(q, dtype=np.float64) for q in footprints]
-        ax.add_collection(PolyCollection(polys, facecolors="none", edgecolors=PATH_COLOR,
-                                         linewidths=0.6, alpha=0.7, zorder=3))  # fmt: skip
+        ax.add_collection(PolyCollection(polys, facecolors="none", edgecolors=FOOTPRINT_COLOR,
+                                         linewidths=0.8, zorder=3.5))  # fmt: skip
     for xy, rgb in ((start, START_RGB), (goal, GOAL_RGB)):
         if xy is not None:
             x, y = np.asarray(xy, dtype=np.float64).reshape(2)

@@ -209,8 +209,13 @@ def _footprints(problem, result, every: float = 4.0) -> list:
 
 
 def _print_summary(result, c_star: float | None) -> None:
-    status = "success" if result.success else ("solved" if result.solved else "no path")
-    ratio = f" = {result.cost / c_star:.4f} c*" if c_star and result.solved else ""
+    status = (
+        "success" if result.success
+        else "solved" if result.solved
+        else "no path found within the budget"
+    )  # fmt: skip
+    ref = "c_ref" if result.poses is not None else "c*"
+    ratio = f" = {result.cost / c_star:.4f} {ref}" if c_star and result.solved else ""
     print(
         f"{result.planner}: {status}, cost {result.cost:.3f}{ratio}, "
         f"{result.samples} samples, {result.vertices} vertices, {1e3 * result.time_s:.1f} ms"
