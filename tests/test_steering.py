@@ -368,3 +368,22 @@ def test_bad_spacing(ds):
         p.poses(ds)
     with pytest.raises(ConfigError, match="ds"):
         p.directions(ds)
+
+
+@pytest.mark.parametrize("kind", [st.DUBINS, st.REEDS_SHEPP])
+def test_distance_within_is_distance_below_the_limit(kind):
+    rng = np.random.default_rng(11)
+    below = 0
+    for _ in range(3000):
+        a = (*rng.uniform(-10, 10, 2), rng.uniform(-np.pi, np.pi))
+        b = (*rng.uniform(-10, 10, 2), rng.uniform(-np.pi, np.pi))
+        r = rng.uniform(0.5, 5.0)
+        d = st.distance(kind, *a, *b, r)
+        limit = d * rng.choice([0.5, 0.99, 1.0, 1.01, 2.0])
+        w = st.distance_within(kind, *a, *b, r, limit)
+        if d <= limit:
+            assert w == d  # bit for bit
+            below += 1
+        else:
+            assert w > limit
+    assert 1000 < below < 2900

@@ -320,9 +320,10 @@ def _transformed(k, x, y, xb, yb, sphi, phi):
 
 
 @njit(cache=True)
-def _rs_core(x, y, phi):
+def _rs_core(x, y, phi, cutoff):
     """``(length, formula, transform, t, u, v)`` of the shortest Reeds–Shepp path to the
-    pose ``(x, y, phi)`` in the start's frame, in radii.
+    pose ``(x, y, phi)`` in the start's frame, in radii; formula ``-1`` when no path is
+    shorter than ``cutoff`` (``inf``: always a path).
 
     A candidate's length is at least its straight part, plus its fixed arcs, plus the
     turn its other arcs must make (``|t| + |v| >= |t + v|`` up to whole turns), so a
@@ -333,7 +334,7 @@ def _rs_core(x, y, phi):
     cphi = math.cos(phi)
     xb = x * cphi + y * sphi
     yb = x * sphi - y * cphi
-    best = math.inf
+    best = cutoff
     bf = -1
     bk = 0
     bt = 0.0
@@ -490,7 +491,9 @@ def _pieces(kind, x0, y0, t0, x1, y1, t1, radius):
         dy = (y1 - y0) / radius
         c = math.cos(t0)
         s = math.sin(t0)
-        _, formula, k, t, u, v = _rs_core(c * dx + s * dy, c * dy - s * dx, _wrap(t1 - t0))
+        _, formula, k, t, u, v = _rs_core(
+            c * dx + s * dy, c * dy - s * dx, _wrap(t1 - t0), math.inf
+        )
         return _rs_pieces(formula, k, t, u, v)
     raise ValueError("unknown steering kind: use DUBINS (0) or REEDS_SHEPP (1)")
 
@@ -574,6 +577,40 @@ def distance(kind, x0, y0, t0, x1, y1, t1, radius):
     True
     """
     _, _, _, _, _, _, l0, l1, l2, l3, l4 = _pieces(kind, x0, y0, t0, x1, y1, t1, radius)
+    return (
+        abs(radius * l0) + abs(radius * l1) + abs(radius * l2) + abs(radius * l3)
+        + abs(radius * l4)
+    )  # fmt: skip
+
+
+@njit(cache=True)
+def distance_within(kind, x0, y0, t0, x1, y1, t1, radius, limit):
+    """:func:`distance` when it is at most ``limit``, else some value above ``limit``.
+
+    A planner's neighbour query needs the length only below its current threshold: the
+    Reeds–Shepp enumeration then skips every word whose bound is not below ``limit`` (and
+    returns ``inf`` when none is), which is most of them for a far pose. Below the limit
+    the value is :func:`distance`'s, bit for bit (the same word wins).
+
+    Examples
+    --------
+    >>> a = (0.0, 0.0, 0.0, 3.0, 2.0, 1.0, 1.5)
+    >>> distance_within(REEDS_SHEPP, *a, 100.0) == distance(REEDS_SHEPP, *a)
+    True
+    >>> distance_within(REEDS_SHEPP, *a, 1.0) > 1.0
+    True
+    """
+    if kind != REEDS_SHEPP:
+        return distance(kind, x0, y0, t0, x1, y1, t1, radius)
+    dx = (x1 - x0) / radius
+    dy = (y1 - y0) / radius
+    c = math.cos(t0)
+    s = math.sin(t0)
+    cutoff = limit / radius * (1.0 + 1e-9) + 1e-12
+    _, formula, k, t, u, v = _rs_core(c * dx + s * dy, c * dy - s * dx, _wrap(t1 - t0), cutoff)
+    if formula < 0:
+        return math.inf
+    _, _, _, _, _, _, l0, l1, l2, l3, l4 = _rs_pieces(formula, k, t, u, v)
     return (
         abs(radius * l0) + abs(radius * l1) + abs(radius * l2) + abs(radius * l3)
         + abs(radius * l4)

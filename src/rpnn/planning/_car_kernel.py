@@ -148,8 +148,10 @@ def k_nearest(xy, theta, kind, radius, px, py, pt, kmax, max_d, near, near_d, hk
     box) and vertices (keyed by :func:`_lower_bound`) leave one min-heap in increasing key,
     and a vertex gets its steering length when it leaves; the walk ends once the smallest
     key exceeds the ``kmax``-th smallest length found (or ``max_d``), so only vertices
-    whose lower bound is below the answer are ever steered to. ``near`` (int64) and
-    ``near_d`` (float64) receive them in heap order (the largest first); ``hkey``,
+    whose lower bound is below the answer are ever steered to (and only the words shorter
+    than the current threshold are solved: :func:`rpnn.geometry.steering.distance_within`).
+    ``near`` (int64) and ``near_d`` (float64) receive them in heap order (the largest
+    first); ``hkey``,
     ``hid`` (room for ``3 capacity + 2``) are the walk's heap, node ``u`` stored as
     ``-u - 1``.
     """
@@ -163,7 +165,8 @@ def k_nearest(xy, theta, kind, radius, px, py, pt, kmax, max_d, near, near_d, hk
         if key > lim:
             break
         if item >= 0:
-            d = st.distance(kind, xy[item, 0], xy[item, 1], theta[item], px, py, pt, radius)
+            d = st.distance_within(kind, xy[item, 0], xy[item, 1], theta[item], px, py, pt,
+                                   radius, lim)  # fmt: skip
             if d <= max_d:
                 if k < kmax:
                     _heap_push(near, near_d, k, item, d)
