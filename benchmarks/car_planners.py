@@ -1,0 +1,245 @@
+"""Car planners side by side (issue #26): ours against OMPL's in the same SE(2) spaces.
+
+``compare``
+    Every problem of an SE(2) set (``benchmarks/car_sets.py``; ``c_ref`` known) with each
+    planner and seed: the time to reach ``(1 + epsilon) c_ref`` (an unsolved run counts at
+    the time limit), success within the limit, the cost over ``c_ref``. Every returned
+    path is re-validated (:func:`rpnn.evaluation.car_sets.check_path` with the plain
+    footprint checker of ``tests/reference/footprint_slow.py``: its ends, its length along
+    the curves equal to the cost, both hard lower bounds, the footprint free along it);
+    a violation is counted and reported, never dropped. All planners get the same
+    ``PlannerSpec`` (range ``step``, goal radius, rewire factor), seeds and limits.
+    The C-space lookup of our planners is built per map before the clock starts (it is
+    a map's one-off preparation, like OMPL's space set-up) and its build time reported
+    apart.
+``scaling``
+    Generated problems (no ``c_ref``) at several map sides and turning radii: time to the
+    first solution, and the cost each planner holds at the time limit.
+``table``
+    Redraw the markdown tables from ``records.jsonl``.
+
+Examples::
+
+    python benchmarks/car_planners.py compare --set benchmarks/problems/car-dubins-128 \\
+        --out reports/bench/car-dubins-128 --time-limit 2
+    python benchmarks/car_planners.py scaling --out reports/bench/car-scaling
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import statistics
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+from tqdm import tqdm
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+from reference.footprint_slow import path_is_free_slow  # noqa: E402
+from rpnn.evaluation.car_sets import CarSetConfig, check_path, draw_candidate, read_car_set  # noqa: E402
+from rpnn.maps.io import load_map  # noqa: E402
+from rpnn.planners import make_planner  # noqa: E402
+from rpnn.planning import Termination  # noqa: E402
+from rpnn.planning.cspace import build_cspace, clear_cspace_cache  # noqa: E402
+from rpnn.provenance import stamp  # noqa: E402
+
+PLANNERS = ("car-rrt-star", "car-informed-rrt-star", "car-corridor-rrt-star",
+            "ompl-car-rrt-star", "ompl-car-bit-star")  # fmt: skip
+ANCHOR = "ompl-car-rrt-star"
+MAX_SAMPLES = 1_000_000  # the time limit ends the runs
+
+
+def _done(path: Path) -> tuple[list[dict], set]:
+    if not path.exists():
+        return [], set()
+    recs = []
+    for line in path.read_text().splitlines():
+        try:
+            recs.append(json.loads(line))
+        except json.JSONDecodeError:  # a torn last line
+            break
+    return recs, {(r["problem"], r["planner"], r["seed"]) for r in recs}
+
+
+def _append(path: Path, rec: dict) -> None:
+    with path.open("a") as fh:
+        fh.write(json.dumps(rec) + "\n")
+        fh.flush()
+
+
+def _run(name, problem, seed, term, c_ref):
+    planner = make_planner(name)
+    return planner.solve(problem, np.random.default_rng(seed), c_star=c_ref, termination=term,
+                         seed=seed)  # fmt: skip
+
+
+def _record(res, car_problem, reference, limit, **head) -> dict:
+    why = None
+    if res.solved:
+        why = check_path(car_problem, res.poses, res.cost, path_is_free_slow)
+    first = res.first_solution_time_s
+    return {
+        **head,
+        "success": bool(res.success),
+        "solved": bool(res.solved),
+        "time_to_target_s": res.time_s if res.success else limit,
+        "time_s": res.time_s,
+        "first_solution_s": first if first is not None else None,
+        "cost": res.cost if res.solved else None,
+        "cost_ratio": res.cost / reference if (res.solved and reference) else None,
+        "samples": res.samples,
+        "vertices": res.vertices,
+        "invalid": why,
+    }
+
+
+def compare(args) -> None:
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    rows = read_car_set(args.set)[: args.max_problems]
+    log = out / "records.jsonl"
+    _, done = _done(log)
+    (out / "provenance.json").write_text(json.dumps({**stamp(), "set": str(args.set),
+        "planners": args.planners, "epsilon": args.epsilon, "time_limit_s": args.time_limit,
+        "seeds": args.seeds, "command": " ".join(sys.argv)}, indent=2))  # fmt: skip
+    term = Termination(epsilon=args.epsilon, max_samples=MAX_SAMPLES,
+                       time_limit_s=args.time_limit)  # fmt: skip
+    todo = [(i, p, s) for i in range(len(rows)) for s in range(args.seeds) for p in args.planners]
+    todo = [t for t in todo if t not in done]
+    bar = tqdm(todo, desc="car runs", unit="run")
+    for i, name, s in bar:
+        row = rows[i]
+        problem = row.problem(load_map(Path(args.set) / row.map))
+        clear_cspace_cache()
+        t0 = time.perf_counter()
+        build_cspace(problem.map.occupancy, problem.robot.footprint.kernel_params())
+        build = time.perf_counter() - t0
+        seed = int(np.random.SeedSequence(args.seed, spawn_key=(i, s)).generate_state(1)[0])
+        res = _run(name, problem, seed, term, row.c_ref)
+        rec = _record(res, problem, row.c_ref, args.time_limit, problem=i, planner=name,
+                      seed=s, family=row.family, c_ref=row.c_ref, cspace_build_s=build)  # fmt: skip
+        _append(log, rec)
+    table(args)
+
+
+def scaling(args) -> None:
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    log = out / "records.jsonl"
+    _, done = _done(log)
+    term = Termination(epsilon=None, max_samples=MAX_SAMPLES, time_limit_s=args.time_limit)
+    cases = [(side, args.radii[0]) for side in args.sides]  # one car on every side
+    cases += [(256, r) for r in args.radii[1:]]
+    jobs = [(side, r, k, p) for side, r in cases for k in range(args.problems)
+            for p in args.planners]  # fmt: skip
+    bar = tqdm([j for j in jobs if (f"{j[0]}/{j[1]:g}/{j[2]}", j[3], 0) not in done],
+               desc="scaling runs", unit="run")  # fmt: skip
+    for side, r, k, name in bar:
+        cfg = CarSetConfig(side=side, steering=args.steering, turning_radius=r,
+                           footprint="5,2.5,1.5", seed=args.seed)  # fmt: skip
+        cand = draw_candidate(cfg, k)
+        if cand.problem is None:
+            continue
+        problem = cand.problem
+        clear_cspace_cache()
+        t0 = time.perf_counter()
+        build_cspace(problem.map.occupancy, problem.robot.footprint.kernel_params())
+        build = time.perf_counter() - t0
+        res = _run(name, problem, k, term, None)
+        rec = _record(res, problem, None, args.time_limit, problem=f"{side}/{r:g}/{k}",
+                      planner=name, seed=0, family=cand.family, side=side, radius=r,
+                      cspace_build_s=build)  # fmt: skip
+        _append(log, rec)
+    table(args)
+
+
+def _median(xs):
+    xs = [x for x in xs if x is not None]
+    return statistics.median(xs) if xs else math.nan
+
+
+def _geo(xs):
+    xs = [x for x in xs if x is not None and x > 0]
+    return math.exp(sum(map(math.log, xs)) / len(xs)) if xs else math.nan
+
+
+def table(args) -> None:
+    out = Path(args.out)
+    recs, _ = _done(out / "records.jsonl")
+    if not recs:
+        print("no records yet")
+        return
+    planners = list(dict.fromkeys(r["planner"] for r in recs))
+    scaling_run = "side" in recs[0]
+    lines = []
+    if not scaling_run:
+        by = {(r["problem"], r["seed"], r["planner"]): r for r in recs}
+        lines += ["| planner | runs | success | median time to 1.05 c_ref | ratio to "
+                  f"{ANCHOR} (geo. mean) | median cost / c_ref | invalid paths |",
+                  "|---|---:|---:|---:|---:|---:|---:|"]  # fmt: skip
+        for p in planners:
+            rs = [r for r in recs if r["planner"] == p]
+            anchor = [by.get((r["problem"], r["seed"], ANCHOR)) for r in rs]
+            ratios = [r["time_to_target_s"] / a["time_to_target_s"]
+                      for r, a in zip(rs, anchor, strict=True) if a is not None]  # fmt: skip
+            lines.append(
+                f"| {p} | {len(rs)} | {100 * sum(r['success'] for r in rs) / len(rs):.0f} % | "
+                f"{1e3 * _median([r['time_to_target_s'] for r in rs]):.0f} ms | "
+                f"{_geo(ratios):.3f} | {_median([r['cost_ratio'] for r in rs]):.3f} | "
+                f"{sum(r['invalid'] is not None for r in rs)} |"
+            )
+        lines.append("")
+        lines.append(f"C-space build (once per map, not in the times): median "
+                     f"{1e3 * _median([r['cspace_build_s'] for r in recs]):.1f} ms")  # fmt: skip
+    else:
+        lines += ["| side | radius | planner | problems | solved | median first solution | "
+                  "median cost at the limit | C-space build |",
+                  "|---:|---:|---|---:|---:|---:|---:|---:|"]  # fmt: skip
+        keys = sorted({(r["side"], r["radius"]) for r in recs})
+        for side, rad in keys:
+            for p in planners:
+                rs = [r for r in recs if (r["side"], r["radius"], r["planner"]) == (side, rad, p)]
+                if not rs:
+                    continue
+                lines.append(
+                    f"| {side} | {rad:g} | {p} | {len(rs)} | {sum(r['solved'] for r in rs)} | "
+                    f"{1e3 * _median([r['first_solution_s'] for r in rs]):.0f} ms | "
+                    f"{_median([r['cost'] for r in rs]):.1f} | "
+                    f"{1e3 * _median([r['cspace_build_s'] for r in rs]):.0f} ms |"
+                )
+    text = "\n".join(lines) + "\n"
+    (out / "table.md").write_text(text)
+    print(text)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    for name in ("compare", "scaling", "table"):
+        p = sub.add_parser(name)
+        p.add_argument("--out", required=True)
+        p.add_argument("--planners", type=lambda s: s.split(","), default=list(PLANNERS))
+        p.add_argument("--time-limit", type=float, default=2.0)
+        p.add_argument("--seed", type=int, default=0)
+        if name == "compare":
+            p.add_argument("--set", required=True)
+            p.add_argument("--epsilon", type=float, default=0.05)
+            p.add_argument("--seeds", type=int, default=1)
+            p.add_argument("--max-problems", type=int)
+        if name == "scaling":
+            p.add_argument("--sides", type=lambda s: [int(v) for v in s.split(",")],
+                           default=[256, 512, 1024])  # fmt: skip
+            p.add_argument("--radii", type=lambda s: [float(v) for v in s.split(",")],
+                           default=[7.0, 3.5, 14.0])  # fmt: skip
+            p.add_argument("--problems", type=int, default=4)
+            p.add_argument("--steering", default="reeds-shepp")
+    args = ap.parse_args()
+    {"compare": compare, "scaling": scaling, "table": table}[args.cmd](args)
+
+
+if __name__ == "__main__":
+    main()
