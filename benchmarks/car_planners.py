@@ -8,7 +8,9 @@
     footprint checker of ``tests/reference/footprint_slow.py``: its ends, its length along
     the curves equal to the cost, both hard lower bounds, the footprint free along it);
     a violation is counted and reported, never dropped. All planners get the same
-    ``PlannerSpec`` (range ``step``, goal radius, rewire factor), seeds and limits.
+    ``PlannerSpec`` (range ``step``, goal radius, rewire factor, k-nearest), seeds and
+    limits; ``ompl-car-rrt-star@radius`` is OMPL's RRT* with its radius rule instead, its
+    faster mode in these spaces.
     The C-space lookup of our planners is built per map before the clock starts (it is
     a map's one-off preparation, like OMPL's space set-up) and its build time reported
     apart.
@@ -43,12 +45,12 @@ from reference.footprint_slow import path_is_free_slow  # noqa: E402
 from rpnn.evaluation.car_sets import CarSetConfig, check_path, draw_candidate, read_car_set  # noqa: E402
 from rpnn.maps.io import load_map  # noqa: E402
 from rpnn.planners import make_planner  # noqa: E402
-from rpnn.planning import Termination  # noqa: E402
+from rpnn.planning import PlannerSpec, RadiusRule, RRTStarConfig, Termination  # noqa: E402
 from rpnn.planning.cspace import build_cspace, clear_cspace_cache  # noqa: E402
 from rpnn.provenance import stamp  # noqa: E402
 
 PLANNERS = ("car-rrt-star", "car-informed-rrt-star", "car-corridor-rrt-star",
-            "ompl-car-rrt-star", "ompl-car-bit-star")  # fmt: skip
+            "ompl-car-rrt-star", "ompl-car-rrt-star@radius", "ompl-car-bit-star")  # fmt: skip
 ANCHOR = "ompl-car-rrt-star"
 MAX_SAMPLES = 1_000_000  # the time limit ends the runs
 
@@ -71,8 +73,16 @@ def _append(path: Path, rec: dict) -> None:
         fh.flush()
 
 
+def _planner(label: str):
+    """A registry planner; ``NAME@radius``: OMPL's with the radius rule (its faster mode)."""
+    name, _, mode = label.partition("@")
+    if mode == "radius":
+        return make_planner(name, PlannerSpec(rrt=RRTStarConfig(neighbours=RadiusRule())))
+    return make_planner(name)
+
+
 def _run(name, problem, seed, term, c_ref):
-    planner = make_planner(name)
+    planner = _planner(name)
     return planner.solve(problem, np.random.default_rng(seed), c_star=c_ref, termination=term,
                          seed=seed)  # fmt: skip
 

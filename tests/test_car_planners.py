@@ -306,3 +306,11 @@ def test_cli_bad_car_input_is_one_line(tmp_path, capsys, extra, message):
     assert code == 2
     text = capsys.readouterr().err.strip()
     assert message in text and len(text.splitlines()) <= 2
+
+
+def test_the_car_planner_refuses_the_radius_rule():
+    from rpnn.planning import PlannerSpec, RadiusRule, RRTStarConfig
+
+    planner = make_planner("car-rrt-star", PlannerSpec(rrt=RRTStarConfig(neighbours=RadiusRule())))
+    with pytest.raises(ConfigError, match="k nearest under the steering metric"):
+        planner.solve(_problem(False), np.random.default_rng(0))

@@ -40,6 +40,7 @@ from rpnn.maps.poses import CarProblem
 from rpnn.planning import _car_kernel as kernel
 from rpnn.planning._rrt_kernel import new_tree
 from rpnn.planning.cspace import build_cspace
+from rpnn.planning.neighbours import KNearestRule
 from rpnn.planning.result import PlanResult
 from rpnn.planning.rrt_star import RRTStarConfig
 from rpnn.planning.samplers import DEFAULT_BIAS, RegionSampler, Sampler, UniformSampler
@@ -232,6 +233,11 @@ class CarRRTStar:
             )
         term = termination or Termination()
         cfg = self.config
+        if not isinstance(cfg.neighbours, KNearestRule):
+            raise ConfigError(
+                f"planner {self.name!r} takes the k nearest under the steering metric; "
+                "use KNearestRule() (the radius rule is for the point planners)"
+            )
         robot = problem.robot
         kind = st.STEERING_KINDS[robot.steering]
         occ = problem.map.occupancy
