@@ -62,7 +62,10 @@ def test_mixes_name_the_registered_families():
     assert FAMILY_MIXES["cemp"] == CEMP_FAMILIES
     assert FAMILY_MIXES["general"] == GENERAL_FAMILIES
     assert FAMILY_MIXES["all"] == CEMP_FAMILIES + GENERAL_FAMILIES
-    assert set(FAMILY_MIXES["all"]) == set(FAMILIES)
+    # "all" is the general model's training mix (kept as it was trained); parking lots are
+    # for cars alone, in the "car" mix with five of the others
+    assert set(FAMILY_MIXES["all"]) | {"parking"} == set(FAMILIES)
+    assert "parking" in FAMILY_MIXES["car"] and set(FAMILY_MIXES["car"]) <= set(FAMILIES)
     assert set(GENERAL_FAMILIES) == set(FREE_RANGE)
 
 

@@ -16,7 +16,9 @@ below).
 :data:`FAMILIES` holds every family; :data:`FAMILY_MIXES` names sets of them for
 ``rpnn generate --families``: ``cemp`` (the seven CEMP families, in their original order:
 the default, so a CEMP dataset is unchanged), ``general`` (the six families below that
-imitate the maps people plan on) and ``all`` (both). :func:`resolve_families` turns a mix
+imitate the maps people plan on), ``all`` (both: the general model's training mix) and
+``car`` (parking lots with five of the others, for car-like robots; ``parking`` is in no
+other mix). :func:`resolve_families` turns a mix
 name or a comma-separated list of names and mixes into a tuple of family names.
 
 CEMP families (one module each or per small group):
