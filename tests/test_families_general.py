@@ -253,3 +253,18 @@ def test_generate_cli_takes_a_mix_or_a_list(tmp_path):
     manifest = json.loads((out / "manifest.json").read_text())
     assert manifest["families"] == [*GENERAL_FAMILIES, "maze"]
     assert main(["generate", "--out", str(tmp_path / "e"), "--count", "1", "--families", "x"]) == 2
+
+
+def test_parking_lots_have_free_bays_a_car_fits():
+    from rpnn.geometry.footprint import pose_is_free_exact
+    from rpnn.maps.families.parking import bay_poses
+    from rpnn.maps.poses import Footprint
+
+    a = FAMILIES["parking"]((256, 256), np.random.default_rng(4))
+    b = FAMILIES["parking"]((256, 256), np.random.default_rng(4))
+    assert np.array_equal(a, b) and 0.4 <= 1 - a.mean() <= 0.95
+    assert ndimage.label(~a)[1] == 1
+    car = Footprint.rectangle(5.0, 2.5, 1.5).kernel_params()
+    bays = bay_poses(a, 5.0)
+    free = [p for p in bays if pose_is_free_exact(a, car, *p)]
+    assert len(bays) >= 20 and len(free) >= 0.5 * len(bays)
