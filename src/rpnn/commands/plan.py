@@ -73,6 +73,14 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         help="LENGTH,WIDTH[,OFFSET] rectangle or disc:RADIUS[,OFFSET], cells; OFFSET: the "
         "shape's centre ahead of the reference point (3,1.5,0.75)",
     )  # fmt: skip
+    car.add_argument(
+        "--out", help="write the car's path to PATH.csv or PATH.json (schema rpnn-car-path: "
+        "poses with arc length, direction and segment; rpnn.maps.io.car_path)",
+    )  # fmt: skip
+    car.add_argument(
+        "--spacing", type=positive_float, default=0.25,
+        help="arc length between two poses of --out, cells (0.25)",
+    )  # fmt: skip
     p.add_argument(
         "--region",
         help="region mask PNG (white = region), for region planners; a neural planner "
@@ -129,6 +137,8 @@ def run(args: argparse.Namespace) -> int:
     from rpnn.planning import Termination
 
     car = args.robot == "car"
+    if args.out and not car:
+        raise ConfigError("--out writes a car's path (--robot car); for a point robot use --json")
     args.planner = args.planner or ("car-rrt-star" if car else "rrt-star")
     entry = planner_entry(args.planner)
     problem = _car_problem(args) if car else load_problem(
@@ -163,6 +173,8 @@ def run(args: argparse.Namespace) -> int:
             region=result.region if result.region is not None else region, tree=result.tree,
             footprints=_footprints(problem, result) if car else None, title=title, width_in=5.0,
         )  # fmt: skip
+    if args.out:
+        _write_path(args, problem, result)
     if args.json:
         record = result.to_dict()
         record["c_star"] = c_star
@@ -192,6 +204,21 @@ def _car_problem(args: argparse.Namespace):
             raise ConfigError(f"--robot car needs {flag} X,Y,THETA (THETA in radians)")
     robot = CarRobot(args.turning_radius, Footprint.parse(args.footprint), reverse=args.reverse)
     return CarProblem(load_map(args.map), args.start, args.goal, robot)
+
+
+def _write_path(args: argparse.Namespace, problem, result) -> None:
+    from pathlib import Path
+
+    from rpnn.fileio import atomic_write_text
+    from rpnn.maps.io.car_path import car_path_samples, car_path_text
+
+    fmt = Path(args.out).suffix.lower().lstrip(".")
+    if fmt not in ("csv", "json"):
+        raise ConfigError(f"--out takes a .csv or .json file, got {args.out!r}")
+    if not result.solved:
+        raise ConfigError(f"no path found within the budget: nothing written to {args.out}")
+    samples = car_path_samples(result.poses, problem.robot, args.spacing)
+    atomic_write_text(args.out, car_path_text(samples, fmt))
 
 
 def _footprints(problem, result, every: float = 4.0) -> list:

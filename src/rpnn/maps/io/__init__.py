@@ -22,7 +22,13 @@ NumPy ``.npy``
     A bool or 0/1 array of shape ``(H, W)``, ``True``/1 = obstacle. :func:`load_npy` /
     :func:`save_npy`. In :mod:`rpnn.maps.io.npy`.
 
-Every name above is importable from :mod:`rpnn.maps.io` itself.
+A car's path (``rpnn plan --robot car --out path.csv``)
+    Poses along the curves with arc length, direction and segment type, CSV or JSON,
+    schema ``rpnn-car-path`` v1: :func:`~rpnn.maps.io.car_path.car_path_samples`,
+    :func:`~rpnn.maps.io.car_path.car_path_text`, :func:`~rpnn.maps.io.car_path.read_car_path`
+    in :mod:`rpnn.maps.io.car_path` (not re-exported here).
+
+Every name above (but the car path's) is importable from :mod:`rpnn.maps.io` itself.
 
 Front doors
 -----------
