@@ -36,8 +36,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
             "Run every planner on every problem of the map sources with the same seeds and "
             "the exact c* of the oracle. A SOURCE is a Moving AI .map (its .scen beside it) "
             "or .scen file, a folder (of .scen files; of maps with a problems.csv: "
-            "map,start_x,start_y,goal_x,goal_y; or an rpnn dataset, see --split) or "
-            "FAMILY:COUNT (generated CEMP maps of --size). Records are appended to "
+            "map,start_x,start_y,goal_x,goal_y; an rpnn dataset, see --split; or a car "
+            "problem set with a car-problems.csv, whose c_ref stands for c*, benched with "
+            "car planners only) or FAMILY:COUNT (generated CEMP maps of --size). Records "
+            "are appended to "
             "OUT/records.jsonl run by run: rerun the same command to resume; add planners "
             "or seeds to extend a bench."
         ),

@@ -104,6 +104,9 @@ class BenchConfig:
             raise ConfigError(f"unknown planner {unknown[0]!r}; valid: {', '.join(PLANNERS)}")
         if len(set(self.planners)) < len(self.planners):
             raise ConfigError(f"a planner is named twice in {','.join(self.planners)}")
+        from rpnn.evaluation.bench.sources import check_spaces
+
+        check_spaces(self.planners)  # point and car planners never share a bench
         for name in ("seeds", "max_samples", "problems_per_map", "max_maps"):
             value = getattr(self, name)
             if value is not None and value < 1:

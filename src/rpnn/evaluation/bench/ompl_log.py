@@ -15,7 +15,9 @@ The mapping
     Planner Arena lists experiments by name as its "motion planning problems" and treats
     the experiment properties (``problem_index``, ``map_width``, ``map_height``,
     ``c_star``, ``epsilon``, ``max_samples``) as problem parameters it can aggregate over
-    or show separately.
+    or show separately. A car problem's start and goal are SE(2) states ``(x, y, yaw)``
+    (the setup says so, with the robot and where ``c* = c_ref`` came from) and it adds
+    the properties ``turning_radius`` and ``reverse`` (0: Dubins, 1: Reeds–Shepp).
 Run properties
     ``time`` is the *total* time (a neural planner's inference plus planning), which is
     what Planner Arena compares; ``planning time`` and ``inference time`` are apart.
@@ -197,11 +199,28 @@ def _experiment(
         if claim["anytime"]
         else f"stops at cost <= {1 + claim['epsilon']:g} c*"
     )
+    robot = problem.get("robot")
+    if robot is None:
+        ends = f"start {tuple(problem['start'])}, goal {tuple(problem['goal'])} (x, y in cells)"
+        reference = (f"c* = {problem['c_star']!r} (exact, rpnn.oracle)",)
+    else:  # a car: SE(2) states (x, y, yaw), OMPL's Dubins / Reeds-Shepp spaces
+        fp = robot["footprint"]
+        ends = (
+            f"start {tuple(problem['start'])}, goal {tuple(problem['goal'])} "
+            "(SE(2) states x, y in cells, yaw in radians)"
+        )
+        reference = (
+            f"robot: {robot['steering']} steering, turning radius {robot['turning_radius']!r} "
+            f"cells, {fp['kind']} footprint {fp['length']!r} x {fp['width']!r} cells, "
+            f"offset {fp['offset']!r}",
+            f"c* = c_ref = {problem['c_star']!r} (reference cost, from "
+            f"{problem.get('c_ref_source')})",
+        )
     setup = (
         f"rpnn bench problem {problem['id']} from {problem['source']}",
         f"map {problem['map']} ({w} x {h} cells), map group {problem['group']}",
-        f"start {tuple(problem['start'])}, goal {tuple(problem['goal'])} (x, y in cells)",
-        f"c* = {problem['c_star']!r} (exact, rpnn.oracle)",
+        ends,
+        *reference,
         f"each planner {stop} or after {claim['sample_budget']} samples"
         + (f" or {budget:g} s" if budget is not None else ""),
     )
@@ -240,6 +259,14 @@ def _experiment(
             ("c_star", "REAL", _num(problem["c_star"])),
             ("epsilon", "REAL", _num(claim["epsilon"])),
             ("max_samples", "INTEGER", str(claim["sample_budget"])),
+            *(
+                ()
+                if robot is None
+                else (
+                    ("turning_radius", "REAL", _num(robot["turning_radius"])),
+                    ("reverse", "INTEGER", _num(bool(robot["reverse"]))),
+                )
+            ),
         ),
         version=("rpnn", version),
         hostname=socket.gethostname() or "localhost",

@@ -159,6 +159,24 @@ def _budgets(summary: dict, state: dict) -> str:
     return "\n".join(parts)
 
 
+def _is_car(state: dict) -> bool:
+    """Whether the bench's problems are car problems (their identity names a robot)."""
+    return any("robot" in p for p in state["problems"])
+
+
+def _c_star_line(state: dict) -> str:
+    if not _is_car(state):
+        return "c* is the exact optimum (rpnn.oracle)"
+    counts: dict[str, int] = {}
+    for p in state["problems"]:
+        counts[str(p.get("c_ref_source"))] = counts.get(str(p.get("c_ref_source")), 0) + 1
+    sources = ", ".join(f"`{k}` {n}" for k, n in counts.items())
+    return (
+        "Car problems: c* is each problem's reference cost c_ref, the best of long runs of "
+        f"other planners (no exact optimum exists; which run gave it: {sources})"
+    )
+
+
 def render_report(summary: dict, state: dict, prov: dict, figures: dict, extras: list[str]) -> str:
     """The markdown of ``report.md``."""
     claim = state["claim"]
@@ -183,12 +201,15 @@ def render_report(summary: dict, state: dict, prov: dict, figures: dict, extras:
             else ""
         )
         + f"; {len(summary['planners'])} planners × {state['seeds']} seeds; budget {budget}; "
-        f"{mode}. c* is the exact optimum (rpnn.oracle); success = cost ≤ "
+        f"{mode}. {_c_star_line(state)}; success = cost ≤ "
         f"{1 + claim['epsilon']:g} c* within the budget. Times are total times (a neural "
         "planner's inference included), median [IQR].",
         "",
-        f"Oracle time per problem: {_ms(summary['oracle_time_s'])} ms.",
-        "",
+        *(
+            []
+            if _is_car(state)
+            else [f"Oracle time per problem: {_ms(summary['oracle_time_s'])} ms.", ""]
+        ),
         "## All problems",
         "",
         _overall(summary),

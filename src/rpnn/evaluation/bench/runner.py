@@ -74,6 +74,8 @@ RECORDS = "records.jsonl"
 KEY_FIELDS = ("problem", "planner", "run")
 _FORMAT = 1
 _IDENTITY = ("id", "group", "source", "map", "shape", "start", "goal", "map_sha256")
+#: What a car problem's identity adds (:meth:`BenchProblem.meta`).
+_CAR_IDENTITY = ("robot", "c_ref_source")
 
 
 def run_settings(config: BenchConfig) -> RunSettings:
@@ -149,7 +151,10 @@ def _check_claim(state: dict, config: BenchConfig, resolved: Resolved, out: Path
             "--out, or the same settings to resume it"
         )
     now = [p.meta() for p in resolved.problems]
-    then = [{k: p[k] for k in _IDENTITY} for p in state["problems"]]
+    then = [
+        {k: p[k] for k in _IDENTITY + _CAR_IDENTITY if k in p or k in _IDENTITY}
+        for p in state["problems"]
+    ]
     if now != then:
         first = next((a["id"] for a, b in zip(now, then) if a != b), None) or "their number"
         raise ConfigError(
@@ -158,14 +163,19 @@ def _check_claim(state: dict, config: BenchConfig, resolved: Resolved, out: Path
         )
 
 
+def _known(p: BenchProblem) -> dict | None:
+    """A problem's oracle fields where its source knows them: an rpnn dataset's oracle
+    cost and path, a car problem's reference cost ``c_ref`` (no path: none is optimal)."""
+    if p.c_star is None or (p.path_xy is None and not p.is_car):
+        return None
+    path = None if p.path_xy is None else np.asarray(p.path_xy).tolist()
+    return {"c_star": float(p.c_star), "path": path, "oracle_time_s": None,
+            "oracle_expanded": None}  # fmt: skip
+
+
 def _oracles(ex: Executor, problems: list[BenchProblem], handles: list, progress: bool):
     """The oracle fields of every problem, known ones reused."""
-    known = [
-        {"c_star": float(p.c_star), "path": np.asarray(p.path_xy).tolist(),
-         "oracle_time_s": None, "oracle_expanded": None}
-        if p.c_star is not None and p.path_xy is not None else None
-        for p in problems
-    ]  # fmt: skip
+    known = [_known(p) for p in problems]
     jobs = JobList([p.problem for p in problems], (), known)
     found = oracles_of(ex, jobs, range(len(problems)), dict(enumerate(handles)), progress)
     return [found[i] for i in range(len(problems))]

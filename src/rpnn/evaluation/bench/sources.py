@@ -11,7 +11,10 @@ A SOURCE is one of
     An rpnn dataset (a folder with ``manifest.json``): the samples of ``--split``; a
     folder with ``problems.csv`` (columns ``map,start_x,start_y,goal_x,goal_y``, a map
     path relative to the folder in any format of :func:`rpnn.maps.io.load_map`, points in
-    cell units); or a folder of ``.scen`` files (each as above, in name order).
+    cell units); a car problem set (a folder with ``car-problems.csv``,
+    :mod:`rpnn.evaluation.car_sets`: SE(2) poses, a robot per row and its reference cost
+    ``c_ref``, which becomes the problem's ``c*``); or a folder of ``.scen`` files (each as
+    above, in name order).
 ``FAMILY:COUNT``
     ``COUNT`` maps of a map family (:data:`rpnn.maps.families.FAMILIES`, CEMP or
     general) of ``size``, drawn from the master seed.
@@ -22,6 +25,11 @@ Moving AI file is represented; of a family map: sampled). ``max_maps`` keeps the
 maps of each source. A problem whose start or goal is not in free space, or whose goal
 cannot be reached, is skipped and counted (:attr:`Resolved.skipped`); a malformed file or
 a scenario whose map has another size is an error.
+
+A bench plans for one robot: point problems (:class:`~rpnn.maps.grid.PlanningProblem`)
+with the planners whose registry entry has ``space == "r2"``, or car problems
+(:class:`~rpnn.maps.poses.CarProblem`) with those of ``space == "se2"``; sources or
+planners of both are refused (:func:`check_spaces`).
 """
 
 from __future__ import annotations
@@ -39,10 +47,18 @@ import numpy as np
 from rpnn.errors import ConfigError, InvalidMapError, InvalidProblemError, MapFormatError
 from rpnn.evaluation.runs import PARTS
 from rpnn.maps.grid import GridMap, PlanningProblem
+from rpnn.maps.poses import CarProblem
 
 log = logging.getLogger(__name__)
 
-__all__ = ["PROBLEMS_CSV", "BenchProblem", "Resolved", "resolve_sources"]
+__all__ = [
+    "PROBLEMS_CSV",
+    "BenchProblem",
+    "Resolved",
+    "check_spaces",
+    "problem_space",
+    "resolve_sources",
+]
 
 PROBLEMS_CSV = "problems.csv"
 _CSV_COLUMNS = ("map", "start_x", "start_y", "goal_x", "goal_y")
@@ -67,34 +83,54 @@ class BenchProblem:
     source : str
         The SOURCE it came from.
     map_name : str
-    problem : PlanningProblem
+    problem : PlanningProblem or CarProblem
     c_star : float or None
-        The optimal cost when the source knows it (an rpnn dataset's oracle cost).
+        The optimal cost when the source knows it (an rpnn dataset's oracle cost); for a
+        car problem its reference cost ``c_ref`` (always known).
     path_xy : ndarray of shape (N, 2) or None
-        The optimal path when the source knows it.
+        The optimal path when the source knows it (``None`` for a car problem).
+    c_ref_source : str or None
+        A car problem's: which run gave ``c_ref``.
     """
 
     id: str
     group: str
     source: str
     map_name: str
-    problem: PlanningProblem
+    problem: PlanningProblem | CarProblem
     c_star: float | None = None
     path_xy: np.ndarray | None = None
+    c_ref_source: str | None = None
+
+    @property
+    def is_car(self) -> bool:
+        return isinstance(self.problem, CarProblem)
 
     def meta(self) -> dict:
-        """JSON-ready identity of the problem (no arrays but its points)."""
+        """JSON-ready identity of the problem (no arrays but its points or poses).
+
+        A car problem's ``start`` and ``goal`` are poses ``[x, y, theta]``, and it adds
+        ``robot`` (:meth:`CarRobot.describe <rpnn.maps.poses.CarRobot.describe>`) and
+        ``c_ref_source``.
+        """
         occ = self.problem.map.occupancy
-        return {
+        if self.is_car:
+            ends = {"start": list(self.problem.start), "goal": list(self.problem.goal)}
+        else:
+            ends = {"start": list(self.problem.start_xy), "goal": list(self.problem.goal_xy)}
+        out = {
             "id": self.id,
             "group": self.group,
             "source": self.source,
             "map": self.map_name,
             "shape": list(occ.shape),
-            "start": list(self.problem.start_xy),
-            "goal": list(self.problem.goal_xy),
+            **ends,
             "map_sha256": map_digest(occ),
         }
+        if self.is_car:
+            out["robot"] = self.problem.robot.describe()
+            out["c_ref_source"] = self.c_ref_source
+        return out
 
 
 def map_digest(occupancy: np.ndarray) -> str:
@@ -131,8 +167,9 @@ def resolve_sources(config) -> Resolved:
     Raises
     ------
     ConfigError
-        An unknown family, a source that is no file, folder or ``FAMILY:COUNT``, a
-        problem named twice, or no valid problem at all.
+        An unknown family, a source that is no file, folder or ``FAMILY:COUNT``, point and
+        car problems or planners mixed (:func:`check_spaces`), a problem named twice, or
+        no valid problem at all.
     MapFormatError
         A malformed map, scenario or problems file, or a scenario whose map has another
         size.
@@ -144,6 +181,7 @@ def resolve_sources(config) -> Resolved:
                 out.skipped.append(item)
             else:
                 out.problems.append(item)
+    check_spaces(config.planners, out.problems)
     seen: set[str] = set()
     for p in out.problems:
         if p.id in seen:
@@ -158,6 +196,55 @@ def resolve_sources(config) -> Resolved:
             + (f" ({len(out.skipped)} skipped: {out.skipped[0]['message']})" if out.skipped else "")
         )
     return out
+
+
+def problem_space(problem) -> str:
+    """``"se2"`` for a :class:`CarProblem`, else ``"r2"`` (:data:`rpnn.planning.entry.SPACES`)."""
+    return "se2" if isinstance(problem, CarProblem) else "r2"
+
+
+_ROBOT = {"r2": "point-robot", "se2": "car"}
+
+
+def check_spaces(planners, problems=()) -> None:
+    """Refuse a bench that mixes point and car planners, or problems, or plans one robot's
+    problems with the other's planners (one line, :class:`~rpnn.errors.ConfigError`).
+
+    Parameters
+    ----------
+    planners : sequence of str
+        Registry names (asked for ``planner_entry(name).space``).
+    problems : sequence of BenchProblem
+    """
+    from rpnn.planners import planner_entry
+
+    by_space: dict[str, list[str]] = {}
+    for name in planners:
+        by_space.setdefault(planner_entry(name).space, []).append(name)
+    if len(by_space) > 1:
+        raise ConfigError(
+            "--planners mixes "
+            + " and ".join(f"{_ROBOT[k]} planners ({', '.join(v)})" for k, v in by_space.items())
+            + "; a bench plans for one robot: run them in two benches"
+        )
+    kinds: dict[str, str] = {}
+    for p in problems:
+        kinds.setdefault(problem_space(p.problem), p.source)
+    if len(kinds) > 1:
+        raise ConfigError(
+            "--maps mixes "
+            + " and ".join(f"{_ROBOT[k]} problems ({src})" for k, src in kinds.items())
+            + "; a bench plans for one robot: run them in two benches"
+        )
+    if kinds and by_space and set(kinds) != set(by_space):
+        (space, names), (kind, src) = next(iter(by_space.items())), next(iter(kinds.items()))
+        raise ConfigError(
+            f"planners {', '.join(names)} plan for a {_ROBOT[space]}, but {src} holds "
+            f"{_ROBOT[kind]} problems; give "
+            + ("a car problem set (a folder with car-problems.csv)" if space == "se2"
+               else "point problems (a .scen, problems.csv, dataset or FAMILY:COUNT)")
+            + f" or {_ROBOT[kind]} planners"
+        )  # fmt: skip
 
 
 # ------------------------------------------------------------------------ dispatch
@@ -192,17 +279,20 @@ def _expand(source: str, config) -> Iterator:
 
 def _directory(path: Path, source: str, config) -> Iterator:
     from rpnn.data.layout import MANIFEST_FILE
+    from rpnn.evaluation.car_sets import CAR_PROBLEMS_CSV
 
     if (path / MANIFEST_FILE).is_file():
         yield from _dataset(path, source, config)
     elif (path / PROBLEMS_CSV).is_file():
         yield from _problems_csv(path / PROBLEMS_CSV, source, config)
+    elif (path / CAR_PROBLEMS_CSV).is_file():
+        yield from _car_problems_csv(path, source, config)
     else:
         scens = sorted(path.glob("*.scen"))
         if not scens:
             raise ConfigError(
                 f"--maps {source}: the folder holds no manifest.json (rpnn dataset), no "
-                f"{PROBLEMS_CSV} and no .scen files"
+                f"{PROBLEMS_CSV}, no {CAR_PROBLEMS_CSV} (car problem set) and no .scen files"
             )
         for scen in scens[: config.max_maps]:
             yield from _scenario_file(scen, source, config, None)
@@ -319,6 +409,41 @@ def _problems_csv(path: Path, source: str, config) -> Iterator:
                 yield _skip(pid, NOT_FREE, f"{path}: row {i + 2}: {err}")
                 continue
             yield _checked(BenchProblem(pid, Path(map_name).stem, source, map_name, problem))
+
+
+# -------------------------------------------------------------- car-problems.csv
+
+
+def _car_problems_csv(folder: Path, source: str, config) -> Iterator:
+    from rpnn.errors import UnreachableGoalError
+    from rpnn.evaluation.car_sets import CAR_PROBLEMS_CSV, read_car_set
+    from rpnn.maps.io import load_map
+    from rpnn.planning.car import check_car_problem
+
+    path = folder / CAR_PROBLEMS_CSV
+    rows = read_car_set(path)
+    by_map: dict[str, list[int]] = {}
+    for i, row in enumerate(rows):
+        by_map.setdefault(row.map, []).append(i)
+    for map_name, idx in list(by_map.items())[: config.max_maps]:
+        gridmap = load_map(folder / map_name)
+        for i in (idx[k] for k in spread(len(idx), config.problems_per_map)):
+            pid = f"{map_name}#{i}"
+            row = rows[i]
+            try:
+                problem = row.problem(gridmap)
+            except InvalidProblemError as err:
+                yield _skip(pid, NOT_FREE, f"{path}: row {i + 2}: {err}")
+                continue
+            except ConfigError as err:
+                raise MapFormatError(f"{path}: row {i + 2}: {err}") from None
+            try:
+                check_car_problem(problem)
+            except UnreachableGoalError as err:
+                yield _skip(pid, UNREACHABLE, f"{path}: row {i + 2}: {err}")
+                continue
+            yield BenchProblem(pid, row.family or Path(map_name).stem, source, map_name, problem,
+                               c_star=row.c_ref, c_ref_source=row.c_ref_source)  # fmt: skip
 
 
 # ------------------------------------------------------------------- generated, dataset
