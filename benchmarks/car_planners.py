@@ -177,6 +177,40 @@ def _geo(xs):
     return math.exp(sum(map(math.log, xs)) / len(xs)) if xs else math.nan
 
 
+def _trivial(set_dir) -> set:
+    """Problems whose direct steering curve is free (``c_ref`` is then the distance)."""
+    from rpnn.geometry.steering import steering_path
+
+    out = set()
+    for i, row in enumerate(read_car_set(set_dir)):
+        robot = row.robot()
+        direct = steering_path(robot.steering, row.start, row.goal, robot.turning_radius).length
+        if row.c_ref <= direct * (1 + 1e-9):
+            out.add(i)
+    return out
+
+
+def _compare_rows(recs: list[dict], planners: list[str]) -> list[str]:
+    by = {(r["problem"], r["seed"], r["planner"]): r for r in recs}
+    lines = ["| planner | runs | success | median time to 1.05 c_ref | ratio to "
+             f"{ANCHOR} (geo. mean) | median cost / c_ref | invalid paths |",
+             "|---|---:|---:|---:|---:|---:|---:|"]  # fmt: skip
+    for p in planners:
+        rs = [r for r in recs if r["planner"] == p]
+        if not rs:
+            continue
+        anchor = [by.get((r["problem"], r["seed"], ANCHOR)) for r in rs]
+        ratios = [r["time_to_target_s"] / a["time_to_target_s"]
+                  for r, a in zip(rs, anchor, strict=True) if a is not None]  # fmt: skip
+        lines.append(
+            f"| {p} | {len(rs)} | {100 * sum(r['success'] for r in rs) / len(rs):.0f} % | "
+            f"{1e3 * _median([r['time_to_target_s'] for r in rs]):.0f} ms | "
+            f"{_geo(ratios):.3f} | {_median([r['cost_ratio'] for r in rs]):.3f} | "
+            f"{sum(r['invalid'] is not None for r in rs)} |"
+        )
+    return lines
+
+
 def table(args) -> None:
     out = Path(args.out)
     recs, _ = _done(out / "records.jsonl")
@@ -187,22 +221,15 @@ def table(args) -> None:
     scaling_run = "side" in recs[0]
     lines = []
     if not scaling_run:
-        by = {(r["problem"], r["seed"], r["planner"]): r for r in recs}
-        lines += ["| planner | runs | success | median time to 1.05 c_ref | ratio to "
-                  f"{ANCHOR} (geo. mean) | median cost / c_ref | invalid paths |",
-                  "|---|---:|---:|---:|---:|---:|---:|"]  # fmt: skip
-        for p in planners:
-            rs = [r for r in recs if r["planner"] == p]
-            anchor = [by.get((r["problem"], r["seed"], ANCHOR)) for r in rs]
-            ratios = [r["time_to_target_s"] / a["time_to_target_s"]
-                      for r, a in zip(rs, anchor, strict=True) if a is not None]  # fmt: skip
-            lines.append(
-                f"| {p} | {len(rs)} | {100 * sum(r['success'] for r in rs) / len(rs):.0f} % | "
-                f"{1e3 * _median([r['time_to_target_s'] for r in rs]):.0f} ms | "
-                f"{_geo(ratios):.3f} | {_median([r['cost_ratio'] for r in rs]):.3f} | "
-                f"{sum(r['invalid'] is not None for r in rs)} |"
-            )
-        lines.append("")
+        trivial = _trivial(args.set) if getattr(args, "set", None) else set()
+        rest = f"without the {len(trivial)} whose direct curve is free"
+        for subset, title in ((lambda r: True, "all problems"),
+                              (lambda r: r["problem"] not in trivial, rest)):  # fmt: skip
+            if title.startswith("without") and not trivial:
+                continue
+            lines += [f"{title}:", ""]
+            lines += _compare_rows([r for r in recs if subset(r)], planners)
+            lines.append("")
         lines.append(f"C-space build (once per map, not in the times): median "
                      f"{1e3 * _median([r['cspace_build_s'] for r in recs]):.1f} ms")  # fmt: skip
     else:
@@ -232,6 +259,8 @@ def main() -> None:
     for name in ("compare", "scaling", "table"):
         p = sub.add_parser(name)
         p.add_argument("--out", required=True)
+        if name == "table":
+            p.add_argument("--set", help="the compared set (to split off its trivial problems)")
         p.add_argument("--planners", type=lambda s: s.split(","), default=list(PLANNERS))
         p.add_argument("--time-limit", type=float, default=2.0)
         p.add_argument("--seed", type=int, default=0)
