@@ -19,6 +19,8 @@
     first solution, and the cost each planner holds at the time limit.
 ``table``
     Redraw the markdown tables from ``records.jsonl``.
+``figure``
+    One problem of a set: each planner's tree, path and footprints after the same time.
 
 Examples::
 
@@ -253,12 +255,51 @@ def table(args) -> None:
     print(text)
 
 
+def figure(args) -> None:
+    """One problem of a set, each planner's tree, path and footprints after the same time."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    from rpnn.geometry.steering import steering_path
+    from rpnn.viz import render_problem
+
+    row = read_car_set(args.set)[args.index]
+    problem = row.problem(load_map(Path(args.set) / row.map))
+    robot = problem.robot
+    term = Termination(epsilon=None, max_samples=MAX_SAMPLES, time_limit_s=args.time_limit)
+    fig = Figure(figsize=(4.2 * len(args.planners), 4.5), dpi=120)
+    FigureCanvasAgg(fig)
+    build_cspace(problem.map.occupancy, robot.footprint.kernel_params())
+    for k, name in enumerate(args.planners):
+        res = _planner(name).solve(problem, np.random.default_rng(args.seed), termination=term,
+                                   record_tree=True)  # fmt: skip
+        polys = []
+        if res.solved:
+            for a, b in zip(res.poses[:-1], res.poses[1:], strict=True):
+                curve = steering_path(robot.steering, a, b, robot.turning_radius)
+                polys += [robot.footprint.polygon(q) for q in curve.poses(3.0)[:-1]]
+            polys.append(robot.footprint.polygon(res.poses[-1]))
+        ax = fig.add_subplot(1, len(args.planners), k + 1)
+        render_problem(ax, problem, path_xy=res.path_xy if res.solved else None,
+                       tree=res.tree, footprints=polys, path_width=1.2, marker_size=5)  # fmt: skip
+        cost = f"cost {res.cost / row.c_ref:.3f} c_ref" if res.solved else "no path"
+        ax.set_title(f"{name}\n{args.time_limit:g} s: {res.vertices} vertices, {cost}",
+                     fontsize=8)  # fmt: skip
+    fig.subplots_adjust(left=0.01, right=0.99, bottom=0.01, top=0.9, wspace=0.04)
+    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(args.out)
+    print(args.out)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     sub = ap.add_subparsers(dest="cmd", required=True)
-    for name in ("compare", "scaling", "table"):
+    for name in ("compare", "scaling", "table", "figure"):
         p = sub.add_parser(name)
         p.add_argument("--out", required=True)
+        if name == "figure":
+            p.add_argument("--set", required=True)
+            p.add_argument("--index", type=int, default=0)
         if name == "table":
             p.add_argument("--set", help="the compared set (to split off its trivial problems)")
         p.add_argument("--planners", type=lambda s: s.split(","), default=list(PLANNERS))
@@ -277,7 +318,7 @@ def main() -> None:
             p.add_argument("--problems", type=int, default=4)
             p.add_argument("--steering", default="reeds-shepp")
     args = ap.parse_args()
-    {"compare": compare, "scaling": scaling, "table": table}[args.cmd](args)
+    {"compare": compare, "scaling": scaling, "table": table, "figure": figure}[args.cmd](args)
 
 
 if __name__ == "__main__":
