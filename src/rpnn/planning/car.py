@@ -42,7 +42,7 @@ from rpnn.planning._rrt_kernel import new_tree
 from rpnn.planning.cspace import build_cspace
 from rpnn.planning.neighbours import KNearestRule
 from rpnn.planning.result import PlanResult
-from rpnn.planning.rrt_star import RRTStarConfig
+from rpnn.planning.rrt_star import RRTStarConfig, grow
 from rpnn.planning.samplers import DEFAULT_BIAS, RegionSampler, Sampler, UniformSampler
 from rpnn.planning.termination import Termination
 
@@ -264,27 +264,20 @@ class CarRRTStar:
         r, ds = float(robot.turning_radius), float(robot.check_step)
         done = kernel.add_root(tree, theta, occ, fp, cspace.state, start, goal, kind, r,
                                cfg.goal_radius, ds, stop_at)  # fmt: skip
-        first_time = 0.0 if tree.first_solution is not None else None
-        trace_time = [0.0] * tree.trace_len
-        while not done and tree.samples < term.max_samples:
-            n = min(cfg.batch, term.max_samples - tree.samples)
-            xy = draw(rng, n, tree.best_cost)
-            pts = np.column_stack([xy, self.heading.draw(rng, n)])
+
+        def extend(n: int) -> None:
+            pts = np.column_stack([draw(rng, n, tree.best_cost), self.heading.draw(rng, n)])
             kernel.extend(tree, theta, sd, hkey, hid, occ, fp, cspace.state, pts, goal, kind, r,
                           cfg.step, coeff, cfg.goal_radius, ds, stop_at)  # fmt: skip
-            trace_time += [time.perf_counter() - t0] * (tree.trace_len - len(trace_time))
-            if first_time is None and tree.first_solution is not None:
-                first_time = time.perf_counter() - t0
-            done = tree.best_cost <= stop_at
-            if term.time_limit_s is not None and time.perf_counter() - t0 > term.time_limit_s:
-                break
+
+        first_time, trace_time = grow(tree, extend, done, stop_at, term, cfg.batch, t0)
         elapsed = time.perf_counter() - t0
         res = self._result(problem, tree, theta, kind, target, elapsed, first_time, seed)
         extras = {"steering": robot.steering, "turning_radius": r, "cspace_bins": self.bins,
                   "cspace_build_s": cspace_s}  # fmt: skip
         return dataclasses.replace(
             res,
-            trace_time_s=np.asarray(trace_time, dtype=np.float64),
+            trace_time_s=trace_time,
             tree=_tree_chords(tree, theta, kind, r) if record_tree else None,
             extras=extras,
         )

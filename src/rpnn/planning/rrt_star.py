@@ -83,6 +83,31 @@ class RRTStarConfig:
             )
 
 
+def grow(tree, extend, done: bool, stop_at: float, term: Termination, batch: int, t0: float):
+    """Feed ``extend(n)`` batches of at most ``batch`` samples until the tree's best cost
+    reaches ``stop_at``, the sample budget is spent or the time limit passes (the loop of
+    every RRT* of this package, point or car).
+
+    Returns
+    -------
+    first_time : float or None
+        Seconds since ``t0`` when the first solution appeared.
+    trace_time : ndarray of shape (T,), float64
+        The time of each trace point: the end of its batch (the kernels keep no clock).
+    """
+    first_time = 0.0 if tree.first_solution is not None else None
+    trace_time = [0.0] * tree.trace_len
+    while not done and tree.samples < term.max_samples:
+        extend(min(batch, term.max_samples - tree.samples))
+        trace_time += [time.perf_counter() - t0] * (tree.trace_len - len(trace_time))
+        if first_time is None and tree.first_solution is not None:
+            first_time = time.perf_counter() - t0
+        done = tree.best_cost <= stop_at
+        if term.time_limit_s is not None and time.perf_counter() - t0 > term.time_limit_s:
+            break
+    return first_time, np.asarray(trace_time, dtype=np.float64)
+
+
 @dataclass(frozen=True, eq=False)
 class RRTStar:
     """RRT* with a sampler.
@@ -154,25 +179,17 @@ class RRTStar:
         done = kernel.add_root(
             tree, occ, start[0], start[1], goal[0], goal[1], cfg.goal_radius, stop_at
         )
-        first_time = 0.0 if tree.first_solution is not None else None
-        trace_time = [0.0] * tree.trace_len
-        while not done and tree.samples < term.max_samples:
-            n = min(cfg.batch, term.max_samples - tree.samples)
+
+        def extend(n: int) -> None:
             pts = draw(rng, n, tree.best_cost)
             kernel.extend(
                 tree, occ, pts, goal[0], goal[1], cfg.step, rule, coeff, cfg.goal_radius, stop_at
             )
-            # the batch's trace points get its end time (the kernel keeps no clock)
-            new_points = tree.trace_len - len(trace_time)
-            trace_time += [time.perf_counter() - t0] * new_points
-            if first_time is None and tree.first_solution is not None:
-                first_time = time.perf_counter() - t0
-            done = tree.best_cost <= stop_at
-            if term.time_limit_s is not None and time.perf_counter() - t0 > term.time_limit_s:
-                break
+
+        first_time, trace_time = grow(tree, extend, done, stop_at, term, cfg.batch, t0)
         elapsed = time.perf_counter() - t0
         result = self._result(problem, tree, target, elapsed, first_time, record_tree, seed)
-        return dataclasses.replace(result, trace_time_s=np.asarray(trace_time, dtype=np.float64))
+        return dataclasses.replace(result, trace_time_s=trace_time)
 
     def _result(self, problem, tree, target, elapsed, first_time, record_tree, seed):
         best = tree.best_goal
