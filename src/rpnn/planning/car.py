@@ -14,9 +14,10 @@ planner                       position sampler
 ``car-rrt-star``              uniform over free cells
 ``car-informed-rrt-star``     the Euclidean informed ellipse once solved: admissible, since a
                               steering curve is never shorter than the straight segment
-``car-corridor-rrt-star``     with share ``b_h`` the exact point-robot optimal path of the
-                              reference point (the oracle, ~1 ms), widened by the footprint's
-                              reach and half the turning radius; else uniform
+``car-corridor-rrt-star``     the exact point-robot optimal path of the reference point (the
+                              oracle, ~1 ms), widened by the footprint's reach and half the
+                              turning radius, with an adaptive share up to ``b_h``; else the
+                              informed ellipse
 ============================  ==============================================================
 
 The corridor planner is the geometric guidance a learned region has to beat. Its uniform
@@ -40,10 +41,17 @@ from rpnn.maps.poses import CarProblem
 from rpnn.planning import _car_kernel as kernel
 from rpnn.planning._rrt_kernel import new_tree
 from rpnn.planning.cspace import build_cspace
+from rpnn.planning.guided_sampling import AdaptiveShare, GuidedSampler
 from rpnn.planning.neighbours import KNearestRule
 from rpnn.planning.result import PlanResult
 from rpnn.planning.rrt_star import RRTStarConfig, grow
-from rpnn.planning.samplers import DEFAULT_BIAS, RegionSampler, Sampler, UniformSampler
+from rpnn.planning.samplers import (
+    DEFAULT_BIAS,
+    InformedSampler,
+    RegionSampler,
+    Sampler,
+    UniformSampler,
+)
 from rpnn.planning.termination import Termination
 
 __all__ = ["DEFAULT_BINS", "CarRRTStar", "CorridorSampler", "HeadingRule", "check_car_problem"]
@@ -74,12 +82,20 @@ class HeadingRule:
 
 @dataclass(frozen=True)
 class CorridorSampler:
-    """The point-robot optimal path of the reference point, widened, as a region.
+    """The point-robot optimal path of the reference point, widened, as a guide.
+
+    The corridor is sampled as the robust neural planners sample their region
+    (:class:`~rpnn.planning.guided_sampling.GuidedSampler` with
+    :class:`~rpnn.planning.guided_sampling.AdaptiveShare`): batches from the corridor with
+    a share that starts at ``b_h`` and falls while they stop paying, else informed
+    samples. A forward-only car often cannot follow the point path's corners; with a fixed
+    share of 0.9 the corridor planner solved 77 % of the Dubins set within 2 s against
+    plain RRT*'s 97 % (BENCHMARKS.md, "Car-like robots").
 
     Parameters
     ----------
     bias : float
-        Share ``b_h`` of samples drawn in the corridor; the rest is uniform.
+        The corridor's largest share ``b_h`` of the batches, in ``[0, 1)``.
     width : float or None
         Half-width in cells; ``None``: the footprint's reach plus half the turning radius
         (filled in by :meth:`for_robot`).
@@ -102,7 +118,8 @@ class CorridorSampler:
         except UnreachableGoalError:  # the reference point alone cannot: sample uniformly
             return UniformSampler().bind(problem)
         mask = region_mask(problem.map.occupancy, path, max(float(self.width), 0.75))
-        return RegionSampler(mask, self.bias).bind(problem)
+        guide = RegionSampler(mask, 1.0)
+        return GuidedSampler(guide, InformedSampler(), AdaptiveShare(high=self.bias)).bind(problem)
 
 
 def _inflated_components(occ: np.ndarray, radius: float) -> np.ndarray:

@@ -91,7 +91,7 @@ BASE_PLANNERS: dict[str, PlannerEntry] = {
         _car("car-informed-rrt-star", "uniform, then the Euclidean informed ellipse",
              lambda s: InformedSampler(), "Informed RRT* for a car (the ellipse is admissible)"),
         _car("car-corridor-rrt-star",
-             "the point robot's optimal path widened, share b_h, else uniform",
+             "the point robot's optimal path widened, adaptive share up to b_h, else informed",
              lambda s: CorridorSampler(s.bias),
              "car RRT* guided by the exact point-robot path (the oracle): geometric guidance",
              (*RRT_PARAMS, BIAS)),
