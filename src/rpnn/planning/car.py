@@ -54,7 +54,14 @@ from rpnn.planning.samplers import (
 )
 from rpnn.planning.termination import Termination
 
-__all__ = ["DEFAULT_BINS", "CarRRTStar", "CorridorSampler", "HeadingRule", "check_car_problem"]
+__all__ = [
+    "DEFAULT_BINS",
+    "CarRRTStar",
+    "CorridorSampler",
+    "HeadingRule",
+    "check_car_problem",
+    "require_car_problem",
+]
 
 #: Heading bins of the C-space lookup (validity does not depend on it, only speed).
 DEFAULT_BINS = 64
@@ -135,6 +142,16 @@ def _inflated_components(occ: np.ndarray, radius: float) -> np.ndarray:
     keep = dist > radius + 0.5 - math.sqrt(0.5) - 1e-9
     labels, _ = ndimage.label(keep, structure=np.ones((3, 3), dtype=bool))
     return labels
+
+
+def require_car_problem(problem, planner: str) -> None:
+    """Raise :class:`~rpnn.errors.ConfigError` unless ``problem`` is a :class:`CarProblem`
+    (what every car planner says to a point problem)."""
+    if not isinstance(problem, CarProblem):
+        raise ConfigError(
+            f"planner {planner!r} plans for a car: give a CarProblem "
+            "(rpnn plan --robot car ...), not a point problem"
+        )
 
 
 def check_car_problem(problem: CarProblem) -> None:
@@ -243,11 +260,7 @@ class CarRRTStar:
             in ``time_s``: its build on a map and footprint's first run in a process, a
             cache lookup afterwards).
         """
-        if not isinstance(problem, CarProblem):
-            raise ConfigError(
-                f"planner {self.name!r} plans for a car: give a CarProblem "
-                "(rpnn plan --robot car ...), not a point problem"
-            )
+        require_car_problem(problem, self.name)
         term = termination or Termination()
         cfg = self.config
         if not isinstance(cfg.neighbours, KNearestRule):

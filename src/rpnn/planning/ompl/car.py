@@ -94,7 +94,7 @@ import numpy as np
 
 from rpnn.errors import ConfigError
 from rpnn.maps.poses import CarProblem, Footprint
-from rpnn.planning.car import PATH_SPACING, TREE_CHORDS, check_car_problem
+from rpnn.planning.car import PATH_SPACING, TREE_CHORDS, check_car_problem, require_car_problem
 from rpnn.planning.neighbours import KNearestRule
 from rpnn.planning.ompl.adapter import (
     OmplKind,
@@ -521,11 +521,7 @@ class OmplCarPlanner:
         UnreachableGoalError
             When no path can exist (:func:`~rpnn.planning.car.check_car_problem`).
         """
-        if not isinstance(problem, CarProblem):
-            raise ConfigError(
-                f"planner {self.name!r} plans for a car: give a CarProblem "
-                "(rpnn plan --robot car ...), not a point problem"
-            )
+        require_car_problem(problem, self.name)
         check_car_problem(problem)
         term = termination or Termination()
         seed_ompl = ompl_seed(rng)
