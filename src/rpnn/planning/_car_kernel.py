@@ -33,6 +33,8 @@ from numba import njit
 
 from rpnn.geometry import steering as st
 from rpnn.planning import _kdtree
+from rpnn.planning._grid import _pop as heap_pop
+from rpnn.planning._grid import _push as heap_push
 
 # the k-d tree's traversal pieces: the steering-metric query walks the same tree
 from rpnn.planning._kdtree import (
@@ -103,41 +105,6 @@ def _lower_bound(xy, theta, v, px, py, pt, radius):
     return lb * (1.0 - _SLACK) - _SLACK
 
 
-@njit(cache=True, inline="always")
-def _min_push(key, ids, n, k, i):
-    """Push ``(k, i)`` on the min-heap of ``n`` entries; the new size."""
-    j = n
-    key[j] = k
-    ids[j] = i
-    while j > 0:
-        p = (j - 1) // 2
-        if key[p] <= key[j]:
-            break
-        key[p], key[j] = key[j], key[p]
-        ids[p], ids[j] = ids[j], ids[p]
-        j = p
-    return n + 1
-
-
-@njit(cache=True, inline="always")
-def _min_pop(key, ids, n):
-    """Drop the smallest entry of the min-heap of ``n`` entries; the new size."""
-    n -= 1
-    key[0] = key[n]
-    ids[0] = ids[n]
-    j = 0
-    while True:
-        small = j
-        for c in (2 * j + 1, 2 * j + 2):
-            if c < n and key[c] < key[small]:
-                small = c
-        if small == j:
-            return n
-        key[small], key[j] = key[j], key[small]
-        ids[small], ids[j] = ids[j], ids[small]
-        j = small
-
-
 @njit(cache=True)
 def k_nearest(xy, theta, kind, radius, px, py, pt, kmax, max_d, near, near_d, hkey, hid,
               box, node, split, next_point, n_nodes, q_stack, q_bound):  # fmt: skip
@@ -156,11 +123,9 @@ def k_nearest(xy, theta, kind, radius, px, py, pt, kmax, max_d, near, near_d, hk
     ``-u - 1``.
     """
     k = 0
-    n = _min_push(hkey, hid, 0, 0.0, -1)
+    n = heap_push(hkey, hid, 0, 0.0, -1)
     while n > 0:
-        key = hkey[0]
-        item = hid[0]
-        n = _min_pop(hkey, hid, n)
+        key, item, n = heap_pop(hkey, hid, n)
         lim = near_d[0] if k == kmax else max_d
         if key > lim:
             break
@@ -180,13 +145,13 @@ def k_nearest(xy, theta, kind, radius, px, py, pt, kmax, max_d, near, near_d, hk
             for w in (c, c + 1):
                 bound = np.sqrt(_box_d2(box, w, px, py)) * (1.0 - _SLACK) - _SLACK
                 if bound <= lim:
-                    n = _min_push(hkey, hid, n, bound, -w - 1)
+                    n = heap_push(hkey, hid, n, bound, -w - 1)
             continue
         v = node[u, _HEAD]
         while v >= 0:
             bound = _lower_bound(xy, theta, v, px, py, pt, radius)
             if bound <= lim:
-                n = _min_push(hkey, hid, n, bound, v)
+                n = heap_push(hkey, hid, n, bound, v)
             v = next_point[v]
     return k
 
