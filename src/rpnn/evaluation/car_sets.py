@@ -483,18 +483,6 @@ def draw_candidate(config: CarSetConfig, index: int) -> Candidate:
 # ------------------------------------------------------------------------ checks
 
 
-def curve_poses(poses: np.ndarray, robot: CarRobot) -> np.ndarray:
-    """The poses along the steering curves through ``poses``, at most the robot's check
-    step apart (each curve's ends included): ndarray of shape (N, 3)."""
-    from rpnn.geometry.steering import steering_path
-
-    ds = robot.check_step
-    parts = [np.asarray(poses[:1], dtype=np.float64)]
-    for a, b in zip(poses[:-1], poses[1:], strict=True):
-        parts.append(steering_path(robot.steering, a, b, robot.turning_radius).poses(ds)[1:])
-    return np.concatenate(parts)
-
-
 def check_path(
     problem: CarProblem,
     poses,
@@ -543,7 +531,7 @@ def check_path(
         point_optimum = _point_optimum(problem)
     if point_optimum is not None and cost < point_optimum * (1 - 1e-9):
         return f"cost {cost!r} below the point-robot optimum {point_optimum!r}"
-    dense = curve_poses(poses, robot)
+    dense = robot.curve_poses(poses)
     occ = problem.map.occupancy
     fp = robot.footprint.kernel_params()
     if path_is_free is None:

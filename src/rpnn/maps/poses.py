@@ -253,6 +253,49 @@ class CarRobot:
         """Arc length between collision checks (:meth:`Footprint.check_step`)."""
         return self.footprint.check_step(self.turning_radius)
 
+    def curve_poses(self, poses, ds: float | None = None) -> np.ndarray:
+        """The poses along the steering curves through ``poses``.
+
+        Parameters
+        ----------
+        poses : array_like of shape (N, 3)
+            Waypoints ``(x, y, theta)``, consecutive ones joined by this robot's shortest
+            steering curve (a planner's ``PlanResult.poses``).
+        ds : float, optional
+            Largest arc length between two returned poses (default :attr:`check_step`,
+            the spacing every collision check of the planners uses).
+
+        Returns
+        -------
+        ndarray of shape (M, 3)
+            Each curve's ends included, the first waypoint once.
+        """
+        from rpnn.geometry.steering import steering_path
+
+        poses = np.asarray(poses, dtype=np.float64).reshape(-1, 3)
+        ds = self.check_step if ds is None else float(ds)
+        parts = [poses[:1]]
+        for a, b in zip(poses[:-1], poses[1:], strict=True):
+            parts.append(steering_path(self.steering, a, b, self.turning_radius).poses(ds)[1:])
+        return np.concatenate(parts)
+
+    def footprints_along(self, poses, every: float = 4.0) -> list[np.ndarray]:
+        """The footprint's outline about every ``every`` cells of arc length along a path.
+
+        Parameters
+        ----------
+        poses : array_like of shape (N, 3)
+            Waypoints, as in :meth:`curve_poses`.
+        every : float
+            Arc length between two drawn footprints, cells.
+
+        Returns
+        -------
+        list of ndarray of shape (K, 2)
+            Polygons (:meth:`Footprint.polygon`), the goal pose's last, for drawing.
+        """
+        return [self.footprint.polygon(q) for q in self.curve_poses(poses, every)]
+
     def describe(self) -> dict:
         """JSON-ready values."""
         return {"kind": "car", "turning_radius": self.turning_radius, "reverse": self.reverse,
