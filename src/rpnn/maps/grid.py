@@ -2,7 +2,9 @@
 
 A :class:`GridMap` is an immutable bool occupancy grid of shape ``(H, W)`` (``True`` =
 obstacle, ``[row, col]``, origin top-left). A :class:`PlanningProblem` adds a start and a
-goal as continuous ``(x, y)`` points in cell units (see :mod:`rpnn.geometry`).
+goal as continuous ``(x, y)`` points in cell units (see :mod:`rpnn.geometry`). A map read
+from a ROS ``map_server`` YAML also knows where it lies in the world
+(:attr:`GridMap.frame`, a :class:`~rpnn.maps.frame.MetricFrame`).
 """
 
 from __future__ import annotations
@@ -14,6 +16,7 @@ import numpy as np
 from rpnn.errors import InvalidMapError, InvalidProblemError, UnreachableGoalError
 from rpnn.geometry.cells import label_components
 from rpnn.geometry.collision import point_is_free
+from rpnn.maps.frame import MetricFrame
 
 
 @dataclass(frozen=True, eq=False)
@@ -24,6 +27,11 @@ class GridMap:
     ----------
     occupancy : array_like of shape (H, W), bool
         ``True`` where a cell is an obstacle. Copied and made read-only. Any ``H, W >= 2``.
+    frame : MetricFrame, optional
+        Metres per cell and the world pose of the lower-left corner (a ROS map's
+        ``resolution`` and ``origin``); its ``height`` must be ``H``. ``None`` (the
+        default): the map is in cells only. The frame takes no part in equality or
+        hashing: two maps with the same cells are the same planning map wherever they lie.
 
     Examples
     --------
@@ -34,6 +42,7 @@ class GridMap:
     """
 
     occupancy: np.ndarray
+    frame: MetricFrame | None = field(default=None, compare=False)
     _components: np.ndarray | None = field(default=None, init=False, repr=False, compare=False)
     _free_rc: np.ndarray | None = field(default=None, init=False, repr=False, compare=False)
 
@@ -58,6 +67,16 @@ class GridMap:
         occ = np.ascontiguousarray(occ, dtype=np.bool_).copy()
         occ.setflags(write=False)
         object.__setattr__(self, "occupancy", occ)
+        if self.frame is not None:
+            if not isinstance(self.frame, MetricFrame):
+                raise InvalidMapError(
+                    f"frame must be a MetricFrame or None, got {type(self.frame).__name__}"
+                )
+            if self.frame.height != occ.shape[0]:
+                raise InvalidMapError(
+                    f"the frame's height {self.frame.height} is not the map's {occ.shape[0]} "
+                    "rows; build it with MetricFrame(resolution, height=H, ...)"
+                )
 
     @property
     def shape(self) -> tuple[int, int]:
