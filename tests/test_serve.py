@@ -69,7 +69,8 @@ def error_of(response, status: int, kind: str) -> str:
 
 def test_registries_are_listed_from_the_library(client):
     planners = client.get("/api/planners").json()
-    assert [p["name"] for p in planners] == [n for n, e in PLANNERS.items() if e.space == "r2"]
+    assert [p["name"] for p in planners] == list(PLANNERS)
+    assert {p["name"]: p["space"] for p in planners}["rrt-star"] == "r2"
     assert {p["name"]: p["neural"] for p in planners}["rpnn-rrt-star"] is True
     assert client.get("/api/families").json() == list(FAMILIES)
     assert client.get("/api/limits").json()["max_side"] == 128

@@ -139,6 +139,21 @@ JSON_VALUES = st.recursive(
     max_leaves=12,
 )
 ENDPOINTS = ["/api/plan", "/api/oracle", "/api/predict", "/api/maps/generate", "/api/problem.png"]
+CAR_BODY = {
+    "problem": {
+        "map": GOOD_BODY["problem"]["map"],
+        "start": [2.5, 13.5, 0.0],
+        "goal": [13.5, 13.5, 3.0],
+        "robot": {
+            "kind": "car",
+            "turning_radius": 2.0,
+            "reverse": True,
+            "footprint": "1.5,0.8,0.3",
+        },
+    },
+    "planner": "car-rrt-star",
+    "max_samples": 50,
+}
 
 
 @FUZZ
@@ -148,7 +163,10 @@ def test_endpoints_take_any_json(client, path, body):
 
 
 @FUZZ
-@given(path=st.sampled_from(ENDPOINTS), body=mutated(json.dumps(GOOD_BODY).encode()))
+@given(
+    path=st.sampled_from(ENDPOINTS),
+    body=st.one_of(mutated(json.dumps(GOOD_BODY).encode()), mutated(json.dumps(CAR_BODY).encode())),
+)
 def test_endpoints_take_truncated_and_mutated_bodies(client, path, body):
     assert_answer(client.post(path, content=body, headers={"content-type": "application/json"}))
 
@@ -170,19 +188,52 @@ def test_endpoints_take_truncated_and_mutated_bodies(client, path, body):
             "height",
             "width",
             "bits",
+            "robot",
+            "kind",
+            "turning_radius",
+            "reverse",
+            "footprint",
         ]
     ),
     value=JSON_VALUES,
+    car=st.booleans(),
 )
-def test_plan_takes_any_field_value(client, field, value):
-    body = json.loads(json.dumps(GOOD_BODY))
-    if field in ("start", "goal"):
+def test_plan_takes_any_field_value(client, field, value, car):
+    body = json.loads(json.dumps(CAR_BODY if car else GOOD_BODY))
+    if field in ("start", "goal", "robot"):
         body["problem"][field] = value
     elif field in ("height", "width", "bits"):
         body["problem"]["map"][field] = value
+    elif field in ("kind", "turning_radius", "reverse", "footprint"):
+        body["problem"].setdefault("robot", {"kind": "car"})[field] = value
     else:
         body[field] = value
     assert_answer(client.post("/api/plan", content=json.dumps(body).encode()))  # inf as Infinity
+
+
+FOOTPRINT_VALUES = st.one_of(
+    st.text(max_size=20),
+    st.fixed_dictionaries(
+        {"kind": st.sampled_from(["rectangle", "disc"])},
+        optional={
+            k: st.one_of(st.floats(), st.integers(-10, 10), st.none())
+            for k in ("length", "width", "radius", "offset")
+        },
+    ),
+)
+
+
+@FUZZ
+@given(
+    footprint=FOOTPRINT_VALUES,
+    radius=st.one_of(st.floats(), st.integers(-3, 100)),
+    pose=st.lists(st.floats(-1e3, 1e3), min_size=2, max_size=4),
+)
+def test_car_plan_takes_any_robot_and_pose(client, footprint, radius, pose):
+    body = json.loads(json.dumps(CAR_BODY))
+    body["problem"]["robot"].update(footprint=footprint, turning_radius=radius)
+    body["problem"]["start"] = pose
+    assert_answer(client.post("/api/plan", content=json.dumps(body).encode()))
 
 
 @FUZZ

@@ -10,11 +10,21 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from rpnn.planning.samplers import DEFAULT_BIAS
 
-__all__ = ["GenerateIn", "MapIn", "OracleIn", "PlanIn", "PredictIn", "ProblemIn"]
+__all__ = [
+    "FootprintIn",
+    "GenerateIn",
+    "MapIn",
+    "OracleIn",
+    "PlanIn",
+    "PredictIn",
+    "ProblemIn",
+    "RobotIn",
+]
 
 _SIDE = Field(ge=2, le=1 << 16)
 _Coord = Annotated[float, Field(allow_inf_nan=False)]
 _Point = tuple[_Coord, _Coord]
+_Pose = tuple[_Coord, _Coord, _Coord]
 
 
 class _Strict(BaseModel):
@@ -30,12 +40,41 @@ class MapIn(_Strict):
     bits: str
 
 
+class FootprintIn(_Strict):
+    """A car's footprint around its reference point (the rear axle), in cells: a
+    rectangle (``length`` along the heading, ``width`` across it) or a disc (``radius``,
+    or ``length == width`` = its diameter), whose centre lies ``offset`` ahead of the
+    reference point (:class:`rpnn.maps.poses.Footprint`). Ranges are checked by the
+    library (a 400 that says how to fix them)."""
+
+    kind: Literal["rectangle", "disc"] = "rectangle"
+    length: _Coord | None = None
+    width: _Coord | None = None
+    radius: _Coord | None = None
+    offset: _Coord = 0.0
+
+
+class RobotIn(_Strict):
+    """What plans: ``"point"`` (the default) or ``"car"`` with a ``turning_radius`` (cells,
+    > 0), ``reverse`` (``true``: Reeds–Shepp, forward and reverse; ``false``: Dubins) and
+    a ``footprint``: an object, or the CLI's text (``"L,W[,OFFSET]"``, ``"disc:R[,OFFSET]"``;
+    default ``"3,1.5,0.75"``, ``rpnn plan --footprint``)."""
+
+    kind: Literal["point", "car"] = "point"
+    turning_radius: _Coord | None = None
+    reverse: bool = False
+    footprint: FootprintIn | Annotated[str, Field(max_length=64)] | None = None
+
+
 class ProblemIn(_Strict):
-    """A map with a start and a goal ``(x, y)`` in cell units (origin top-left)."""
+    """A map with a start and a goal in cell units (origin top-left): points ``(x, y)``
+    for a point robot, poses ``(x, y, theta)`` for a car (``theta`` in radians from
+    ``+x`` towards ``+y``, i.e. clockwise on the image)."""
 
     map: MapIn
-    start: _Point
-    goal: _Point
+    start: _Point | _Pose
+    goal: _Point | _Pose
+    robot: RobotIn | None = Field(default=None, description="absent: a point robot")
 
 
 class PlanIn(_Strict):
@@ -50,9 +89,13 @@ class PlanIn(_Strict):
     time_limit: float | None = Field(default=None, gt=0.0, allow_inf_nan=False)
     c_star: float | None = Field(
         default=None, gt=0.0, allow_inf_nan=False,
-        description="optimal cost if known (from /api/oracle); computed when absent",
+        description="optimal cost if known (from /api/oracle); computed when absent. A car "
+        "has no exact optimum: give its reference cost c_ref, or none to run the budget",
     )  # fmt: skip
-    tree: bool = Field(default=True, description="return the tree's edges")
+    tree: bool = Field(
+        default=True,
+        description="return the tree's edges (a car's as chords of its curves, see tree_chords)",
+    )
     guidance: Literal["auto", "sync", "async"] = Field(
         default="auto",
         description="a neural planner's guidance mode: 'sync' plans once the region is "
@@ -80,9 +123,11 @@ class OracleIn(_Strict):
 
 
 class GenerateIn(_Strict):
-    """A map of a family of :data:`rpnn.maps.families.FAMILIES` with a sampled problem."""
+    """A map of a family of :data:`rpnn.maps.families.FAMILIES` with a sampled problem
+    (start and goal poses where this car fits, when ``robot`` is a car)."""
 
     family: str
     height: int = Field(default=128, ge=2, le=1 << 16)
     width: int = Field(default=128, ge=2, le=1 << 16)
     seed: int = Field(default=0, ge=0, le=2**63 - 1)
+    robot: RobotIn | None = Field(default=None, description="absent: a point robot")

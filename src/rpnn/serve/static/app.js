@@ -1,11 +1,12 @@
-// The rpnn planning page: a map, a start and a goal, one or two planners side by side.
+// The rpnn planning page: a map, a start and a goal, one or two planners side by side,
+// for a point robot or a car (poses: press at the position, drag towards the heading).
 // Plain JavaScript against the JSON API of rpnn serve (documented at /api).
 "use strict";
 
 const COLORS = {
   free: [255, 255, 255], obstacle: [20, 20, 20], heat: [255, 140, 0],
   tree: "rgba(70, 110, 200, 0.55)", path: "#e6007e", optimal: "#1a9e3a",
-  start: "#e02020", goal: "#1f3fe0",
+  start: "#e02020", goal: "#1f3fe0", footprint: "#e07000",
 };
 const DISPLAY_PX = 448;  // canvas side on the page (CSS pixels)
 
@@ -15,10 +16,20 @@ const DISPLAY_PX = 448;  // canvas side on the page (CSS pixels)
 // fraction of the samples; tests/test_serve_browser.py checks it against the library.
 const EXAMPLE = { family: "city", width: 128, height: 128, seed: 5,
                   planners: ["rrt-star", "rpnn-rrt-star"] };
+// The "Car example" button: a parking lot, a forward-only car of the library's default
+// footprint (rpnn plan --footprint), start and goal poses from the generate endpoint (the
+// goal a free bay), and two car planners run; tests/test_serve.py checks both solve it.
+const CAR_EXAMPLE = { family: "parking", width: 128, height: 128, seed: 0,
+                      robot: { kind: "car", turning_radius: 4, reverse: false,
+                               footprint: { kind: "rectangle", length: 3, width: 1.5, offset: 0.75 } },
+                      planners: ["car-rrt-star", "car-corridor-rrt-star"] };
+const DRAG_CELLS = 0.75;  // a press that moves less than this is a click (keeps the heading)
 
 const state = {
   width: 0, height: 0, occ: null,  // occ: Uint8Array (H * W), 1 = obstacle, row-major
   start: null, goal: null,         // [x, y] in cell units
+  theta: { start: 0, goal: 0 },    // a car's headings (radians from +x towards +y)
+  placing: null,                   // a pose being placed: { which, at: [x, y], dragged }
   cStar: null, optimal: null,      // from /api/oracle
   results: [null, null],           // /api/plan answers per view
   heat: [null, null],              // Float32Array (H * W) of region probabilities
@@ -29,6 +40,7 @@ const state = {
 };
 window.rpnnState = state;  // for the browser test and the curious
 window.rpnnExample = EXAMPLE;
+window.rpnnCarExample = CAR_EXAMPLE;
 
 const $ = (id) => document.getElementById(id);
 
@@ -88,9 +100,45 @@ function unpackBits(m) {
   return occ;
 }
 
-function problemJSON() {
+function isCar() { return document.querySelector("input[name=robot]:checked").value === "car"; }
+
+// The robot of the form, as the API takes it (robot: {kind: "car", ...}).
+function robotJSON() {
+  if (!isCar()) return { kind: "point" };
+  const fp = $("fp-kind").value === "disc"
+    ? { kind: "disc", radius: floatValue("fp-radius"), offset: floatValue("fp-offset") }
+    : { kind: "rectangle", length: floatValue("fp-length"), width: floatValue("fp-width"),
+        offset: floatValue("fp-offset") };
+  return { kind: "car", turning_radius: floatValue("car-radius"), reverse: $("car-reverse").checked,
+           footprint: fp };
+}
+
+function setRobot(robot) {
+  const car = robot.kind === "car";
+  document.querySelector(`input[name=robot][value=${car ? "car" : "point"}]`).checked = true;
+  if (car) {
+    $("car-radius").value = String(robot.turning_radius);
+    $("car-reverse").checked = Boolean(robot.reverse);
+    const fp = robot.footprint;
+    $("fp-kind").value = fp.kind;
+    $("fp-offset").value = String(fp.offset || 0);
+    if (fp.kind === "disc") $("fp-radius").value = String(fp.radius !== undefined ? fp.radius : fp.length / 2);
+    else { $("fp-length").value = String(fp.length); $("fp-width").value = String(fp.width); }
+  }
+  robotChanged();
+}
+
+// The point problem: the car's reference points without headings (the oracle, the PNG).
+function pointProblemJSON() {
   if (!state.start || !state.goal) throw new Error("place a start and a goal on the map first (click it)");
   return { map: packMap(), start: state.start, goal: state.goal };
+}
+
+function problemJSON() {
+  const problem = pointProblemJSON();
+  if (!isCar()) return problem;
+  return { ...problem, start: [...state.start, state.theta.start], goal: [...state.goal, state.theta.goal],
+           robot: robotJSON() };
 }
 
 // ------------------------------------------------------------------------ the state
@@ -102,9 +150,12 @@ function clearResults() {
   renderPanel();
 }
 
+// start and goal: [x, y], [x, y, theta] (a car's pose: its heading is kept) or null.
 function setMap(m, start, goal) {
   state.width = m.width; state.height = m.height; state.occ = unpackBits(m);
-  state.start = start; state.goal = goal;
+  state.start = start && start.slice(0, 2); state.goal = goal && goal.slice(0, 2);
+  if (start && start.length === 3) state.theta.start = start[2];
+  if (goal && goal.length === 3) state.theta.goal = goal[2];
   $("intro").hidden = true;
   const scale = Math.max(1, Math.floor(DISPLAY_PX / Math.max(m.width, m.height)));
   for (const k of [0, 1]) {
@@ -158,6 +209,65 @@ function marker(ctx, p, color, radius) {
   ctx.beginPath(); ctx.arc(p[0], p[1], radius, 0, 2 * Math.PI); ctx.fill(); ctx.stroke();
 }
 
+// The footprint's outline at a pose, in cells (Footprint.polygon of rpnn.maps.poses): a
+// rectangle from `back` behind to `front` ahead of the reference point, or a disc whose
+// centre lies `offset` ahead.
+function outline(ctx, fp, pose, s) {
+  const [x, y, th] = pose, c = Math.cos(th), si = Math.sin(th);
+  ctx.beginPath();
+  if (fp.kind === "disc") {
+    const r = fp.radius !== undefined ? fp.radius : fp.length / 2;
+    ctx.arc((x + fp.offset * c) * s, (y + fp.offset * si) * s, r * s, 0, 2 * Math.PI);
+  } else {
+    const front = fp.offset + fp.length / 2, back = fp.length / 2 - fp.offset, hw = fp.width / 2;
+    const corners = [[front, -hw], [front, hw], [-back, hw], [-back, -hw]];
+    corners.forEach(([u, v], i) => {
+      const px = (x + u * c - v * si) * s, py = (y + u * si + v * c) * s;
+      if (i === 0) ctx.moveTo(px, py); else ctx.lineTo(px, py);
+    });
+    ctx.closePath();
+  }
+  ctx.stroke();
+}
+
+function arrow(ctx, p, th, length, color) {
+  const tip = [p[0] + length * Math.cos(th), p[1] + length * Math.sin(th)];
+  const head = Math.min(10, 0.4 * length);
+  ctx.save();
+  ctx.strokeStyle = color; ctx.fillStyle = color; ctx.lineWidth = 2.5; ctx.lineCap = "round";
+  ctx.beginPath(); ctx.moveTo(p[0], p[1]); ctx.lineTo(tip[0], tip[1]); ctx.stroke();
+  ctx.beginPath(); ctx.moveTo(tip[0], tip[1]);
+  for (const side of [-1, 1]) {
+    const a = th + Math.PI + side * 0.45;
+    ctx.lineTo(tip[0] + head * Math.cos(a), tip[1] + head * Math.sin(a));
+  }
+  ctx.closePath(); ctx.fill();
+  ctx.restore();
+}
+
+// A car's path: forward parts solid, reverse parts dashed; over it the footprint every
+// `every` cells of arc length (and at the goal).
+function carPath(ctx, cp, fp, s, showPath, showFootprints) {
+  const every = Math.max(4, 2.2 * Math.max(fp.length, fp.width));
+  if (showPath) {
+    let run = [cp.poses[0]];
+    for (let i = 1; i < cp.poses.length; i++) {
+      run.push(cp.poses[i]);
+      if (i === cp.poses.length - 1 || cp.direction[i + 1] !== cp.direction[i]) {
+        polyline(ctx, run.map((q) => [q[0] * s, q[1] * s]), COLORS.path, 2.5, cp.direction[i] < 0 ? [6, 4] : []);
+        run = [cp.poses[i]];
+      }
+    }
+  }
+  if (!showFootprints) return;
+  ctx.save(); ctx.strokeStyle = COLORS.footprint; ctx.lineWidth = 1.5; ctx.lineJoin = "round";
+  let last = -Infinity;
+  cp.poses.forEach((q, i) => {
+    if (cp.s[i] - last >= every || i === cp.poses.length - 1) { outline(ctx, fp, q, s); last = cp.s[i]; }
+  });
+  ctx.restore();
+}
+
 function draw() {
   if (!state.occ) return;
   const mapImg = cellImage((i) => state.occ[i] ? [...COLORS.obstacle, 255] : [...COLORS.free, 255]);
@@ -186,8 +296,24 @@ function drawView(k, mapImg) {
     ctx.restore();
   }
   if (state.optimal && $("show-optimal").checked) polyline(ctx, toPx(state.optimal), COLORS.optimal, 2, [6, 4]);
-  if (res && res.path.length && $("show-path").checked) polyline(ctx, toPx(res.path), COLORS.path, 3);
-  const r = Math.max(6, 1.2 * s);
+  const car = res && res.car_path;
+  if (car) carPath(ctx, res.car_path, res.robot.footprint, s, $("show-path").checked, $("show-footprints").checked);
+  else if (res && res.path.length && $("show-path").checked) polyline(ctx, toPx(res.path), COLORS.path, 3);
+  let r = Math.max(6, 1.2 * s);
+  if (isCar()) {
+    r = Math.max(3.5, 0.5 * s);  // small enough to leave the footprint and heading visible
+    const fp = robotJSON().footprint;
+    const length = Math.max(3, 1.3 * (fp.length || 2 * fp.radius || 0)) * s;
+    for (const which of ["start", "goal"]) {
+      const p = state[which];
+      if (!p) continue;
+      const pose = [p[0], p[1], state.theta[which]];
+      if ($("show-footprints").checked && Number.isFinite(fp.offset)) {
+        ctx.save(); ctx.strokeStyle = COLORS[which]; ctx.lineWidth = 2; outline(ctx, fp, pose, s); ctx.restore();
+      }
+      arrow(ctx, toPx([p])[0], state.theta[which], Math.max(length, 18), COLORS[which]);
+    }
+  }
   marker(ctx, state.start && toPx([state.start])[0], COLORS.start, r);
   marker(ctx, state.goal && toPx([state.goal])[0], COLORS.goal, r);
 }
@@ -219,11 +345,25 @@ function onPointer(ev) {
   const p = cellPoint(ev, canvas);
   const t = tool();
   if (ev.type === "pointerdown") { $("intro").hidden = true; state.mapTicket += 1; }  // an edit
+  // Start and goal: the press places the position (a cell centre), a drag from it sets a
+  // car's heading (a plain click keeps the one it had); the tool moves on when released.
   if (ev.type === "pointerdown" && (t === "start" || t === "goal")) {
-    const snapped = [Math.floor(p[0]) + 0.5, Math.floor(p[1]) + 0.5];  // a cell centre
+    const snapped = [Math.floor(p[0]) + 0.5, Math.floor(p[1]) + 0.5];
     state[t] = snapped;
-    if (t === "start") document.querySelector("input[name=tool][value=goal]").checked = true;
+    state.placing = { which: t, at: snapped };
+    canvas.setPointerCapture(ev.pointerId);
     clearResults(); draw();
+    return;
+  }
+  if (state.placing) {
+    const { which, at } = state.placing;
+    const dx = p[0] - at[0], dy = p[1] - at[1];
+    if (Math.hypot(dx, dy) >= DRAG_CELLS) { state.theta[which] = Math.atan2(dy, dx); draw(); }
+    if (ev.type === "pointerup") {
+      state.placing = null;
+      if (which === "start") document.querySelector("input[name=tool][value=goal]").checked = true;
+      clearResults(); draw();
+    }
     return;
   }
   if (t !== "draw" && t !== "erase") return;
@@ -247,6 +387,9 @@ function verdict(res) {
     return { text: `no path within the budget (${samples})`, kind: "none" };
   }
   const cost = `cost ${res.cost.toFixed(2)}`;
+  if ((res.c_star === null || res.c_star === undefined) && res.robot && res.robot.kind === "car") {
+    return { text: `path found (${cost}, ${res.samples} samples; a car has no exact c*)`, kind: "met" };
+  }
   if (res.c_star === null || res.c_star === undefined) {
     return { text: `path found (${cost}; no c* to compare with)`, kind: "above" };
   }
@@ -291,7 +434,9 @@ function renderPanel() {
     const name = res ? res.planner + given : (k === 0 ? "A" : "B");
     $("col-" + k).textContent = name; $("title-" + k).textContent = name;
   }
-  $("c-star").textContent = state.cStar ? `c* = ${state.cStar.toFixed(2)} (exact optimum)` : "";
+  const what = isCar() ? "the reference point's exact optimum, a lower bound of the car's cost"
+    : "exact optimum";
+  $("c-star").textContent = state.cStar ? `c* = ${state.cStar.toFixed(2)} (${what})` : "";
 }
 
 // ---------------------------------------------------------------------------- runs
@@ -304,6 +449,30 @@ function chosenPlanners() {
 
 const plannerInfo = (name) => state.planners.find((p) => p.name === name) || {};
 
+// The planner lists hold the planners of the robot's space (r2: a point, se2: a car),
+// keeping the chosen ones where they are still offered.
+function fillPlanners() {
+  const space = isCar() ? "se2" : "r2";
+  const names = state.planners.filter((p) => (p.space || "r2") === space).map((p) => p.name);
+  const [a, b] = [$("planner-a").value, $("planner-b").value];
+  fill($("planner-a"), names, false);
+  fill($("planner-b"), names, true);
+  const second = space === "se2" ? ["hybrid-a-star", "car-corridor-rrt-star"] : ["rpnn-rrt-star"];
+  $("planner-a").value = names.includes(a) ? a : names[0] || "";
+  const bDefault = second.find((n) => names.includes(n)) || "";
+  $("planner-b").value = b === "" || names.includes(b) ? (b || bDefault) : bDefault;
+  chosenPlanners();
+}
+
+function robotChanged() {
+  const car = isCar();
+  $("car-settings").hidden = !car;
+  const disc = $("fp-kind").value === "disc";
+  $("fp-rectangle").hidden = disc; $("fp-disc").hidden = !disc;
+  if (state.planners.length) fillPlanners();
+  clearResults(); draw();
+}
+
 // Runs the chosen planners; true when their answers are shown (false when the problem
 // changed while they ran: those answers are dropped).
 async function run() {
@@ -311,12 +480,18 @@ async function run() {
   const names = chosenPlanners();
   clearResults(); draw();
   const epoch = state.epoch;
-  const oracle = await api("/api/oracle", { problem });
+  const car = Boolean(problem.robot);
+  // A car has no exact optimum: the oracle's path of its reference point is shown as a
+  // lower bound (when that point is free), and the car's runs spend their whole budget.
+  let oracle = null;
+  try { oracle = await api("/api/oracle", { problem: car ? pointProblemJSON() : problem }); } catch (err) {
+    if (!car) throw err;
+  }
   if (epoch !== state.epoch) return false;
-  state.cStar = oracle.cost; state.optimal = oracle.path;
+  if (oracle) { state.cStar = oracle.cost; state.optimal = oracle.path; }
   const settings = {
     seed: intValue("seed"), bias: floatValue("bias"), max_samples: intValue("budget"),
-    epsilon: floatValue("epsilon"), c_star: oracle.cost, guidance: $("guidance").value,
+    epsilon: floatValue("epsilon"), c_star: car ? null : oracle.cost, guidance: $("guidance").value,
   };
   // A region planner is given the exact region (the training label); a neural one predicts.
   // One request at a time, so that no run's timings include another's work (or the first
@@ -374,10 +549,12 @@ async function upload() {
 // True when the map is shown (false when another map or an edit came after it).
 async function generate() {
   const ticket = ++state.mapTicket;
-  const res = await api("/api/maps/generate", {
+  const body = {
     family: $("family").value, width: intValue("map-width"), height: intValue("map-height"),
     seed: intValue("map-seed"),
-  });
+  };
+  if (isCar()) body.robot = robotJSON();  // poses where this car fits
+  const res = await api("/api/maps/generate", body);
   if (ticket !== state.mapTicket) return false;
   setMap(res.map, res.start, res.goal);
   return true;
@@ -394,9 +571,9 @@ async function init() {
   state.planners = planners;
   fill($("family"), families, false);
   const names = planners.map((p) => p.name);
-  fill($("planner-a"), names, false);
-  fill($("planner-b"), names, true);
-  if (names.includes("rpnn-rrt-star")) $("planner-b").value = "rpnn-rrt-star";
+  fillPlanners();
+  $("car-example").disabled = !families.includes(CAR_EXAMPLE.family) ||
+    !CAR_EXAMPLE.planners.every((n) => names.includes(n));
   if (!families.includes(EXAMPLE.family) || !EXAMPLE.planners.every((n) => names.includes(n))) {
     chosenPlanners(); blankMap();
     return;
@@ -426,15 +603,43 @@ async function showExample() {
   $("intro").hidden = false;
 }
 
+// The car example: a parking lot generated with poses for the car, then both car planners.
+async function showCarExample() {
+  const ex = CAR_EXAMPLE, [a, b] = ex.planners;
+  setRobot(ex.robot);
+  $("family").value = ex.family; $("map-seed").value = String(ex.seed);
+  $("map-width").value = String(ex.width); $("map-height").value = String(ex.height);
+  $("planner-a").value = a; $("planner-b").value = b;
+  chosenPlanners();
+  status(`car example: generating a ${ex.family} map…`);
+  if (!(await generate())) return;
+  status(`car example: running ${a} and ${b}…`);
+  if (!(await run())) return;
+  $("intro").textContent =
+    `A car example: a ${ex.family} lot (${ex.width} × ${ex.height}, seed ${ex.seed}), a ` +
+    `${ex.robot.footprint.length} × ${ex.robot.footprint.width} car turning on a radius of ` +
+    `${ex.robot.turning_radius} cells, ${ex.robot.reverse ? "forward and reverse (Reeds–Shepp; reverse dashed)" : "forward only (Dubins)"}, parking in a free bay. Each path is drawn ` +
+    "with the car's footprint along it, on top of its tree. Press on the map and drag to place " +
+    "a pose (the drag gives the heading), change the car, and Run.";
+  $("intro").hidden = false;
+}
+
 function wire() {
   $("generate").onclick = () => guarded("generating", generate);
   $("blank").onclick = () => guarded("clearing", async () => blankMap());
   $("upload").onclick = () => guarded("uploading", upload);
   $("run").onclick = () => guarded("running", run);
   $("planner-b").onchange = () => { chosenPlanners(); };
-  for (const id of ["show-heat", "show-tree", "show-path", "show-optimal"]) $(id).onchange = draw;
+  $("car-example").onclick = () => guarded("loading the car example", showCarExample);
+  for (const el of document.querySelectorAll("input[name=robot]")) el.onchange = robotChanged;
+  $("fp-kind").onchange = robotChanged;
+  for (const id of ["car-radius", "car-reverse", "fp-length", "fp-width", "fp-offset", "fp-radius"]) {
+    $(id).onchange = () => { clearResults(); draw(); };
+  }
+  for (const id of ["show-heat", "show-tree", "show-path", "show-optimal", "show-footprints"]) $(id).onchange = draw;
+  // The problem PNG holds points: a car's reference points, without their headings.
   $("download-png").onclick = () => guarded("rendering", async () =>
-    save(await api("/api/problem.png", problemJSON(), true), "problem.png"));
+    save(await api("/api/problem.png", pointProblemJSON(), true), "problem.png"));
   $("download-problem").onclick = () => guarded("saving", async () => save(json(problemJSON()), "problem.json"));
   $("download-result").onclick = () => guarded("saving", downloadResult);
   for (const k of [0, 1]) {
