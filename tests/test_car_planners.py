@@ -198,7 +198,11 @@ def test_same_seed_same_result(name):
     np.testing.assert_array_equal(a.poses, b.poses)
     assert (a.samples, a.vertices, a.cost) == (b.samples, b.vertices, b.cost)
     c = _solve(name, problem, 4)
-    assert c.cost != a.cost or not np.array_equal(c.poses, a.poses)
+    if a.extras.get("deterministic"):  # a search (Hybrid A*): the seed changes nothing
+        np.testing.assert_array_equal(c.poses, a.poses)
+        assert (c.samples, c.vertices, c.cost) == (a.samples, a.vertices, a.cost)
+    else:
+        assert c.cost != a.cost or not np.array_equal(c.poses, a.poses)
 
 
 @pytest.mark.parametrize("name", CAR_PLANNERS)

@@ -113,7 +113,8 @@ def make_planner(
         Checkpoint or loaded predictor of a neural planner (default: its bundled model).
     **settings
         Override single fields: ``region``, any setting of the entry's ``params``
-        (``bias``, ``step``, ``goal_radius``, ``rewire_factor``; each checked against its
+        (``bias``, ``step``, ``goal_radius``, ``rewire_factor``, or a planner's own such as
+        Hybrid A*'s ``bins``, which go to ``PlannerSpec.options``; each checked against its
         range), and for a planner that needs a model any field of
         :class:`~rpnn.guided.Guidance` (``checkpoint``, ``predictor``, ``backend``,
         ``precision``, ``threads``; a planner that uses no model ignores the last three).
@@ -139,8 +140,13 @@ def make_planner(
     values = {k: entry.param(k).check(v) for k, v in settings.items()}
     if "bias" in values:
         spec = dataclasses.replace(spec, bias=values.pop("bias"))
-    if values:
-        spec = dataclasses.replace(spec, rrt=dataclasses.replace(spec.rrt, **values))
+    rrt_fields = {f.name for f in dataclasses.fields(spec.rrt)}
+    rrt = {k: v for k, v in values.items() if k in rrt_fields}
+    own = {k: v for k, v in values.items() if k not in rrt_fields}
+    if rrt:
+        spec = dataclasses.replace(spec, rrt=dataclasses.replace(spec.rrt, **rrt))
+    if own:  # the entry's own settings (checked above), e.g. Hybrid A*'s bins
+        spec = dataclasses.replace(spec, options={**spec.options, **own})
     if model_settings:
         guidance = dataclasses.replace(guidance, **model_settings)
     uses_model = guidance.checkpoint is not None or guidance.predictor is not None

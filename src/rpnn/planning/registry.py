@@ -14,7 +14,8 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from rpnn.planning.car import CarRRTStar, CorridorSampler
-from rpnn.planning.entry import BIAS, RRT_PARAMS, PlannerEntry
+from rpnn.planning.entry import BIAS, RRT_PARAMS, Param, PlannerEntry
+from rpnn.planning.hybrid_astar import HybridAStar, HybridAStarConfig
 from rpnn.planning.ompl import OMPL_CAR_PLANNERS, OMPL_PLANNERS, OmplCarPlanner, OmplPlanner
 from rpnn.planning.rrt_star import RRTStar
 from rpnn.planning.samplers import (
@@ -70,6 +71,75 @@ def _ompl_car(name: str) -> PlannerEntry:
     )  # fmt: skip
 
 
+_HYBRID = HybridAStarConfig()
+#: Hybrid A*'s settings: ``step`` and ``goal_radius`` keep the car RRT*'s sense (the longest
+#: steering curve added at once, the distance within which the goal curve is tried).
+HYBRID_PARAMS = (
+    Param("step", _HYBRID.max_analytic, 0.0, help="longest analytic expansion in cells"),
+    Param(
+        "goal_radius",
+        _HYBRID.goal_radius,
+        0.0,
+        help="cells: every expansion this close (steering distance) tries the goal curve",
+    ),
+    Param(
+        "bins",
+        _HYBRID.bins,
+        4,
+        3600,
+        low_open=False,
+        high_open=False,
+        help="heading bins of the closed-set grid",
+    ),
+    Param(
+        "primitive_length",
+        _HYBRID.primitive_length,
+        0.0,
+        help="arc length of a motion primitive in cells",
+    ),
+    Param(
+        "expansion_interval",
+        _HYBRID.expansion_interval,
+        1,
+        low_open=False,
+        help="an analytic expansion every this many expansions",
+    ),
+    Param("heuristic_weight", _HYBRID.heuristic_weight, 0.0, help="w in f = g + w h"),
+    Param(
+        "reverse_penalty",
+        _HYBRID.reverse_penalty,
+        1.0,
+        low_open=False,
+        help="factor on reversing arc length in the search cost (not the reported one)",
+    ),
+    Param(
+        "switch_penalty",
+        _HYBRID.switch_penalty,
+        0.0,
+        low_open=False,
+        help="cells added to the search cost per change of direction",
+    ),
+    Param(
+        "anytime",
+        float(_HYBRID.anytime),
+        0.0,
+        1.0,
+        low_open=False,
+        high_open=False,
+        help="1: keep searching for cheaper goal curves until the termination",
+    ),
+)
+
+
+def _hybrid(spec: PlannerSpec, guidance=None) -> HybridAStar:
+    own = dict(spec.options)
+    if "anytime" in own:
+        own["anytime"] = bool(own["anytime"])
+    config = HybridAStarConfig(max_analytic=spec.rrt.step, goal_radius=spec.rrt.goal_radius,
+                               **own)  # fmt: skip
+    return HybridAStar(config)
+
+
 #: Planners that need no model, by registry name.
 BASE_PLANNERS: dict[str, PlannerEntry] = {
     e.name: e
@@ -95,6 +165,12 @@ BASE_PLANNERS: dict[str, PlannerEntry] = {
              lambda s: CorridorSampler(s.bias),
              "car RRT* guided by the exact point-robot path (the oracle): geometric guidance",
              (*RRT_PARAMS, BIAS)),
+        PlannerEntry(
+            "hybrid-a-star", "nothing", "none: a deterministic search over (x, y, heading "
+            "bin) with arc primitives and analytic Dubins / Reeds-Shepp expansions", _hybrid,
+            HYBRID_PARAMS, summary="Hybrid A* (Dolgov et al. 2008; Nav2's Smac Hybrid-A*)",
+            space="se2",
+        ),
         *(_ompl_car(name) for name in OMPL_CAR_PLANNERS),
     )
 }  # fmt: skip

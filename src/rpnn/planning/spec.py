@@ -69,11 +69,16 @@ class PlannerSpec:
         Region sampling probability ``b_h`` (the robust planner's largest guided share).
     rrt : RRTStarConfig
         Step, rewire factor and goal radius (shared with the OMPL adapters).
+    options : dict of str to float
+        A planner's own settings beyond those (its entry's other ``params``, already
+        checked against their ranges by :func:`rpnn.planners.make_planner`), e.g.
+        Hybrid A*'s heading bins; a planner reads those it knows, with its defaults.
     """
 
     region: np.ndarray | None = None
     bias: float = DEFAULT_BIAS
     rrt: RRTStarConfig = field(default_factory=RRTStarConfig)
+    options: dict[str, float] = field(default_factory=dict)
 
     def need_region(self, planner: str) -> np.ndarray:
         """The region, or a :class:`~rpnn.errors.ConfigError` saying how to give one."""
