@@ -11,6 +11,7 @@ import pytest
 
 from rpnn.errors import ConfigError, MapFormatError
 from rpnn.geometry import steering as st
+from rpnn.maps.frame import MetricFrame
 from rpnn.maps.io.car_path import COLUMNS, car_path_samples, car_path_text, read_car_path
 from rpnn.maps.poses import CarRobot, Footprint
 
@@ -84,3 +85,63 @@ def test_cli_writes_the_path(tmp_path, capsys):
     np.testing.assert_allclose([p.x[-1], p.y[-1]], [40, 40], atol=1e-9)
     assert main(["plan", "--map", str(tmp_path / "m.npy"), "--start", "6,6", "--goal", "40,40",
                  "--out", str(out)]) == 2  # fmt: skip
+
+
+FRAME = MetricFrame(0.05, height=48, origin_x=-1.5, origin_y=2.0, origin_yaw=0.25)
+
+
+@pytest.mark.parametrize("fmt", ["csv", "json"])
+def test_world_frame_round_trip(tmp_path, fmt):
+    cells = car_path_samples(WAYPOINTS, ROBOT, spacing=0.3 / 0.05)
+    p = car_path_samples(WAYPOINTS, ROBOT, spacing=0.3, frame=FRAME)
+    # the same samples, through the frame: metres, y up, yaw = origin_yaw - theta
+    np.testing.assert_allclose(p.poses, FRAME.to_world(cells.poses), atol=1e-12)
+    np.testing.assert_allclose(p.s, 0.05 * cells.s)
+    mirrored = {"L": "R", "S": "S", "R": "L"}
+    assert p.segment.tolist() == [mirrored[c] for c in cells.segment]
+    assert p.direction.tolist() == cells.direction.tolist()
+    f = tmp_path / f"path.{fmt}"
+    f.write_text(car_path_text(p, fmt))
+    q = read_car_path(f)
+    for c in COLUMNS:
+        np.testing.assert_array_equal(getattr(q, c), getattr(p, c))
+    assert q.meta["frame"] == "world" and q.meta["units"] == "m"
+    assert q.meta["resolution"] == 0.05 and q.meta["origin"] == [-1.5, 2.0, 0.25]
+    assert q.meta["footprint"] == {"kind": "rectangle", "length": 0.1, "width": 0.05,
+                                   "offset": 0.025}  # fmt: skip
+    assert q.meta["turning_radius"] == pytest.approx(0.1)
+    assert q.meta["version"] == 2
+    # back in cells, the file is the planner's path
+    np.testing.assert_allclose(FRAME.to_cells(q.poses), cells.poses, atol=1e-9)
+    np.testing.assert_allclose(q.poses[-1], FRAME.to_world(WAYPOINTS[-1]), atol=1e-9)
+    with pytest.raises(ConfigError, match="not both"):
+        car_path_samples(WAYPOINTS, ROBOT, resolution=0.05, frame=FRAME)
+
+
+@pytest.mark.parametrize("fmt", ["csv", "json"])
+def test_cells_round_trip_and_v1_files(tmp_path, fmt):
+    p = car_path_samples(WAYPOINTS, ROBOT, spacing=0.5)
+    text = car_path_text(p, fmt)
+    f = tmp_path / f"path.{fmt}"
+    f.write_text(text)
+    q = read_car_path(f)
+    assert q.meta["frame"] == "cells" and q.meta["units"] == "cells"
+    assert q.meta["resolution"] is None and q.meta["origin"] is None
+    np.testing.assert_array_equal(q.poses, p.poses)
+    # a v1 file (no frame, resolution, origin) reads as a cells file
+    if fmt == "csv":
+        v1 = "\n".join(ln for ln in text.splitlines()
+                       if not ln.startswith(("# frame", "# resolution", "# origin")))  # fmt: skip
+        v1 = v1.replace("rpnn-car-path v2", "rpnn-car-path v1")
+    else:
+        doc = json.loads(text)
+        for key in ("frame", "resolution", "origin"):
+            del doc[key]
+        v1 = json.dumps({**doc, "version": 1})
+    f.write_text(v1)
+    old = read_car_path(f)
+    assert old.meta["frame"] == "cells" and old.meta["version"] == 1
+    np.testing.assert_array_equal(old.poses, p.poses)
+    f.write_text(v1.replace("path v1", "path v9").replace('"version": 1', '"version": 9'))
+    with pytest.raises(MapFormatError, match="version"):
+        read_car_path(f)

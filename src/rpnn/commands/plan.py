@@ -16,6 +16,9 @@ from rpnn.commands._args import (
 )
 from rpnn.errors import ConfigError
 
+#: ``--units``: the names of :data:`rpnn.maps.io.UNITS`.
+UNITS = ("auto", "cells", "m")
+
 
 def _c_star(text: str) -> str | float | None:
     if text == "none":
@@ -44,10 +47,23 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
             "stops at (1 + epsilon) c* or after --max-samples samples (paper §4.3)."
         ),
     )
-    p.add_argument("--map", required=True, help="map file: .png (RGB or black/white), .map, .npy")
+    p.add_argument(
+        "--map", required=True,
+        help="map file: .png (RGB or black/white), .map, .npy, or .yaml (a ROS map_server map "
+        "in metres: resolution, origin); example:NAME for a shipped ROS map (example:parking)",
+    )  # fmt: skip
+    p.add_argument(
+        "--units", choices=UNITS, default="auto",
+        help="units of the poses, --turning-radius, --footprint, --spacing and a --c-star "
+        "value: cells, or m (metres in the map's world frame, yaw counter-clockwise as in "
+        "ROS); auto (default): m on a map with a metric frame (.yaml), else cells. --step "
+        "and --goal-radius are always cells",
+    )  # fmt: skip
     p.add_argument(
         "--start", type=point_or_pose,
-        help="start X,Y in cell units; a car's X,Y,THETA (THETA in radians, from +x to +y)",
+        help="start X,Y; a car's X,Y,THETA (THETA in radians: in cells from +x towards +y, "
+        "i.e. clockwise on the image; in metres the ROS yaw). A negative X needs "
+        "--start=-X,Y,THETA",
     )  # fmt: skip
     p.add_argument("--goal", type=point_or_pose, help="goal X,Y, or X,Y,THETA for a car")
     p.add_argument("--scen", help="Moving AI .scen file (with --index)")
@@ -64,22 +80,27 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         help="point (the paper's problems) or car: poses X,Y,THETA, Dubins or Reeds-Shepp "
         "curves, a footprint (point)",
     )  # fmt: skip
-    car.add_argument("--turning-radius", type=positive_float, help="turning radius in cells")
+    car.add_argument(
+        "--turning-radius", type=positive_float, help="turning radius (--units: cells or m)"
+    )
     car.add_argument(
         "--reverse", action="store_true", help="the car may reverse (Reeds-Shepp; else Dubins)"
     )
     car.add_argument(
         "--footprint", default="3,1.5,0.75",
-        help="LENGTH,WIDTH[,OFFSET] rectangle or disc:RADIUS[,OFFSET], cells; OFFSET: the "
-        "shape's centre ahead of the reference point (3,1.5,0.75)",
+        help="LENGTH,WIDTH[,OFFSET] rectangle or disc:RADIUS[,OFFSET] (--units); OFFSET: the "
+        "shape's centre ahead of the reference point (3,1.5,0.75 cells; give it in metres "
+        "on a ROS map)",
     )  # fmt: skip
     car.add_argument(
         "--out", help="write the car's path to PATH.csv or PATH.json (schema rpnn-car-path: "
-        "poses with arc length, direction and segment; rpnn.maps.io.car_path)",
+        "poses with arc length, direction and segment; rpnn.maps.io.car_path); in metres "
+        "in the map's world frame with --units m, else cells",
     )  # fmt: skip
     car.add_argument(
-        "--spacing", type=positive_float, default=0.25,
-        help="arc length between two poses of --out, cells (0.25)",
+        "--spacing", type=positive_float,
+        help="largest arc length between two poses of --out (--units; default a quarter "
+        "cell: 0.25 cells, or 0.25 x the resolution in metres)",
     )  # fmt: skip
     p.add_argument(
         "--region",
@@ -103,7 +124,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "--c-star",
         type=_c_star,
         default="auto",
-        help="optimal cost: auto (exact oracle), none (no early stop) or a value",
+        help="optimal cost: auto (exact oracle), none (no early stop) or a value (--units)",
     )
     p.add_argument("--time-limit", type=float, help="stop after this many seconds")
     p.add_argument(
@@ -131,6 +152,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     from rpnn.api import PlanSettings, plan
     from rpnn.guided import Guidance
+    from rpnn.maps.examples import resolve_map
     from rpnn.maps.io import load_mask_png, load_problem
     from rpnn.oracle import resolve_c_star
     from rpnn.planners import planner_entry
@@ -139,16 +161,22 @@ def run(args: argparse.Namespace) -> int:
     car = args.robot == "car"
     if args.out and not car:
         raise ConfigError("--out writes a car's path (--robot car); for a point robot use --json")
+    args.map = resolve_map(args.map)
     args.planner = args.planner or ("car-rrt-star" if car else "rrt-star")
     entry = planner_entry(args.planner)
     problem = _car_problem(args) if car else load_problem(
         args.map, start_xy=_point(args.start, "--start"), goal_xy=_point(args.goal, "--goal"),
-        scen_path=args.scen, scen_index=args.index,
+        scen_path=args.scen, scen_index=args.index, units=args.units,
     )  # fmt: skip
+    frame = problem.map.frame
+    metres = _metres(args.units, frame, args.map)
+    c_star_arg = args.c_star
+    if metres and isinstance(c_star_arg, float):
+        c_star_arg = frame.to_cells_length(c_star_arg)
     region = load_mask_png(args.region) if args.region else None
     # a car has no exact optimum: only a given reference cost sets a target
-    c_star = (None if args.c_star == "auto" else args.c_star) if car else (
-        resolve_c_star(args.c_star, problem))  # fmt: skip
+    c_star = (None if c_star_arg == "auto" else c_star_arg) if car else (
+        resolve_c_star(c_star_arg, problem))  # fmt: skip
     own = {"step": args.step, "goal_radius": args.goal_radius}
     if args.bias is not None:
         own["bias"] = args.bias  # refused, with the valid settings, by a planner without one
@@ -167,21 +195,51 @@ def run(args: argparse.Namespace) -> int:
     if args.plot:
         from rpnn.viz import save_problem_figure
 
-        title = f"{args.planner}: cost {result.cost:.1f}, {result.vertices} vertices"
+        title = (
+            f"{args.planner}: cost {_cost_text(result.cost, frame, 1)}, {result.vertices} vertices"
+        )
         save_problem_figure(
             args.plot, problem, path_xy=result.path_xy if result.solved else None,
             region=result.region if result.region is not None else region, tree=result.tree,
             footprints=_footprints(problem, result) if car else None, title=title, width_in=5.0,
         )  # fmt: skip
     if args.out:
-        _write_path(args, problem, result)
+        _write_path(args, problem, result, frame if metres else None)
     if args.json:
-        record = result.to_dict()
-        record["c_star"] = c_star
-        print(json.dumps(record))
+        print(json.dumps(_record(result, c_star, frame, metres)))
     else:
-        _print_summary(result, c_star)
+        _print_summary(result, c_star, frame)
     return 0
+
+
+def _metres(units: str, frame, map_path) -> bool:
+    """Whether the command's lengths and poses are metres (``--units``)."""
+    if units == "m" and frame is None:
+        raise ConfigError(
+            f"--units m needs a map with a metric frame (a ROS map_server .yaml); {map_path} "
+            "is in cells: give cells, or --units cells"
+        )
+    return units == "m" or (units == "auto" and frame is not None)
+
+
+def _record(result, c_star: float | None, frame, metres: bool) -> dict:
+    """``rpnn plan --json``: the result in cells, and in metres where the map has a frame."""
+    record = result.to_dict()
+    record["c_star"] = c_star
+    record["units"] = "m" if metres else "cells"
+    if frame is not None:
+
+        def metres_of(v):
+            return None if v is None else frame.to_world_length(v)
+
+        record["frame"] = frame.describe()
+        record["cost_m"] = metres_of(record["cost"])
+        record["c_star_m"] = metres_of(c_star)
+        if len(result.path_xy):
+            record["path_world"] = frame.points_to_world(result.path_xy).tolist()
+        if result.poses is not None:
+            record["poses_world"] = frame.to_world(result.poses).tolist()
+    return record
 
 
 def _point(xy, flag: str):
@@ -191,22 +249,53 @@ def _point(xy, flag: str):
 
 
 def _car_problem(args: argparse.Namespace):
-    """The car problem of ``rpnn plan --robot car``."""
+    """The car problem of ``rpnn plan --robot car``: in cells, converted from metres when
+    ``--units`` says so (the map's frame)."""
+    from rpnn.errors import InvalidProblemError
     from rpnn.maps.io import load_map
     from rpnn.maps.poses import CarProblem, CarRobot, Footprint
 
     if args.scen is not None:
         raise ConfigError("--scen holds point problems; give a car's --start and --goal poses")
+    gridmap = load_map(args.map)
+    frame = gridmap.frame
+    metres = _metres(args.units, frame, args.map)
+    unit = "m" if metres else "cells"
     if args.turning_radius is None:
-        raise ConfigError("--robot car needs --turning-radius R (cells)")
+        raise ConfigError(f"--robot car needs --turning-radius R ({unit})")
     for flag, pose in (("--start", args.start), ("--goal", args.goal)):
         if pose is None or len(pose) != 3:
             raise ConfigError(f"--robot car needs {flag} X,Y,THETA (THETA in radians)")
-    robot = CarRobot(args.turning_radius, Footprint.parse(args.footprint), reverse=args.reverse)
-    return CarProblem(load_map(args.map), args.start, args.goal, robot)
+    fp, radius, start, goal = (
+        Footprint.parse(args.footprint), args.turning_radius, args.start, args.goal)  # fmt: skip
+    if metres:
+        k = 1.0 / frame.resolution
+        fp = Footprint(fp.kind, fp.length * k, fp.width * k, fp.offset * k)
+        radius = frame.to_cells_length(radius)
+        start, goal = (tuple(frame.to_cells(p).tolist()) for p in (args.start, args.goal))
+    robot = CarRobot(radius, fp, reverse=args.reverse)
+    try:
+        return CarProblem(gridmap, start, goal, robot)
+    except (InvalidProblemError, ConfigError) as err:
+        if not metres:
+            raise
+        h, w = gridmap.shape
+        corners = frame.points_to_world([(0, 0), (w, 0), (0, h), (w, h)])
+        lo, hi = corners.min(axis=0), corners.max(axis=0)
+        raise type(err)(
+            f"{err} (in cells; given in metres: start {_pose_text(args.start)} = "
+            f"{_pose_text(start)} cells, goal {_pose_text(args.goal)} = {_pose_text(goal)} "
+            f"cells, turning radius {args.turning_radius:g} m = {radius:g} cells; the map "
+            f"spans x {lo[0]:g}..{hi[0]:g} m, y {lo[1]:g}..{hi[1]:g} m)"
+        ) from None
 
 
-def _write_path(args: argparse.Namespace, problem, result) -> None:
+def _pose_text(pose) -> str:
+    return "(" + ", ".join(f"{v:.4g}" for v in pose) + ")"
+
+
+def _write_path(args: argparse.Namespace, problem, result, frame) -> None:
+    """``--out``: the path in the map's world frame (metres) given a ``frame``, else cells."""
     from pathlib import Path
 
     from rpnn.fileio import atomic_write_text
@@ -217,7 +306,10 @@ def _write_path(args: argparse.Namespace, problem, result) -> None:
         raise ConfigError(f"--out takes a .csv or .json file, got {args.out!r}")
     if not result.solved:
         raise ConfigError(f"no path found within the budget: nothing written to {args.out}")
-    samples = car_path_samples(result.poses, problem.robot, args.spacing)
+    spacing = args.spacing
+    if spacing is None:  # a quarter cell, in the file's units
+        spacing = 0.25 if frame is None else frame.to_world_length(0.25)
+    samples = car_path_samples(result.poses, problem.robot, spacing, frame=frame)
     atomic_write_text(args.out, car_path_text(samples, fmt))
 
 
@@ -235,7 +327,15 @@ def _footprints(problem, result, every: float = 4.0) -> list:
     return [*polys, fp.polygon(result.poses[-1])]
 
 
-def _print_summary(result, c_star: float | None) -> None:
+def _cost_text(cost: float, frame, digits: int = 3) -> str:
+    """A cost in cells, and in metres where the map has a frame."""
+    text = f"{cost:.{digits}f}"
+    if frame is None or cost != cost or cost == float("inf"):
+        return text
+    return f"{text} cells ({frame.to_world_length(cost):.{digits}f} m)"
+
+
+def _print_summary(result, c_star: float | None, frame=None) -> None:
     status = (
         "success" if result.success
         else "solved" if result.solved
@@ -244,7 +344,7 @@ def _print_summary(result, c_star: float | None) -> None:
     ref = "c_ref" if result.poses is not None else "c*"
     ratio = f" = {result.cost / c_star:.4f} {ref}" if c_star and result.solved else ""
     print(
-        f"{result.planner}: {status}, cost {result.cost:.3f}{ratio}, "
+        f"{result.planner}: {status}, cost {_cost_text(result.cost, frame)}{ratio}, "
         f"{result.samples} samples, {result.vertices} vertices, {1e3 * result.time_s:.1f} ms"
     )
     if result.first_solution_samples is not None:
