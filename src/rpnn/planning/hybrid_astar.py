@@ -177,12 +177,27 @@ class _Search:
     heap_i: np.ndarray
     trace_exp: np.ndarray
     trace_cost: np.ndarray
+    cell_g: np.ndarray
+    closed: np.ndarray
+    ints: np.ndarray
+    flts: np.ndarray
+    best_types: np.ndarray
+    best_lengths: np.ndarray
+    status: int = kernel.RUNNING
 
     @classmethod
-    def new(cls, capacity: int) -> _Search:
-        return cls(np.zeros((capacity, 5)), np.zeros((capacity, 2), np.int64), np.zeros(capacity),
-                   np.zeros(capacity, np.int64), np.zeros(capacity, np.int64),
-                   np.zeros(capacity))  # fmt: skip
+    def new(cls, capacity: int, cells: int) -> _Search:
+        return cls(
+            np.zeros((capacity, 5)), np.zeros((capacity, 2), np.int64), np.zeros(capacity),
+            np.zeros(capacity, np.int64), np.zeros(capacity, np.int64), np.zeros(capacity),
+            np.full(cells, np.inf), np.zeros(cells, np.bool_),
+            np.zeros(kernel.N_INTS, np.int64), np.zeros(kernel.N_FLTS),
+            np.full(st.MAX_SEGMENTS, st.SEG_NONE, np.int64), np.zeros(st.MAX_SEGMENTS),
+        )  # fmt: skip
+
+    @property
+    def n_nodes(self) -> int:
+        return int(self.ints[kernel.N_NODES])
 
     def ensure(self, needed: int) -> None:
         cap = len(self.heap_f)
@@ -195,6 +210,19 @@ class _Search:
             new = np.zeros((cap, *old.shape[1:]), old.dtype)
             new[: len(old)] = old
             setattr(self, name, new)
+
+
+@dataclass(frozen=True, eq=False)
+class _Run:
+    """A finished search: its state and clock."""
+
+    state: _Search
+    kind: int
+    target: float
+    elapsed_s: float
+    first_time_s: float | None
+    trace_time_s: np.ndarray
+    cspace_s: float
 
 
 @dataclass(frozen=True, eq=False)
@@ -264,6 +292,41 @@ class HybridAStar:
         ConfigError
             When a primitive would turn half a circle or more at this turning radius.
         """
+        run = self.search(problem, c_star=c_star, termination=termination)
+        cfg, robot, s, ints = self.config, problem.robot, run.state, run.state.ints
+        kind, r, target = run.kind, float(robot.turning_radius), run.target
+        n_trace = int(ints[kernel.TRACE_LEN])
+        poses, path, cost = self._path(problem, s, ints, kind, r)
+        extras = {
+            "steering": robot.steering, "turning_radius": r, "bins": cfg.bins,
+            "primitive_length": cfg.primitive_length, "cspace_bins": cfg.cspace_bins,
+            "cspace_build_s": run.cspace_s, "analytic_tries": int(ints[kernel.ANALYTIC_TRIES]),
+            "exhausted": bool(s.status == kernel.EXHAUSTED), "deterministic": True,
+        }  # fmt: skip
+        return PlanResult(
+            planner=self.name,
+            success=Termination.reached(cost, target),
+            cost=cost,
+            path_xy=path,
+            samples=int(ints[kernel.EXPANSIONS]),
+            vertices=int(ints[kernel.N_NODES]),
+            time_s=run.elapsed_s,
+            first_solution_samples=int(s.trace_exp[0]) if n_trace else None,
+            first_solution_time_s=run.first_time_s,
+            target_cost=target,
+            seed=seed,
+            trace_samples=s.trace_exp[:n_trace].copy(),
+            trace_cost=s.trace_cost[:n_trace].copy(),
+            trace_time_s=run.trace_time_s,
+            tree=_tree_chords(s, ints, kind, r) if record_tree else None,
+            extras=extras,
+            poses=poses,
+        )
+
+    def search(self, problem: CarProblem, *, c_star: float | None = None,
+               termination: Termination | None = None) -> _Run:  # fmt: skip
+        """Run the search and return its whole state (:meth:`solve` without the result;
+        the tests compare its nodes with the plain reference's)."""
         require_car_problem(problem, self.name)
         cfg = self.config
         term = termination or Termination()
@@ -301,13 +364,9 @@ class HybridAStar:
         options = np.array(
             [kind, cfg.bins, cfg.expansion_interval, int(cfg.anytime)], dtype=np.int64
         )
-        s = _Search.new(min(_FIRST_CAPACITY, term.max_samples * len(prims) + 1))
-        cell_g = np.full(cfg.bins * h * w, np.inf)
-        closed = np.zeros(cfg.bins * h * w, dtype=np.bool_)
-        ints = np.zeros(kernel.N_INTS, dtype=np.int64)
-        flts = np.zeros(kernel.N_FLTS)
-        best_types = np.full(st.MAX_SEGMENTS, st.SEG_NONE, dtype=np.int64)
-        best_lengths = np.zeros(st.MAX_SEGMENTS)
+        s = _Search.new(min(_FIRST_CAPACITY, term.max_samples * len(prims) + 1), cfg.bins * h * w)
+        ints, flts, cell_g, closed = s.ints, s.flts, s.cell_g, s.closed
+        best_types, best_lengths = s.best_types, s.best_lengths
         start, goal = np.array(problem.start), np.array(problem.goal)
         if not kernel.init_search(s.nf, s.ni, cell_g, s.heap_f, s.heap_i, ints, flts, start,
                                   goal, field, params, options, h, w):  # fmt: skip
@@ -334,32 +393,9 @@ class HybridAStar:
                 first_time = now
             if term.time_limit_s is not None and now > term.time_limit_s:
                 break
-        elapsed = time.perf_counter() - t0
-        n_trace = int(ints[kernel.TRACE_LEN])
-        poses, path, cost = self._path(problem, s, ints, kind, r)
-        extras = {"steering": robot.steering, "turning_radius": r, "bins": cfg.bins,
-                  "primitive_length": cfg.primitive_length, "cspace_bins": cfg.cspace_bins,
-                  "cspace_build_s": cspace_s, "analytic_tries": int(ints[kernel.ANALYTIC_TRIES]),
-                  "exhausted": bool(status == kernel.EXHAUSTED), "deterministic": True}  # fmt: skip
-        return PlanResult(
-            planner=self.name,
-            success=Termination.reached(cost, target),
-            cost=cost,
-            path_xy=path,
-            samples=int(ints[kernel.EXPANSIONS]),
-            vertices=int(ints[kernel.N_NODES]),
-            time_s=elapsed,
-            first_solution_samples=int(s.trace_exp[0]) if n_trace else None,
-            first_solution_time_s=first_time,
-            target_cost=target,
-            seed=seed,
-            trace_samples=s.trace_exp[:n_trace].copy(),
-            trace_cost=s.trace_cost[:n_trace].copy(),
-            trace_time_s=np.asarray(trace_time, dtype=np.float64),
-            tree=_tree_chords(s, ints, kind, r) if record_tree else None,
-            extras=extras,
-            poses=poses,
-        )
+        s.status = int(status)
+        return _Run(s, kind, target, time.perf_counter() - t0, first_time,
+                    np.asarray(trace_time, dtype=np.float64), cspace_s)  # fmt: skip
 
     @staticmethod
     def _path(problem, s: _Search, ints, kind: int, radius: float):
