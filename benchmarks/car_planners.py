@@ -10,7 +10,11 @@
     a violation is counted and reported, never dropped. All planners get the same
     ``PlannerSpec`` (range ``step``, goal radius, rewire factor, k-nearest), seeds and
     limits; ``ompl-car-rrt-star@radius`` is OMPL's RRT* with its radius rule instead, its
-    faster mode in these spaces.
+    faster mode in these spaces. ``hybrid-a-star`` (a deterministic search) stops at its
+    first solution; the table then adds its success, time and cost / c_ref distribution
+    beside the sampling planners' time to ``(1 + epsilon) c_ref`` and the cost they hold at
+    Hybrid A*'s time on the same problem (from their best-cost traces, which the records
+    keep).
     The C-space lookup of our planners is built per map before the clock starts (it is
     a map's one-off preparation, like OMPL's space set-up) and its build time reported
     apart.
@@ -51,7 +55,7 @@ from rpnn.planning import PlannerSpec, RadiusRule, RRTStarConfig, Termination  #
 from rpnn.planning.cspace import build_cspace, clear_cspace_cache  # noqa: E402
 from rpnn.provenance import stamp  # noqa: E402
 
-PLANNERS = ("car-rrt-star", "car-informed-rrt-star", "car-corridor-rrt-star",
+PLANNERS = ("car-rrt-star", "car-informed-rrt-star", "car-corridor-rrt-star", "hybrid-a-star",
             "ompl-car-rrt-star", "ompl-car-rrt-star@radius", "ompl-car-bit-star")  # fmt: skip
 ANCHOR = "ompl-car-rrt-star"
 MAX_SAMPLES = 1_000_000  # the time limit ends the runs
@@ -106,6 +110,9 @@ def _record(res, car_problem, reference, limit, **head) -> dict:
         "samples": res.samples,
         "vertices": res.vertices,
         "invalid": why,
+        "search": bool(res.extras.get("deterministic", False)),  # first solution, no seed
+        "trace_time_s": [float(t) for t in res.trace_time_s],
+        "trace_cost": [float(c) for c in res.trace_cost],
     }
 
 
@@ -213,6 +220,67 @@ def _compare_rows(recs: list[dict], planners: list[str]) -> list[str]:
     return lines
 
 
+def _cost_at(rec: dict, t: float) -> float | None:
+    """The best cost a run held ``t`` seconds in (its trace), ``None`` before its first."""
+    best = None
+    for tt, c in zip(rec.get("trace_time_s", []), rec.get("trace_cost", []), strict=True):
+        if tt <= t:
+            best = c
+    return best
+
+
+def _pct(xs, q):
+    return float(np.percentile(xs, q)) if xs else math.nan
+
+
+def _search_rows(recs: list[dict], planners: list[str], eps: float) -> list[str]:
+    """Each search (Hybrid A*: first solution) beside the sampling planners."""
+    searches = [p for p in planners if any(r["planner"] == p and r.get("search") for r in recs)]
+    lines = []
+    for h in searches:
+        hs = {(r["problem"], r["seed"]): r for r in recs if r["planner"] == h}
+        ratios = [r["cost_ratio"] for r in hs.values() if r["cost_ratio"] is not None]
+        lines += [
+            f"{h} (first solution) against the sampling planners on the same problems:", "",
+            "| planner | runs | solved | within (1 + eps) c_ref | median time | p90 time | "
+            "cost / c_ref: median | p10 | p25 | p75 | p90 | max |",
+            "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+            f"| {h} | {len(hs)} | {100 * len(ratios) / len(hs):.0f} % | "
+            f"{100 * sum(x <= 1 + eps + 1e-12 for x in ratios) / len(hs):.0f} % | "
+            f"{1e3 * _median([r['time_s'] for r in hs.values()]):.0f} ms | "
+            f"{1e3 * _pct([r['time_s'] for r in hs.values()], 90):.0f} ms | "
+            f"{_median(ratios):.3f} | {_pct(ratios, 10):.3f} | {_pct(ratios, 25):.3f} | "
+            f"{_pct(ratios, 75):.3f} | {_pct(ratios, 90):.3f} | "
+            f"{max(ratios) if ratios else math.nan:.3f} |",
+            "",
+            f"| sampling planner | median time to (1 + eps) c_ref | solved by {h}'s time | "
+            f"median cost / c_ref at {h}'s time (solved ones) | {h} cheaper or equal then |",
+            "|---|---:|---:|---:|---:|",
+        ]  # fmt: skip
+        for p in planners:
+            if p in searches:
+                continue
+            rs = [r for r in recs if r["planner"] == p and (r["problem"], r["seed"]) in hs]
+            if not rs:
+                continue
+            at = []
+            cheaper = 0
+            for r in rs:
+                hr = hs[(r["problem"], r["seed"])]
+                c = _cost_at(r, hr["time_s"])
+                at.append(None if c is None else c / r["c_ref"])
+                hc = hr["cost"]
+                cheaper += hc is not None and (c is None or hc <= c + 1e-9)
+            solved_at = [x for x in at if x is not None]
+            lines.append(
+                f"| {p} | {1e3 * _median([r['time_to_target_s'] for r in rs]):.0f} ms | "
+                f"{100 * len(solved_at) / len(rs):.0f} % | {_median(solved_at):.3f} | "
+                f"{100 * cheaper / len(rs):.0f} % |"
+            )
+        lines.append("")
+    return lines
+
+
 def table(args) -> None:
     out = Path(args.out)
     recs, _ = _done(out / "records.jsonl")
@@ -232,6 +300,11 @@ def table(args) -> None:
             lines += [f"{title}:", ""]
             lines += _compare_rows([r for r in recs if subset(r)], planners)
             lines.append("")
+            eps = getattr(args, "epsilon", None)
+            if eps is None:
+                prov = out / "provenance.json"
+                eps = json.loads(prov.read_text())["epsilon"] if prov.exists() else 0.05
+            lines += _search_rows([r for r in recs if subset(r)], planners, eps)
         lines.append(f"C-space build (once per map, not in the times): median "
                      f"{1e3 * _median([r['cspace_build_s'] for r in recs]):.1f} ms")  # fmt: skip
     else:
