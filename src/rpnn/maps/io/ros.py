@@ -13,13 +13,16 @@ The YAML (``map_server`` requires every key but ``mode``; other keys are ignored
 How a pixel becomes a cell follows ``nav2_map_server`` (ROS 2), which keeps ROS 1's
 ``map_server`` rule and adds the modes. A pixel's brightness ``v`` is the mean of its red,
 green and blue samples (a grey pixel's one sample), in ``0..maxval`` (255 for 8-bit
-images, 65535 for 16-bit, a PGM's own ``maxval`` otherwise). Its occupancy probability is
-``p = (maxval - v) / maxval``, or ``p = v / maxval`` with ``negate``. Then, by ``mode``:
+images, 65535 for 16-bit, a PGM's own ``maxval`` otherwise; a 16-bit sample keeps its full
+precision). Its occupancy probability is ``p = (maxval - v) / maxval``, or
+``p = v / maxval`` with ``negate``; the comparisons are strict, so a ``p`` equal to a
+threshold is on neither side of it. Then, by ``mode``:
 
 ``trinary``
     ``p > occupied_thresh``: occupied (100); ``p < free_thresh``: free (0); otherwise
     unknown (-1). An image with transparency has its alpha sample averaged in with the
-    colour samples before this (``nav2_map_server`` keeps that for compatibility).
+    three colour samples before this (``nav2_map_server`` keeps that for compatibility;
+    ROS 1 averaged a grey-and-alpha pixel's two samples).
 ``scale``
     A pixel that is not fully opaque is unknown; otherwise occupied and free as above,
     and a pixel in between gets ``rint(100 (p - free_thresh) / (occupied_thresh -
