@@ -45,6 +45,8 @@
 #include <cxxabi.h>
 #include <chrono>
 #include <cmath>
+#include <csetjmp>
+#include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -356,6 +358,9 @@ static double path_length(const ob::SpaceInformationPtr &si, const std::vector<P
     return total;
 }
 
+static sigjmp_buf g_crash;
+static void on_abort(int) { siglongjmp(g_crash, 1); }
+
 // Seeding: OMPL 1.5.2's RNG::setSeed only takes effect before the first generator exists
 // ("Random number generation already started. Changing seed now will not lead to
 // deterministic sampling." otherwise, measured), so every planning run is its own process and
@@ -482,14 +487,25 @@ static int plan(const Args &a) {
         const bool late = n > 0 && now > limit;
         return reached || over || late;
     });
-    planner->solve(ptc);
+    // Debian builds libompl with its assertions on, and 1.5.2's Dubins words assert a
+    // tolerance (DUBINS_EPS) that near-degenerate pairs miss once in some millions of
+    // distances: abort() mid-run. The run is then ended there (a crashed run: "crashed" in
+    // the record, its best path so far kept, never counted as reaching the target) rather
+    // than lost; a second assertion while reading the result aborts for good.
+    std::signal(SIGABRT, on_abort);
+    volatile bool crashed = false;
+    if (sigsetjmp(g_crash, 1) == 0)
+        planner->solve(ptc);
+    else
+        crashed = true;
+    std::signal(SIGABRT, SIG_DFL);
     const double time_s = elapsed();
-    observe(time_s);  // a change in the very last iteration
+    if (!crashed) observe(time_s);  // a change in the very last iteration
 
     std::vector<Pose> poses;
     double cost = std::numeric_limits<double>::infinity();
     if (bit) {
-        if (pdef->hasExactSolution()) {
+        if (!crashed && pdef->hasExactSolution()) {
             auto path = pdef->getSolutionPath()->as<og::PathGeometric>();
             for (std::size_t i = 0; i < path->getStateCount(); ++i)
                 poses.push_back(read_state(path->getState(i)));
@@ -506,8 +522,14 @@ static int plan(const Args &a) {
         poses = best_path;
         cost = best;
     }
-    ob::PlannerData pd(si);
-    planner->getPlannerData(pd);
+    std::size_t vertices = 0;
+    if (!bit) {
+        vertices = rrt->vertices();
+    } else if (!crashed) {
+        ob::PlannerData pd(si);
+        planner->getPlannerData(pd);
+        vertices = pd.numVertices();
+    }
     const std::string nn_name = bit ? "BIT*'s own queues" : rrt->nn_type();
 
     std::ostream &o = std::cout;
@@ -523,7 +545,7 @@ static int plan(const Args &a) {
     o << ", \"reached_s\": ";
     put_num(o, reached_time);
     o << ", \"first_solution_samples\": " << first_samples << ", \"samples\": " << samples()
-      << ", \"vertices\": " << (bit ? pd.numVertices() : rrt->vertices())
+      << ", \"vertices\": " << vertices << ", \"crashed\": " << (crashed ? "true" : "false")
       << ", \"state_checks\": " << checks << ", \"motion_checks\": "
       << (si->getMotionValidator()->getValidMotionCount() +
           si->getMotionValidator()->getInvalidMotionCount())
@@ -551,6 +573,10 @@ static int plan(const Args &a) {
         o << "]";
     }
     o << "]}\n";
+    if (crashed) {  // the planner's state is not to be trusted, nor its destructors
+        o.flush();
+        std::_Exit(0);
+    }
     si->freeState(start);
     si->freeState(goal);
     return 0;

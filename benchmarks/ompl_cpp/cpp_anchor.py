@@ -192,6 +192,8 @@ def plan(
     -------
     dict
         ``solved``, ``reached``, ``cost``, ``time_s``, ``first_solution_s``, ``reached_s``,
+        ``crashed`` (an assertion of OMPL's ended the run: ``car_anchor.cpp``) and
+        ``crash_message``,
         ``samples``, ``vertices``, ``state_checks``, ``motion_checks``, ``trace`` (``[time,
         cost]`` at each improvement), ``poses`` (``(K, 3)`` list), ``ompl_seed``,
         ``ompl_version``, ``longest_valid_segment``, ``rewire_factor``.
@@ -208,7 +210,19 @@ def plan(
         "--rewire", repr(float(rewire)), "--batch", str(int(batch)),
         "--max-iterations", str(int(max_iterations)),
     ]  # fmt: skip
-    rec = json.loads(_run(args, timeout=None if math.isinf(time_limit) else 60 + 4 * time_limit))
+    timeout = None if math.isinf(time_limit) else 60 + 4 * time_limit
+    res = subprocess.run(args, capture_output=True, text=True, timeout=timeout)
+    assertion = [line for line in res.stderr.splitlines() if "Assertion" in line]
+    if res.returncode != 0:
+        if not assertion:
+            raise RuntimeError(f"car_anchor plan failed ({res.returncode}): {res.stderr.strip()}")
+        # a second assertion while the result was read: the run, with nothing to show
+        rec = {"solved": False, "reached": False, "cost": None, "time_s": None,
+               "first_solution_s": None, "reached_s": None, "samples": 0, "vertices": 0,
+               "crashed": True, "trace": [], "poses": []}  # fmt: skip
+    else:
+        rec = json.loads(res.stdout)
+    rec["crash_message"] = assertion[0] if rec["crashed"] and assertion else None
     for key in ("cost", "first_solution_s", "reached_s"):
         if rec[key] is None:
             rec[key] = math.inf if key == "cost" else None
