@@ -198,10 +198,12 @@ def run(args: argparse.Namespace) -> int:
         title = (
             f"{args.planner}: cost {_cost_text(result.cost, frame, 1)}, {result.vertices} vertices"
         )
+        drawn = car and result.solved
         save_problem_figure(
             args.plot, problem, path_xy=result.path_xy if result.solved else None,
             region=result.region if result.region is not None else region, tree=result.tree,
-            footprints=_footprints(problem, result) if car else None, title=title, width_in=5.0,
+            footprints=problem.robot.footprints_along(result.poses) if drawn else None,
+            title=title, width_in=5.0,
         )  # fmt: skip
     if args.out:
         _write_path(args, problem, result, frame if metres else None)
@@ -311,20 +313,6 @@ def _write_path(args: argparse.Namespace, problem, result, frame) -> None:
         spacing = 0.25 if frame is None else frame.to_world_length(0.25)
     samples = car_path_samples(result.poses, problem.robot, spacing, frame=frame)
     atomic_write_text(args.out, car_path_text(samples, fmt))
-
-
-def _footprints(problem, result, every: float = 4.0) -> list:
-    """The footprint every ``every`` cells of arc length along a car's path."""
-    if not result.solved:
-        return []
-    from rpnn.geometry import steering as st
-
-    fp, r = problem.robot.footprint, problem.robot.turning_radius
-    polys = []
-    for a, b in zip(result.poses[:-1], result.poses[1:], strict=True):
-        path = st.steering_path(problem.robot.steering, a, b, r)
-        polys += [fp.polygon(q) for q in path.poses(every)[:-1]]
-    return [*polys, fp.polygon(result.poses[-1])]
 
 
 def _cost_text(cost: float, frame, digits: int = 3) -> str:
