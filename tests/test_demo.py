@@ -16,7 +16,9 @@ def test_demo_writes_report_with_both_planners(tmp_path, capsys):
     assert main(["demo", "--out", str(out), "--runs", "1"]) == 0
     report = (out / "report.md").read_text()
     assert "RPNN-RRT*" in report and "RRT*" in report
-    rows = [line for line in report.splitlines() if line.startswith("| ") and "---" not in line]
+    point, car = report.split("## A car-like robot")
+    assert "`hybrid-a-star`" in car and "](car.png)" in car and (out / "car.png").is_file()
+    rows = [line for line in point.splitlines() if line.startswith("| ") and "---" not in line]
     assert [r.split("|")[1].strip() for r in rows[1:]] == list(CEMP_FAMILIES)
     for family in CEMP_FAMILIES:
         assert (out / f"{family}.png").stat().st_size > 10_000
@@ -31,3 +33,31 @@ def test_demo_bad_checkpoint_is_one_line(tmp_path, capsys):
     assert main(["demo", "--out", str(tmp_path / "d"), "--checkpoint", str(missing)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "nope.safetensors" in err[0]
+
+
+@pytest.mark.slow
+def test_car_demo_compares_every_car_planner(tmp_path):
+    from rpnn.evaluation.demo_car import CAR_PLANNERS, car_report_lines, run_car_demo
+    from rpnn.geometry.footprint import pose_is_free_exact
+
+    demo = run_car_demo(tmp_path, seed=7, runs=1, budget_s=0.3)
+    assert set(CAR_PLANNERS) <= set(demo.results)
+    occ, fp = demo.problem.map.occupancy, demo.problem.robot.footprint.kernel_params()
+    for name, (run,) in demo.results.items():
+        assert run.solved, name
+        # every drawn pose of every path is free under the exact footprint test
+        dense = demo.problem.robot.curve_poses(run.poses)
+        assert all(pose_is_free_exact(occ, fp, *q) for q in dense), name
+    assert demo.best_cost == min(r.cost for (r,) in demo.results.values())
+    text = "\n".join(car_report_lines(demo))
+    for name in demo.results:
+        assert f"`{name}`" in text
+    assert "](car.png)" in text and demo.figure.stat().st_size > 10_000
+
+
+def test_car_demo_problem_is_deterministic():
+    from rpnn.evaluation.demo_car import car_problem
+
+    a, b = car_problem(3), car_problem(3)
+    assert a.start == b.start and a.goal == b.goal
+    assert (a.map.occupancy == b.map.occupancy).all() and a.robot.reverse

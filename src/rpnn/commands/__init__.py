@@ -38,7 +38,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     ),
     "demo": (
         "rpnn.commands.demo",
-        "RPNN-RRT* vs RRT* on unseen CEMP problems: report with table and figures",
+        "RPNN-RRT* vs RRT* on unseen CEMP problems, and a car parking: report with figures",
     ),
     "serve": ("rpnn.commands.serve", "interactive planning page in the browser, with a JSON API"),
 }

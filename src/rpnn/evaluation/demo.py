@@ -1,5 +1,7 @@
 """The ``rpnn demo`` comparison: RPNN-RRT* against RRT* on unseen CEMP problems, as a report.
 
+Then a car parks (:mod:`rpnn.evaluation.demo_car`): the SE(2) planners against Hybrid A*.
+
 One 256 x 256 problem per map family is generated from a seed the bundled models never
 saw; a region model (default: the bundled general RPNN) predicts each promising region;
 RRT* and RPNN-RRT* plan with the paper's stopping rule (1.03 c* or 5 000 samples) for a
@@ -69,12 +71,14 @@ class DemoResult:
 
     report: Path
     families: tuple[FamilyResult, ...]
+    car: object = None
 
 
 def run_demo(out: str | Path, *, seed: int = 2024, runs: int = 5,
              checkpoint: str | Path | None = None, command: str = "rpnn demo",
              on_family: Callable[[int, int, str], None] | None = None, backend: str = "auto",
-             precision: str = "auto", threads: int | None = None) -> DemoResult:  # fmt: skip
+             precision: str = "auto", threads: int | None = None,
+             car: bool = True) -> DemoResult:  # fmt: skip
     """Plan the demo problems with both planners; write ``out/report.md`` and the figures.
 
     Parameters
@@ -90,10 +94,14 @@ def run_demo(out: str | Path, *, seed: int = 2024, runs: int = 5,
     command : str
         The command line, quoted in the report.
     on_family : callable, optional
-        ``on_family(i, n, family)`` before the ``i``-th of ``n`` families is planned.
+        ``on_family(i, n, family)`` before the ``i``-th of ``n`` families is planned (the
+        car problem, when planned, is family ``"car"``, the ``n``-th).
     backend, precision, threads
         How the region model runs (:func:`rpnn.inference.backends.open_runner`; named in
         the report).
+    car : bool
+        Also plan the car problem (:func:`rpnn.evaluation.demo_car.run_car_demo`, same
+        seed and runs, ``car.png``).
 
     Returns
     -------
@@ -118,15 +126,23 @@ def run_demo(out: str | Path, *, seed: int = 2024, runs: int = 5,
     problems = _problems(seed)
     _plan_family(*problems[0], predictor, 1, seed)  # warm-up: JIT and first inference
     rows = []
+    n = len(problems) + car
     for i, (family, problem) in enumerate(problems):
         if on_family is not None:
-            on_family(i + 1, len(problems), family)
+            on_family(i + 1, n, family)
         rows.append(_plan_family(family, problem, predictor, runs, seed))
         _figure(out / f"{family}.png", problem, rows[-1])
+    car_demo = None
+    if car:
+        from rpnn.evaluation.demo_car import run_car_demo
+
+        if on_family is not None:
+            on_family(n, n, "car")
+        car_demo = run_car_demo(out, seed=seed, runs=runs)
     text = _report(rows, seed=seed, runs=runs, predictor=predictor, checkpoint=checkpoint,
-                   command=command, seconds=time.perf_counter() - t0)  # fmt: skip
+                   command=command, seconds=time.perf_counter() - t0, car=car_demo)  # fmt: skip
     report = atomic_write_text(out / "report.md", text)
-    return DemoResult(report=report, families=tuple(rows))
+    return DemoResult(report=report, families=tuple(rows), car=car_demo)
 
 
 def _problems(seed: int) -> list:
@@ -191,7 +207,7 @@ def _figure(path: Path, problem, row: FamilyResult) -> None:
         fig.savefig(tmp, dpi=110)
 
 
-def _report(rows, *, seed, runs, predictor, checkpoint, command, seconds: float) -> str:
+def _report(rows, *, seed, runs, predictor, checkpoint, command, seconds: float, car) -> str:
     def ratio(what: str) -> float:
         return float(
             np.median([r.median("rpnn-rrt-star", what) / r.median("rrt-star", what) for r in rows])
@@ -247,5 +263,9 @@ def _report(rows, *, seed, runs, predictor, checkpoint, command, seconds: float)
         "",
     ]
     lines += [f"![{r.family}]({r.family}.png)" for r in rows]
+    if car is not None:
+        from rpnn.evaluation.demo_car import car_report_lines
+
+        lines += ["", *car_report_lines(car)]
     lines += ["", f"Made by `{command}` in {seconds:.0f} s.", ""]
     return "\n".join(lines)
