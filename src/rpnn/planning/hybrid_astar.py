@@ -240,10 +240,14 @@ class HybridAStar:
     >>> from rpnn.maps import GridMap
     >>> from rpnn.maps.poses import CarProblem, CarRobot, Footprint
     >>> robot = CarRobot(3.0, Footprint.rectangle(2.0, 1.0, 0.5))
-    >>> p = CarProblem(GridMap(np.zeros((32, 32), bool)), (5, 5, 0), (25, 25, 1.57), robot)
-    >>> res = HybridAStar().solve(p, np.random.default_rng(0))
+    >>> p = CarProblem(GridMap(np.zeros((32, 32), bool)), (5, 5, 0), (18, 10, 0.5), robot)
+    >>> res = HybridAStar().solve(p)
     >>> res.solved, res.samples, len(res.poses)  # the direct curve is free
     (True, 1, 2)
+    >>> far = CarProblem(p.map, (5, 5, 0), (25, 25, 1.57), robot)  # beyond max_analytic
+    >>> res = HybridAStar().solve(far)
+    >>> res.solved, res.samples > 1, res.poses[-1].round(2).tolist()
+    (True, True, [25.0, 25.0, 1.57])
     """
 
     config: HybridAStarConfig = HybridAStarConfig()
