@@ -274,7 +274,7 @@ def checks(args) -> dict:
 # ------------------------------------------------------------------ tables and figures
 
 
-def _rows(recs: list[dict], planners: list[str], limit: float) -> list[str]:
+def _rows(recs: list[dict], planners: list[str]) -> list[str]:
     by = {(r["problem"], r["seed"], r["planner"]): r for r in recs}
     lines = [
         "| planner | runs | success | median time to 1.05 c_ref | ratio of medians to "
@@ -301,6 +301,38 @@ def _rows(recs: list[dict], planners: list[str], limit: float) -> list[str]:
     return lines
 
 
+def _python_rows(recs: list[dict], run: Path) -> list[str]:
+    """Part 1's OMPL-from-Python rows (another run: same problems and seeds, another time)
+    beside this run's C++ rows, paired by problem and seed."""
+    py, _ = cp._done(run / "records.jsonl")
+    date = json.loads((run / "provenance.json").read_text()).get("date")
+    by = {(r["problem"], r["seed"], r["planner"]): r for r in py}
+    lines = [
+        f"Beside part 1's OMPL from Python (wheel 2.0.1, numpy checker; `{run}`, run {date}, "
+        "not side by side: same problems and seeds):",
+        "",
+        "| this run | part 1's run | pairs | success here / there | median time here / there "
+        "| geo. mean of per-pair ratios |",
+        "|---|---|---:|---:|---:|---:|",
+    ]
+    for here, there in (("ompl-cpp-rrt-star", "ompl-car-rrt-star"),
+                        ("ompl-cpp-bit-star", "ompl-car-bit-star"),
+                        ("car-rrt-star", "car-rrt-star")):  # fmt: skip
+        pairs = [(r, by[(r["problem"], r["seed"], there)]) for r in recs
+                 if r["planner"] == here and (r["problem"], r["seed"], there) in by]  # fmt: skip
+        if not pairs:
+            continue
+        a = [r["time_to_target_s"] for r, _ in pairs]
+        b = [q["time_to_target_s"] for _, q in pairs]
+        sa = 100 * sum(r["success"] for r, _ in pairs) / len(pairs)
+        sb = 100 * sum(q["success"] for _, q in pairs) / len(pairs)
+        ratio = cp._geo([x / y for x, y in zip(a, b, strict=True)])
+        ma, mb = 1e3 * cp._median(a), 1e3 * cp._median(b)
+        lines.append(f"| {here} | {there} | {len(pairs)} | {sa:.0f} % / {sb:.0f} % | "
+                     f"{ma:.0f} / {mb:.0f} ms | {ratio:.3f} |")  # fmt: skip
+    return lines
+
+
 def _lscpu() -> tuple[str, str]:
     try:
         out = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
@@ -320,11 +352,11 @@ def table(args) -> None:
     limit = prov["time_limit_s"]
     planners = [p for p in PLANNERS if any(r["planner"] == p for r in recs)]
     trivial = cp._trivial(prov["set"]) & {r["problem"] for r in recs}
-    lines = ["All problems:", "", *_rows(recs, planners, limit), ""]
+    lines = ["All problems:", "", *_rows(recs, planners), ""]
     if trivial:
         rest = [r for r in recs if r["problem"] not in trivial]
         lines += [f"Without the {len(trivial)} problems whose direct curve is free:", "",
-                  *_rows(rest, planners, limit), ""]  # fmt: skip
+                  *_rows(rest, planners), ""]  # fmt: skip
     cpp = [r for r in recs if r["planner"] in cpp_anchor.PLANNERS]
     for p in cpp_anchor.PLANNERS:
         rs = [r for r in cpp if r["planner"] == p]
@@ -337,6 +369,19 @@ def table(args) -> None:
                 f"{cp._median([r['state_checks'] / max(r['samples'], 1) for r in rs]):.0f} "
                 f"state checks per sample (medians); nearest neighbours: {rs[0]['nn_structure']}"
             )
+    crashed = [r for r in cpp if r.get("crashed")]
+    if crashed:
+        kinds = {p: sum(r["planner"] == p for r in crashed) for p in cpp_anchor.PLANNERS}
+        probs = {r["problem"] for r in crashed}
+        lines += ["", "Runs ended by an assertion inside Debian's libompl (1.5.2 built with "
+                  f"its assertions on): {', '.join(f'{p} {n}' for p, n in kinds.items())} "
+                  f"(`{crashed[0]['crash_message'].split('Assertion')[0].strip()}` ...). Each "
+                  "counts as not reaching the target (its best path so far is kept). Without "
+                  f"the {len(probs)} problems where one happened:", "",
+                  *_rows([r for r in recs if r["problem"] not in probs], planners),
+                  ]  # fmt: skip
+    if getattr(args, "python_run", None):
+        lines += ["", *_python_rows(recs, Path(args.python_run))]
     lines.append("")
     text = "\n".join(lines) + "\n"
     (out / "table.md").write_text(text)
@@ -410,15 +455,16 @@ def figure(args) -> None:
             t = np.sort([r["time_to_target_s"] for r in rs if r["success"]])
             share = np.arange(1, len(t) + 1) / len(rs)
             style = "--" if p in cpp_anchor.PLANNERS else "-"
-            ax.step(np.concatenate([[1e-3], t, [limit]]),
+            ax.step(np.concatenate([[1e-4], t, [limit]]),
                     np.concatenate([[0], share, share[-1:] if len(t) else [0]]),
                     style, where="post", label=p)  # fmt: skip
         ax.set_xscale("log")
-        ax.set_xlim(1e-3, limit)
+        ax.set_xlim(1e-4, limit)
         ax.set_ylim(0, 1)
         ax.set_xlabel("time (s)")
         ax.set_ylabel("share of runs at 1.05 c_ref")
-        ax.set_title(Path(prov["set"]).name, fontsize=9)
+        runs = len({(r["problem"], r["seed"]) for r in recs})
+        ax.set_title(f"{Path(prov['set']).name}: {runs} runs each, {limit:g} s limit", fontsize=9)
         ax.grid(alpha=0.3)
         if k == 0:
             ax.legend(fontsize=7, loc="upper left")
@@ -451,6 +497,7 @@ def main() -> None:
     k.add_argument("--seed", type=int, default=0)
     t = sub.add_parser("table")
     t.add_argument("--out", required=True)
+    t.add_argument("--python-run", help="part 1's car_planners.py compare folder, to quote beside")
     f = sub.add_parser("figure")
     f.add_argument("--runs", nargs="+", required=True)
     f.add_argument("--out", required=True)
