@@ -5,7 +5,10 @@ The first view is the page's example problem with both planners run, checked aga
 library and photographed (the screenshot is also written to ``$RPNN_SERVE_SCREENSHOT``
 when set: README's image). Then generate a map, place a start and a goal by clicking, run
 two planners, check the panel's numbers against the library's result and the path's pixels
-on the canvas, then put the start in an obstacle and read the error on the page.
+on the canvas, then put the start in an obstacle and read the error on the page. Last, a
+car: choose it, place its poses by press-and-drag, run two car planners and check both
+paths and footprints drawn and reported; then the one-click car example (its screenshot
+is written to ``$RPNN_SERVE_CAR_SCREENSHOT`` when set: ``docs/images/serve-car.png``).
 """
 
 from __future__ import annotations
@@ -20,7 +23,9 @@ import pytest
 import rpnn
 from rpnn.api import PlanSettings
 from rpnn.guided import Guidance
+from rpnn.maps import GridMap
 from rpnn.maps.families import FAMILIES, generate_map, sample_problem
+from rpnn.maps.poses import CarProblem, CarRobot, Footprint
 from rpnn.oracle import shortest_path
 from rpnn.serve import ServeConfig, background_server
 
@@ -339,4 +344,153 @@ def test_draw_on_a_blank_map_and_upload_a_movingai_map(page, tmp_path):
     page.click("#upload")
     page.wait_for_selector("#error:not([hidden])")
     assert "holds 1 scenarios" in page.text_content("#error")
+    assert not JS_ERRORS
+
+
+# ------------------------------------------------------------------------------ a car
+
+FOOTPRINT_RGB, START_RGB = (224, 112, 0), (224, 32, 32)  # COLORS.footprint, .start of app.js
+
+
+def drag(page, canvas: str, xy, heading: float, side: int, pixels: float = 40.0) -> None:
+    """Press at cell ``xy`` and drag ``pixels`` towards ``heading`` (radians from +x
+    towards +y), in small steps, as a hand would."""
+    box = page.locator(canvas).bounding_box()
+    x0, y0 = box["x"] + xy[0] / side * box["width"], box["y"] + xy[1] / side * box["height"]
+    page.mouse.move(x0, y0)
+    page.mouse.down()
+    for t in np.linspace(0.1, 1.0, 8):
+        page.mouse.move(x0 + t * pixels * np.cos(heading), y0 + t * pixels * np.sin(heading))
+    page.mouse.up()
+
+
+def near_rgb(page, canvas: str, xy, side: int, want, reach: int = 2, tol: int = 60) -> bool:
+    """Whether a pixel within ``reach`` of cell point ``xy`` has about the colour ``want``
+    (thin outlines are anti-aliased)."""
+    pixels = page.evaluate(
+        """([id, x, y, side, r]) => { const c = document.getElementById(id);
+         const s = c.width / side;
+         return Array.from(c.getContext('2d').getImageData(Math.floor(x * s) - r,
+                           Math.floor(y * s) - r, 2 * r + 1, 2 * r + 1).data); }""",
+        [canvas, xy[0], xy[1], side, reach],
+    )
+    rgb = np.array(pixels).reshape(-1, 4)[:, :3]
+    return bool((np.abs(rgb - np.array(want)).max(axis=1) < tol).any())
+
+
+def test_a_car_run_placed_by_dragging_with_two_planners(page):
+    spaces = {p["name"]: p["space"] for p in page.evaluate("rpnnState.planners")}
+    page.check("input[name=robot][value=car]")
+    offered = page.evaluate(
+        "Array.from(document.querySelectorAll('#planner-a option'), o => o.value)"
+    )
+    assert offered == [n for n, s in spaces.items() if s == "se2"]
+
+    # A blank map with a wall, like the point run's; a 3 x 1.5 car turning on radius 4.
+    page.fill("#map-width", str(SIDE))
+    page.fill("#map-height", str(SIDE))
+    page.click("#blank")
+    page.wait_for_function(f"rpnnState.width === {SIDE} && rpnnState.start === null")
+    page.check("input[name=tool][value=draw]")
+    page.fill("#brush", "1")
+    box = page.locator("#canvas-0").bounding_box()
+    x = box["x"] + 32.5 / SIDE * box["width"]
+    page.mouse.move(x, box["y"] + 2)
+    page.mouse.down()
+    for y in np.linspace(2, 0.7 * box["height"], 40):
+        page.mouse.move(x, box["y"] + y)
+    page.mouse.up()
+    for sel, value in (("#car-radius", "4"), ("#fp-length", "3"), ("#fp-width", "1.5"),
+                       ("#fp-offset", "0.75")):  # fmt: skip
+        page.fill(sel, value)
+    page.select_option("#fp-kind", "rectangle")
+    page.uncheck("#car-reverse")
+
+    # Poses by press-and-drag: the press places, the drag turns; a plain click keeps it.
+    page.check("input[name=tool][value=start]")
+    drag(page, "#canvas-0", (10.5, 8.5), 0.0, SIDE)
+    assert page.evaluate("rpnnState.start") == [10.5, 8.5]
+    assert page.is_checked("input[name=tool][value=goal]")  # the tool moved on
+    drag(page, "#canvas-0", (50.5, 40.5), np.pi / 2, SIDE)
+    click_cell(page, "#canvas-0", (53.5, 20.5), SIDE)  # a click: the heading stays
+    state = page.evaluate("[rpnnState.start, rpnnState.goal, rpnnState.theta]")
+    start, goal, theta = state
+    assert goal == [53.5, 20.5]
+    assert abs(theta["start"]) < 0.05 and abs(theta["goal"] - np.pi / 2) < 0.05
+    assert near_rgb(page, "canvas-0", (10.5 + 3.0, 8.5), SIDE, START_RGB)  # its heading arrow
+
+    page.select_option("#planner-a", "car-rrt-star")
+    page.select_option("#planner-b", "car-informed-rrt-star")
+    page.fill("#seed", str(RUN_SEED))
+    page.fill("#budget", str(BUDGET))
+    page.click("#run")
+    page.wait_for_function("rpnnState.results[0] && rpnnState.results[1]", timeout=60_000)
+    assert page.locator("#error").is_hidden() and page.locator("#view-1").is_visible()
+
+    occ = np.array(page.evaluate("Array.from(rpnnState.occ)"), dtype=bool).reshape(SIDE, SIDE)
+    robot = CarRobot(4.0, Footprint.rectangle(3.0, 1.5, 0.75))
+    problem = CarProblem(GridMap(occ), (*start, theta["start"]), (*goal, theta["goal"]), robot)
+    results = page.evaluate("rpnnState.results")
+    page.uncheck("#show-footprints")  # the path's own pixels, then the footprints'
+    for k, name in enumerate(["car-rrt-star", "car-informed-rrt-star"]):
+        want = rpnn.plan(problem, name, seed=RUN_SEED, max_samples=BUDGET)
+        assert want.solved and results[k]["cost"] == want.cost
+        assert page.text_content(f"#col-{k}") == name
+        assert page.text_content(f"#r-samples-{k}") == str(want.samples)
+        assert page.text_content(f"#r-vertices-{k}") == str(want.vertices)
+        assert page.text_content(f"#r-cost-{k}") == f"{want.cost:.2f}"
+        assert page.text_content(f"#r-result-{k}") == (
+            f"path found (cost {want.cost:.2f}, {want.samples} samples; a car has no exact c*)"
+        )
+        poses = np.array(results[k]["car_path"]["poses"])
+        assert canvas_rgb(page, f"canvas-{k}", path_probe(poses[:, :2]), SIDE) == PATH_RGB
+    page.check("#show-footprints")
+    page.uncheck("#show-path")
+    page.uncheck("#show-tree")
+    every = 2.2 * 3.0  # app.js draws a footprint every 2.2 car lengths of arc
+    for k in (0, 1):
+        car_path = results[k]["car_path"]
+        i = int(np.searchsorted(car_path["s"], every))  # the first after the start's
+        x, y, th = car_path["poses"][i]
+        tip = (x + 2.25 * np.cos(th), y + 2.25 * np.sin(th))  # its front edge's middle
+        assert near_rgb(page, f"canvas-{k}", tip, SIDE, FOOTPRINT_RGB)
+    page.check("#show-path")
+    page.check("#show-tree")
+
+    # Back to a point robot: the point planners again.
+    page.check("input[name=robot][value=point]")
+    offered = page.evaluate(
+        "Array.from(document.querySelectorAll('#planner-a option'), o => o.value)"
+    )
+    assert offered == [n for n, s in spaces.items() if s == "r2"]
+    assert not JS_ERRORS
+
+
+def test_the_car_example_is_one_click(site, tmp_path):
+    page = open_page(site)
+    page.wait_for_function("rpnnState.results[0] && rpnnState.results[1]", timeout=60_000)
+    page.click("#car-example")
+    page.wait_for_function(
+        "rpnnState.results[0] && rpnnState.results[1] && rpnnState.results[1].car_path",
+        timeout=120_000,
+    )
+    page.wait_for_selector("#intro:not([hidden])")
+    ex = page.evaluate("rpnnCarExample")
+    assert page.is_checked("input[name=robot][value=car]")
+    assert "parking" in page.text_content("#intro") and page.locator("#error").is_hidden()
+    assert [page.text_content(f"#col-{k}") for k in (0, 1)] == ex["planners"]
+    assert page.input_value("#budget") == str(ex["budget"]) and page.input_value("#seed") == "0"
+    results = page.evaluate("rpnnState.results")
+    page.uncheck("#show-footprints")  # outlines may cross the probe
+    for k in (0, 1):
+        assert page.text_content(f"#r-result-{k}").startswith("path found (cost ")
+        poses = np.array(results[k]["car_path"]["poses"])
+        assert canvas_rgb(page, f"canvas-{k}", path_probe(poses[:, :2]), ex["width"]) == PATH_RGB
+    page.check("#show-footprints")
+    shot = tmp_path / "car.png"
+    page.screenshot(path=str(shot))
+    assert shot.stat().st_size > 10_000
+    if os.environ.get("RPNN_SERVE_CAR_SCREENSHOT"):
+        shutil.copy(shot, os.environ["RPNN_SERVE_CAR_SCREENSHOT"])
+    page.close()
     assert not JS_ERRORS

@@ -225,11 +225,12 @@ def test_generate_with_a_car_gives_poses_where_it_fits(client):
 
 
 def test_the_car_example_is_solved_by_both_planners():
-    """The page's "Car example" (app.js's CAR_EXAMPLE, run with the page's defaults: seed
-    0, 5 000 samples): both planners find a path whose poses are free."""
+    """The page's "Car example" (app.js's CAR_EXAMPLE, run with seed 0 and its budget):
+    both planners find a path whose poses are free."""
     script = (STATIC / "app.js").read_text()
     found = re.search(
-        r'const CAR_EXAMPLE = \{ family: "(\w+)", width: (\d+), height: (\d+), seed: (\d+),\s*'
+        r'const CAR_EXAMPLE = \{ family: "(\w+)", width: (\d+), height: (\d+), seed: (\d+), '
+        r"budget: (\d+),\s*"
         r'robot: \{ kind: "car", turning_radius: ([\d.]+), reverse: (true|false),\s*'
         r'footprint: \{ kind: "rectangle", length: ([\d.]+), width: ([\d.]+), '
         r"offset: ([\d.]+) \} \},"
@@ -237,7 +238,7 @@ def test_the_car_example_is_solved_by_both_planners():
         script,
     )
     assert found, "app.js's CAR_EXAMPLE is not in the form this test reads"
-    family, width, height, seed, radius, reverse, length, fw, offset, a, b = found.groups()
+    family, width, height, seed, budget, radius, reverse, length, fw, offset, a, b = found.groups()
     assert family == "parking" and {PLANNERS[a].space, PLANNERS[b].space} == {"se2"}
     robot = {"kind": "car", "turning_radius": float(radius), "reverse": reverse == "true",
              "footprint": {"kind": "rectangle", "length": float(length), "width": float(fw),
@@ -252,8 +253,26 @@ def test_the_car_example_is_solved_by_both_planners():
     problem = CarProblem(decode_map(**got["map"], max_side=256), got["start"], got["goal"], car)
     fp = car.footprint.kernel_params()
     for name in (a, b):
-        res = rpnn.plan(problem, name, seed=0, max_samples=5000)
+        res = rpnn.plan(problem, name, seed=0, max_samples=int(budget))
         assert res.solved, name
         poses = car_path_samples(res.poses, car, car.check_step)
         dense = np.column_stack([poses.x, poses.y, poses.theta])
         assert poses_are_free_exact(problem.map.occupancy, fp, dense), name
+
+
+def test_the_api_page_and_schema_document_the_car(client):
+    schemas = client.get("/openapi.json").json()["components"]["schemas"]
+    assert {"RobotIn", "FootprintIn"} <= set(schemas)
+    assert set(schemas["RobotIn"]["properties"]) == {
+        "kind",
+        "turning_radius",
+        "reverse",
+        "footprint",
+    }
+    assert (
+        "robot" in schemas["ProblemIn"]["properties"]
+        and "robot" in schemas["GenerateIn"]["properties"]
+    )
+    page = client.get("/api").text
+    for word in ('"kind": "car"', "car_path", "tree_chords", "space", "theta"):
+        assert word in page, word

@@ -18,8 +18,9 @@ const EXAMPLE = { family: "city", width: 128, height: 128, seed: 5,
                   planners: ["rrt-star", "rpnn-rrt-star"] };
 // The "Car example" button: a parking lot, a forward-only car of the library's default
 // footprint (rpnn plan --footprint), start and goal poses from the generate endpoint (the
-// goal a free bay), and two car planners run; tests/test_serve.py checks both solve it.
-const CAR_EXAMPLE = { family: "parking", width: 128, height: 128, seed: 0,
+// goal a free bay), and two car planners run with run seed 0 and this budget;
+// tests/test_serve_car.py checks that both solve it.
+const CAR_EXAMPLE = { family: "parking", width: 128, height: 128, seed: 0, budget: 5000,
                       robot: { kind: "car", turning_radius: 4, reverse: false,
                                footprint: { kind: "rectangle", length: 3, width: 1.5, offset: 0.75 } },
                       planners: ["car-rrt-star", "car-corridor-rrt-star"] };
@@ -254,7 +255,7 @@ function carPath(ctx, cp, fp, s, showPath, showFootprints) {
     for (let i = 1; i < cp.poses.length; i++) {
       run.push(cp.poses[i]);
       if (i === cp.poses.length - 1 || cp.direction[i + 1] !== cp.direction[i]) {
-        polyline(ctx, run.map((q) => [q[0] * s, q[1] * s]), COLORS.path, 2.5, cp.direction[i] < 0 ? [6, 4] : []);
+        polyline(ctx, run.map((q) => [q[0] * s, q[1] * s]), COLORS.path, 3, cp.direction[i] < 0 ? [6, 4] : []);
         run = [cp.poses[i]];
       }
     }
@@ -610,6 +611,7 @@ async function showCarExample() {
   $("family").value = ex.family; $("map-seed").value = String(ex.seed);
   $("map-width").value = String(ex.width); $("map-height").value = String(ex.height);
   $("planner-a").value = a; $("planner-b").value = b;
+  $("seed").value = "0"; $("budget").value = String(ex.budget);
   chosenPlanners();
   status(`car example: generating a ${ex.family} map…`);
   if (!(await generate())) return;
