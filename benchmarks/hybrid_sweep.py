@@ -97,14 +97,19 @@ def _run_configs(sets, configs, log: Path, limit: float, done: set) -> None:
             steering = problems[0].robot.steering
             todo = [c for c in configs(steering) if (str(set_dir), _key(c)) not in done]
             t_set = time.perf_counter()
+            checked: dict = {}
             for cfg in todo:
                 planner = make_planner("hybrid-a-star", **cfg)
                 for i, (row, problem) in enumerate(zip(rows, problems, strict=True)):
                     build_cspace(problem.map.occupancy, problem.robot.footprint.kernel_params())
                     res = planner.solve(problem, termination=term)
                     why = None
-                    if res.solved:
-                        why = check_path(problem, res.poses, res.cost, point_optimum=point[i])
+                    if res.solved:  # many configurations find the same path: check it once
+                        key = (i, res.poses.tobytes(), res.cost)
+                        if key not in checked:
+                            checked[key] = check_path(problem, res.poses, res.cost,
+                                                      point_optimum=point[i])  # fmt: skip
+                        why = checked[key]
                     rec = {"set": str(set_dir), "steering": steering, "config": _key(cfg),
                            "problem": i, "family": row.family, "solved": bool(res.solved),
                            "time_s": res.time_s, "expansions": res.samples,
