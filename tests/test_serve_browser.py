@@ -420,7 +420,7 @@ def test_a_car_run_placed_by_dragging_with_two_planners(page):
     assert near_rgb(page, "canvas-0", (10.5 + 3.0, 8.5), SIDE, START_RGB)  # its heading arrow
 
     page.select_option("#planner-a", "car-rrt-star")
-    page.select_option("#planner-b", "car-informed-rrt-star")
+    page.select_option("#planner-b", "hybrid-a-star")
     page.fill("#seed", str(RUN_SEED))
     page.fill("#budget", str(BUDGET))
     page.click("#run")
@@ -432,7 +432,7 @@ def test_a_car_run_placed_by_dragging_with_two_planners(page):
     problem = CarProblem(GridMap(occ), (*start, theta["start"]), (*goal, theta["goal"]), robot)
     results = page.evaluate("rpnnState.results")
     page.uncheck("#show-footprints")  # the path's own pixels, then the footprints'
-    for k, name in enumerate(["car-rrt-star", "car-informed-rrt-star"]):
+    for k, name in enumerate(["car-rrt-star", "hybrid-a-star"]):
         want = rpnn.plan(problem, name, seed=RUN_SEED, max_samples=BUDGET)
         assert want.solved and results[k]["cost"] == want.cost
         assert page.text_content(f"#col-{k}") == name

@@ -18,12 +18,12 @@ const EXAMPLE = { family: "city", width: 128, height: 128, seed: 5,
                   planners: ["rrt-star", "rpnn-rrt-star"] };
 // The "Car example" button: a parking lot, a forward-only car of the library's default
 // footprint (rpnn plan --footprint), start and goal poses from the generate endpoint (the
-// goal a free bay), and two car planners run with run seed 0 and this budget;
-// tests/test_serve_car.py checks that both solve it.
+// goal a free bay), and the car RRT* beside Hybrid A*, run with run seed 0 and this
+// budget; tests/test_serve_car.py checks that both solve it.
 const CAR_EXAMPLE = { family: "parking", width: 128, height: 128, seed: 0, budget: 5000,
                       robot: { kind: "car", turning_radius: 4, reverse: false,
                                footprint: { kind: "rectangle", length: 3, width: 1.5, offset: 0.75 } },
-                      planners: ["car-rrt-star", "car-corridor-rrt-star"] };
+                      planners: ["car-rrt-star", "hybrid-a-star"] };
 const DRAG_CELLS = 0.75;  // a press that moves less than this is a click (keeps the heading)
 
 const state = {
@@ -620,9 +620,10 @@ async function showCarExample() {
   $("intro").textContent =
     `A car example: a ${ex.family} lot (${ex.width} × ${ex.height}, seed ${ex.seed}), a ` +
     `${ex.robot.footprint.length} × ${ex.robot.footprint.width} car turning on a radius of ` +
-    `${ex.robot.turning_radius} cells, ${ex.robot.reverse ? "forward and reverse (Reeds–Shepp; reverse dashed)" : "forward only (Dubins)"}, parking in a free bay. Each path is drawn ` +
-    "with the car's footprint along it, on top of its tree. Press on the map and drag to place " +
-    "a pose (the drag gives the heading), change the car, and Run.";
+    `${ex.robot.turning_radius} cells, ${ex.robot.reverse ? "forward and reverse (Reeds–Shepp; reverse dashed)" : "forward only (Dubins)"}, parking in a free bay, ` +
+    `with ${a} and ${b} run on it. Each path is drawn with the car's footprint along it ` +
+    "(orange), over its tree. Press on the map and drag to place a pose (the drag gives the " +
+    "heading; a plain click keeps it), change the car, and Run.";
   $("intro").hidden = false;
 }
 
