@@ -2,12 +2,13 @@
 
 The page (``static/``: plain HTML, JavaScript and CSS, no build step) draws a map — a
 generated one of any family, an uploaded ``.png`` or Moving AI ``.map`` (with a ``.scen``),
-or one drawn with a brush — takes a start and a goal by click, and runs one or two
-planners side by side, showing the predicted region, the tree, the path and the exact
-optimal path. The API (:mod:`rpnn.serve.app`, documented at ``/api``) calls the library:
-:func:`rpnn.api.plan`, the oracle, the map families and readers, the neural planners'
-predictions (the model loads once, through :func:`rpnn.inference.load_predictor`).
-Limits are a :class:`ServeConfig`.
+or one drawn with a brush — takes a start and a goal by click (for a car-like robot,
+poses: press at the position, drag towards the heading), and runs one or two planners
+side by side, showing the predicted region, the tree, the path (a car's with its
+footprint along it) and the exact optimal path. The API (:mod:`rpnn.serve.app`,
+documented at ``/api``) calls the library: :func:`rpnn.api.plan`, the oracle, the map
+families and readers, the neural planners' predictions (the model loads once, through
+:func:`rpnn.inference.load_predictor`). Limits are a :class:`ServeConfig`.
 
 Examples
 --------

@@ -177,7 +177,8 @@ def _problem_json(gridmap: GridMap, problem: PlanningProblem | CarProblem | None
 
 
 def generate(body: GenerateIn, config: ServeConfig) -> dict:
-    """A map of ``body.family`` and a sampled problem, both from ``seed``."""
+    """A map of ``body.family`` and a sampled problem, both from ``seed``: points, or for
+    a car robot poses where it fits (:func:`_car_problem`; the map is the same)."""
     if body.family not in FAMILIES:
         raise ConfigError(f"unknown map family {body.family!r}; valid: {', '.join(FAMILIES)}")
     check_side(body.height, body.width, config.max_side)
