@@ -13,10 +13,11 @@ objective's cost threshold, or at the time limit). No Python runs while OMPL pla
     or ``pkg-config`` it prints the apt-get command and exits 2; ``--install`` runs it (root).
 ``compare``
     One interleaved run on an SE(2) set: per problem and seed, OMPL C++ RRT*, OMPL C++
-    BIT*, then ``car-rrt-star``, ``car-informed-rrt-star``, ``car-corridor-rrt-star``
-    through ``benchmarks/car_planners.py``'s own run and record functions (the C-space
-    lookup built before the clock, every path re-validated by the plain checker: the C++
-    paths too). Seeds: ``car_planners.py compare``'s, and OMPL's seed drawn from them as
+    BIT*, then part 1's OMPL-from-Python rows (``ompl-car-rrt-star``, ``ompl-car-bit-star``:
+    the wheel, a numpy checker called back) and ``car-rrt-star``, ``car-informed-rrt-star``,
+    ``car-corridor-rrt-star``, all through ``benchmarks/car_planners.py``'s own run and
+    record functions (the C-space lookup built before the clock, every path re-validated
+    by the plain checker: the C++ paths too). Seeds: ``car_planners.py compare``'s, and OMPL's seed drawn from them as
     the Python OMPL rows draw it. Writes ``records.jsonl``, ``records.csv``, ``table.md``
     and ``summary.md``.
 ``checks``
@@ -67,9 +68,9 @@ from rpnn.provenance import stamp  # noqa: E402
 
 ANCHOR = "ompl-cpp-rrt-star"
 OURS = ("car-rrt-star", "car-informed-rrt-star", "car-corridor-rrt-star")
-PLANNERS = (*cpp_anchor.PLANNERS, *OURS)
-#: The part 1 rows (OMPL from Python, wheel 2.0.1) whose records a table may quote beside.
-PY_ANCHOR = "ompl-car-rrt-star"
+#: Part 1's rows: OMPL from Python (the wheel), a numpy validity checker called back.
+PYTHON_OMPL = ("ompl-car-rrt-star", "ompl-car-bit-star")
+PLANNERS = (*cpp_anchor.PLANNERS, *PYTHON_OMPL, *OURS)
 
 
 @dataclass(frozen=True)
