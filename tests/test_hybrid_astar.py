@@ -77,15 +77,15 @@ def test_kernel_expands_as_the_reference(reverse, cfg):
     run = planner.search(problem, termination=term)
     s = run.state
     robot = problem.robot
+    c = planner.config
     ref = hybrid_slow.hybrid_astar(
         problem.map.occupancy, robot.footprint.kernel_params(), problem.start, problem.goal,
-        kind=run.kind, radius=robot.turning_radius, ds=robot.check_step, bins=cfg["bins"],
-        prims=motion_primitives(cfg["primitive_length"], reverse),
-        weight=cfg["heuristic_weight"], goal_radius=cfg["goal_radius"],
-        max_analytic=cfg["max_analytic"], interval=cfg["expansion_interval"],
-        reverse_penalty=cfg.get("reverse_penalty", 1.0),
-        switch_penalty=cfg.get("switch_penalty", 0.0), offset=robot.footprint.offset,
-        inscribed=robot.footprint.inscribed_radius, anytime=cfg.get("anytime", False),
+        kind=run.kind, radius=robot.turning_radius, ds=robot.check_step, bins=c.bins,
+        prims=motion_primitives(c.primitive_length, reverse), weight=c.heuristic_weight,
+        goal_radius=c.goal_radius, max_analytic=c.max_analytic, interval=c.expansion_interval,
+        reverse_penalty=c.reverse_penalty, switch_penalty=c.switch_penalty,
+        offset=robot.footprint.offset, inscribed=robot.footprint.inscribed_radius,
+        anytime=c.anytime,
         max_expansions=term.max_samples,
     )  # fmt: skip
     assert s.ints[kernel.EXPANSIONS] == len(ref["expanded"]) > 10
@@ -197,7 +197,14 @@ def test_a_pinch_point_is_unreachable_for_the_field():
 
 def test_first_solution_by_default_and_anytime_improves():
     problem = _small(True)
-    cfg = dict(max_analytic=40.0, goal_radius=3.0, heuristic_weight=4.0)  # greedy first
+    cfg = dict(
+        max_analytic=40.0,
+        goal_radius=3.0,
+        heuristic_weight=4.0,
+        primitive_length=2.0,
+        expansion_interval=10,
+        reverse_penalty=1.0,
+    )  # greedy: a poor first solution
     first = _solve(problem, **cfg)
     more = _solve(problem, **cfg, anytime=True)
     assert len(first.trace_cost) == 1 and first.samples < more.samples
@@ -240,9 +247,10 @@ def test_registry_settings_reach_the_config():
     assert (cfg.max_analytic, cfg.goal_radius, cfg.anytime) == (50.0, 4.0, True)
     assert (cfg.reverse_penalty, cfg.switch_penalty) == (2.0, 1.0)
     default = make_planner("hybrid-a-star").config
+    assert default == HybridAStarConfig() and default.max_analytic == math.inf
     for p in entry.params:
-        field = {"step": "max_analytic"}.get(p.name, p.name)
-        assert float(getattr(default, field)) == p.default, p.name
+        if p.name != "step":  # 0: no limit
+            assert float(getattr(default, p.name)) == p.default, p.name
     with pytest.raises(ConfigError, match="bins"):
         make_planner("hybrid-a-star", bins=2)
     with pytest.raises(ConfigError, match="takes no setting 'bias'"):

@@ -113,9 +113,9 @@ def make_planner(
         Checkpoint or loaded predictor of a neural planner (default: its bundled model).
     **settings
         Override single fields: ``region``, any setting of the entry's ``params``
-        (``bias``, ``step``, ``goal_radius``, ``rewire_factor``, or a planner's own such as
-        Hybrid A*'s ``bins``, which go to ``PlannerSpec.options``; each checked against its
-        range), and for a planner that needs a model any field of
+        (``bias``, ``step``, ``goal_radius``, ``rewire_factor``, or a planner's own ``Param``
+        such as Hybrid A*'s ``bins``, which goes to ``PlannerSpec.options``; each checked
+        against its range), and for a planner that needs a model any field of
         :class:`~rpnn.guided.Guidance` (``checkpoint``, ``predictor``, ``backend``,
         ``precision``, ``threads``; a planner that uses no model ignores the last three).
 
@@ -138,14 +138,15 @@ def make_planner(
     if "region" in settings:
         spec = dataclasses.replace(spec, region=settings.pop("region"))
     values = {k: entry.param(k).check(v) for k, v in settings.items()}
-    if "bias" in values:
+    # the shared settings (RRT_PARAMS, BIAS) go to their fields; a planner's own Params,
+    # e.g. Hybrid A*'s bins (or its own "step"), to PlannerSpec.options
+    if "bias" in values and entry.param("bias") == BIAS:
         spec = dataclasses.replace(spec, bias=values.pop("bias"))
-    rrt_fields = {f.name for f in dataclasses.fields(spec.rrt)}
-    rrt = {k: v for k, v in values.items() if k in rrt_fields}
-    own = {k: v for k, v in values.items() if k not in rrt_fields}
+    rrt = {k: v for k, v in values.items() if entry.param(k) in RRT_PARAMS}
+    own = {k: v for k, v in values.items() if k not in rrt}
     if rrt:
         spec = dataclasses.replace(spec, rrt=dataclasses.replace(spec.rrt, **rrt))
-    if own:  # the entry's own settings (checked above), e.g. Hybrid A*'s bins
+    if own:
         spec = dataclasses.replace(spec, options={**spec.options, **own})
     if model_settings:
         guidance = dataclasses.replace(guidance, **model_settings)

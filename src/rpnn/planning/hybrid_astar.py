@@ -101,12 +101,12 @@ class HybridAStarConfig:
     """
 
     bins: int = 72
-    primitive_length: float = 2.0
-    expansion_interval: int = 10
+    primitive_length: float = 1.5
+    expansion_interval: int = 1
     heuristic_weight: float = 1.5
     goal_radius: float = 20.0
-    max_analytic: float = 20.0
-    reverse_penalty: float = 1.0
+    max_analytic: float = math.inf
+    reverse_penalty: float = 1.5
     switch_penalty: float = 0.0
     anytime: bool = False
     batch: int = 64
@@ -244,10 +244,11 @@ class HybridAStar:
     >>> res = HybridAStar().solve(p)
     >>> res.solved, res.samples, len(res.poses)  # the direct curve is free
     (True, 1, 2)
-    >>> far = CarProblem(p.map, (5, 5, 0), (25, 25, 1.57), robot)  # beyond max_analytic
-    >>> res = HybridAStar().solve(far)
-    >>> res.solved, res.samples > 1, res.poses[-1].round(2).tolist()
-    (True, True, [25.0, 25.0, 1.57])
+    >>> occ = np.zeros((32, 32), bool); occ[:24, 16] = True  # a wall, open below
+    >>> walled = CarProblem(GridMap(occ), (5, 5, 0), (27, 5, 0), robot)
+    >>> res = HybridAStar().solve(walled)
+    >>> res.solved, res.samples > 1, res.poses[-1].tolist(), bool(res.path_xy[:, 1].max() > 24)
+    (True, True, [27.0, 5.0, 0.0], True)
     """
 
     config: HybridAStarConfig = HybridAStarConfig()

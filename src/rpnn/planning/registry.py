@@ -11,6 +11,7 @@ planners, which predict their region first, are described one layer up
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 
 from rpnn.planning.car import CarRRTStar, CorridorSampler
@@ -72,14 +73,18 @@ def _ompl_car(name: str) -> PlannerEntry:
 
 
 _HYBRID = HybridAStarConfig()
-#: Hybrid A*'s settings: ``step`` and ``goal_radius`` keep the car RRT*'s sense (the longest
-#: steering curve added at once, the distance within which the goal curve is tried).
+#: Hybrid A*'s settings (its own, in ``PlannerSpec.options``; the car RRT*'s ``step`` and
+#: ``goal_radius`` keep their sense: the longest steering curve added at once, and the
+#: distance within which the goal curve is tried at every step).
 HYBRID_PARAMS = (
-    Param("step", _HYBRID.max_analytic, 0.0, help="longest analytic expansion in cells"),
+    Param(
+        "step", 0.0, 0.0, low_open=False, help="longest analytic expansion in cells (0: any length)"
+    ),
     Param(
         "goal_radius",
         _HYBRID.goal_radius,
         0.0,
+        low_open=False,
         help="cells: every expansion this close (steering distance) tries the goal curve",
     ),
     Param(
@@ -133,11 +138,9 @@ HYBRID_PARAMS = (
 
 def _hybrid(spec: PlannerSpec, guidance=None) -> HybridAStar:
     own = dict(spec.options)
-    if "anytime" in own:
-        own["anytime"] = bool(own["anytime"])
-    config = HybridAStarConfig(max_analytic=spec.rrt.step, goal_radius=spec.rrt.goal_radius,
-                               **own)  # fmt: skip
-    return HybridAStar(config)
+    own["max_analytic"] = own.pop("step", 0.0) or math.inf
+    own["anytime"] = bool(own.get("anytime", _HYBRID.anytime))
+    return HybridAStar(HybridAStarConfig(**own))
 
 
 #: Planners that need no model, by registry name.
