@@ -17,9 +17,9 @@ objective's cost threshold, or at the time limit). No Python runs while OMPL pla
     the wheel, a numpy checker called back) and ``car-rrt-star``, ``car-informed-rrt-star``,
     ``car-corridor-rrt-star``, all through ``benchmarks/car_planners.py``'s own run and
     record functions (the C-space lookup built before the clock, every path re-validated
-    by the plain checker: the C++ paths too). Seeds: ``car_planners.py compare``'s, and OMPL's seed drawn from them as
-    the Python OMPL rows draw it. Writes ``records.jsonl``, ``records.csv``, ``table.md``
-    and ``summary.md``.
+    by the plain checker: the C++ paths too). Seeds: ``car_planners.py compare``'s, and
+    OMPL's seed drawn from them as the Python OMPL rows draw it. Writes ``records.jsonl``,
+    ``records.csv``, ``table.md`` and ``summary.md``.
 ``checks``
     Time per collision check of the C++ checker, our exact kernel and our C-space lookup,
     on the same random poses over a set's maps (``checks.json``).
@@ -280,8 +280,8 @@ def _rows(recs: list[dict], planners: list[str]) -> list[str]:
     lines = [
         "| planner | runs | success | median time to 1.05 c_ref | ratio of medians to "
         f"{ANCHOR} | geo. mean of per-run ratios | median first solution | median cost / "
-        "c_ref | invalid paths |",
-        "|---|---:|---:|---:|---:|---:|---:|---:|---:|",
+        "c_ref | samples/s | invalid paths |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     anchor_median = cp._median([r["time_to_target_s"] for r in recs if r["planner"] == ANCHOR])
     for p in planners:
@@ -297,6 +297,7 @@ def _rows(recs: list[dict], planners: list[str]) -> list[str]:
             f"| {p} | {len(rs)} | {100 * sum(r['success'] for r in rs) / len(rs):.0f} % | "
             f"{1e3 * med:.0f} ms | {med / anchor_median:.3f} | {cp._geo(ratios):.3f} | "
             f"{1e3 * first:.0f} ms | {cp._median([r['cost_ratio'] for r in rs]):.3f} | "
+            f"{cp._median([r['samples'] / r['time_s'] for r in rs if r['time_s']]):.0f} | "
             f"{sum(r['invalid'] is not None for r in rs)} |"
         )
     return lines
@@ -332,6 +333,32 @@ def _python_rows(recs: list[dict], run: Path) -> list[str]:
         lines.append(f"| {here} | {there} | {len(pairs)} | {sa:.0f} % / {sb:.0f} % | "
                      f"{ma:.0f} / {mb:.0f} ms | {ratio:.3f} |")  # fmt: skip
     return lines
+
+
+SETUP = [
+    "The anchor (`benchmarks/ompl_cpp/car_anchor.cpp`, one process per run):",
+    "",
+    "- OMPL's own `og::RRTstar` and `og::BITstar` in `ob::DubinsStateSpace(R)` / "
+    "`ob::ReedsSheppStateSpace(R)`, bounds `[0, W] x [0, H]`, OMPL's own "
+    "`DubinsMotionValidator` / `ReedsSheppMotionValidator`.",
+    "- The validity checker is rpnn's footprint rule compiled in C++ (bit-exact with "
+    "`geometry.footprint` on 15 840 poses, near-contact ones included: "
+    "`tests/test_ompl_cpp_anchor.py`).",
+    "- Motions are checked at `ceil(d / check_step)` states, as our kernel does. OMPL "
+    "1.5.2's SE(2) `validSegmentCount` is the maximum of a chord count and a heading count "
+    "(456 states against 117 on a 35-cell U-turn), so the space counts by arc length "
+    "instead (`StateSpace::validSegmentCount`); the 2.0.1 wheel already does.",
+    "- Parameters as the Python rows: range 20 and goal radius 20 (arc length), goal bias 0. "
+    "RRT*: k-nearest with rewire factor 1.5, and a goal region that needs a free curve to "
+    "the goal pose. BIT*: r-disc with `ompl_rewire_factor(1.5, free share, 3)`, 100 samples "
+    "per batch, and the exact goal state.",
+    "- The objective's cost threshold is 1.05 c_ref (RRT*: minus the goal radius, since the "
+    "curve to the goal is extra); a tracker stops at the target, or at the limit once one "
+    "iteration is in.",
+    "- `ompl::RNG::setSeed` takes effect only before OMPL's first generator exists (1.5.2 "
+    "says 'Random number generation already started' otherwise), so each run is a fresh "
+    "process seeded first thing, with the seed the Python rows draw.",
+]
 
 
 def _lscpu() -> tuple[str, str]:
@@ -411,6 +438,12 @@ def table(args) -> None:
             f"{c['numba_cspace']:.1f} |",
             "",
         ]  # fmt: skip
+    anchor_runs = [r for r in recs if r["planner"] == ANCHOR]
+    censored = ""
+    if anchor_runs and 2 * sum(r["success"] for r in anchor_runs) < len(anchor_runs):
+        censored = (f" {ANCHOR} reaches the target in fewer than half its runs, so its "
+                    f"median is the {limit:g} s limit and every ratio to it is an upper "
+                    "bound of the uncensored one.")  # fmt: skip
     summary = [
         f"# OMPL C++ anchor on `{prov['set']}`",
         "",
@@ -429,7 +462,9 @@ def table(args) -> None:
         f"Each run stops at (1 + {prov['epsilon']}) c_ref or {limit:g} s; an unsolved run "
         f"counts {limit:g} s. {prov['seeds']} seed(s) per problem, the planners interleaved "
         "per problem; every path re-validated by the plain checker. Ratios are to "
-        f"{ANCHOR} (< 1: faster).",
+        f"{ANCHOR} (< 1: faster).{censored}",
+        "",
+        *SETUP,
         "",
         *lines,
         *check_lines,
