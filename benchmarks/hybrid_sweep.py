@@ -245,6 +245,16 @@ def report(args) -> None:
                 continue
             mark = " (chosen)" if name in GRID and best[name] == v else ""
             lines.append(f"| {name} | {v:g}{mark} | " + " | ".join(cells(cfg)) + " |")
+    pen = {c: v for c, v in table.items() if set(json.loads(c)) - set(GRID)}
+    if pen:  # the same rule over the one-at-a-time penalty variations (one set)
+        (s_pen,) = {s for v in pen.values() for s in v}
+        base = {_key(best): table[_key(best)]} if s_pen in table[_key(best)] else {}
+        cands = {c: {s_pen: v[s_pen]} for c, v in {**pen, **base}.items()}
+        top = json.loads(_choose(cands)[0])
+        extra = {k: v for k, v in top.items() if k not in GRID}
+        chosen = json.dumps(extra) if extra else "none"
+        lines += ["", f"Penalties ({Path(s_pen).name} only, the same rule over the rows "
+                  f"above): `{chosen}` (each varied alone; not combined)."]  # fmt: skip
     inval = sum(r["invalid"] is not None for r in recs)
     prov = json.loads((out / "provenance.json").read_text())
     lines += ["", f"Runs: {len(recs)}; invalid paths (exact checker): {inval}.",
@@ -258,6 +268,7 @@ def report(args) -> None:
 def _figure(table: dict, sets: list[str], best: dict, path: Path) -> None:
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
+    from matplotlib.ticker import NullFormatter, ScalarFormatter
 
     fig = Figure(figsize=(4.5 * len(sets), 3.8), dpi=120)
     FigureCanvasAgg(fig)
@@ -274,6 +285,9 @@ def _figure(table: dict, sets: list[str], best: dict, path: Path) -> None:
         ax.scatter(1e3 * bt["mean_time_s"], bt["mean_cost_ratio"], s=120, facecolors="none",
                    edgecolors="k", linewidths=1.5)  # fmt: skip
         ax.set_xscale("log")
+        ax.xaxis.set_major_formatter(ScalarFormatter())
+        ax.xaxis.set_minor_formatter(NullFormatter())
+        ax.set_xticks([3, 5, 10, 20, 50])
         ax.set_xlabel("mean time to the first solution (ms)")
         ax.set_ylabel("mean cost / c_ref")
         ax.set_title(Path(s).name, fontsize=9)
