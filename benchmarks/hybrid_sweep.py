@@ -62,6 +62,8 @@ GRID = {
 }
 #: Reeds–Shepp only, varied one at a time at the chosen point of the grid.
 PENALTIES = {"reverse_penalty": (1.0, 1.5, 2.0, 3.0), "switch_penalty": (0.0, 2.0, 5.0)}
+#: The settings neither swept nor varied, pinned (a configuration's key omits them).
+PINNED = {"reverse_penalty": 1.0, "switch_penalty": 0.0, "goal_radius": 20.0, "anytime": 0}
 MAX_EXPANSIONS = 1_000_000  # the time limit ends a run
 
 
@@ -99,7 +101,7 @@ def _run_configs(sets, configs, log: Path, limit: float, done: set) -> None:
             t_set = time.perf_counter()
             checked: dict = {}
             for cfg in todo:
-                planner = make_planner("hybrid-a-star", **cfg)
+                planner = make_planner("hybrid-a-star", **{**PINNED, **cfg})
                 for i, (row, problem) in enumerate(zip(rows, problems, strict=True)):
                     build_cspace(problem.map.occupancy, problem.robot.footprint.kernel_params())
                     res = planner.solve(problem, termination=term)
@@ -127,7 +129,7 @@ def run(args) -> None:
     log = out / "records.jsonl"
     done = {(r["set"], r["config"]) for r in _records(log)}
     (out / "provenance.json").write_text(json.dumps({**stamp(), "sets": args.sets,
-        "grid": GRID, "penalties": PENALTIES, "time_limit_s": args.time_limit,
+        "grid": GRID, "penalties": PENALTIES, "pinned": PINNED, "time_limit_s": args.time_limit,
         "command": " ".join(sys.argv)}, indent=2))  # fmt: skip
     _run_configs(args.sets, lambda steering: _grid(), log, args.time_limit, done)
     base = _choose(_table(_records(log)))[0]
@@ -202,7 +204,8 @@ def report(args) -> None:
              "Sets: " + ", ".join(f"`{s}`" for s in sets) + " (TRAINING problems: "
              "`benchmarks/car_sets.py make --seed 1 --count 30`; the 100-problem test sets "
              "are not used). First solution, time limit "
-             f"{json.loads((out / 'provenance.json').read_text())['time_limit_s']:g} s.", "",
+             f"{json.loads((out / 'provenance.json').read_text())['time_limit_s']:g} s; "
+             f"settings not swept: `{json.dumps(PINNED)}`.", "",
              "Rule: the most problems solved over both sets; among those, mean time at most "
              "twice the fastest's; then the lowest mean cost / c_ref (mean over the sets).", "",
              f"Chosen: `{json.dumps(best, sort_keys=True)}`", ""]  # fmt: skip
