@@ -437,6 +437,9 @@ def table(args) -> None:
             f"| numba C-space lookup (`planning.cspace.pose_is_free`, our planners) | "
             f"{c['numba_cspace']:.1f} |",
             "",
+            "Uniform random poses read the lookup's table (64 headings x H x W bytes) at "
+            "random; along a curve its reads are local.",
+            "",
         ]  # fmt: skip
     anchor_runs = [r for r in recs if r["planner"] == ANCHOR]
     censored = ""
@@ -448,8 +451,9 @@ def table(args) -> None:
         f"# OMPL C++ anchor on `{prov['set']}`",
         "",
         f"Date: {prov['date']}. Commit {prov.get('commit')} (dirty: {prov.get('dirty')}).",
-        f"OMPL C++: {prov['ompl_cpp_version']} (Debian libompl-dev); OMPL Python wheel (part "
-        f"1's rows, not run here): {prov['ompl_python_version']}.",
+        f"OMPL C++ (the ompl-cpp-* rows): {prov['ompl_cpp_version']}, Debian libompl-dev; "
+        f"OMPL from Python (the ompl-car-* rows, part 1's): the {prov['ompl_python_version']} "
+        "wheel.",
         f"CPU: {model}, {os.cpu_count()} cores; flags: {flags}",
         "",
         f"Command: `{prov['command']}`"
@@ -468,6 +472,9 @@ def table(args) -> None:
         "",
         *lines,
         *check_lines,
+        "Figure: `reports/bench/car-ompl-cpp-time-to-target.png` (`ompl_cpp_anchor.py figure "
+        "--runs reports/bench/car-ompl-cpp-dubins-128 reports/bench/car-ompl-cpp-rs-128 --out "
+        "reports/bench/car-ompl-cpp-time-to-target.png`).",
     ]
     (out / "summary.md").write_text("\n".join(summary) + "\n")
     print(text)
