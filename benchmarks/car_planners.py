@@ -25,6 +25,8 @@
     Redraw the markdown tables from ``records.jsonl``.
 ``figure``
     One problem of a set: each planner's tree, path and footprints after the same time.
+``cdf``
+    Compared sets: the share of problems solved by each time and a search's cost / c_ref.
 
 Examples::
 
@@ -364,9 +366,54 @@ def figure(args) -> None:
     print(args.out)
 
 
+def cdf(args) -> None:
+    """Each compared set: the share of problems solved by time t (a search: its first
+    solution; a sampling planner: (1 + eps) c_ref), and a search's cost / c_ref."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    outs = [Path(o) for o in args.runs]
+    fig = Figure(figsize=(8.5, 3.3 * len(outs)), dpi=120)
+    FigureCanvasAgg(fig)
+    for k, out in enumerate(outs):
+        recs, _ = _done(out / "records.jsonl")
+        planners = list(dict.fromkeys(r["planner"] for r in recs))
+        ax_t = fig.add_subplot(len(outs), 2, 2 * k + 1)
+        ax_c = fig.add_subplot(len(outs), 2, 2 * k + 2)
+        for j, p in enumerate(planners):
+            rs = [r for r in recs if r["planner"] == p]
+            search = rs[0].get("search", False)
+            ts = sorted(r["time_s"] if search and r["solved"] else r["time_to_target_s"]
+                        for r in rs if (r["solved"] if search else r["success"]))  # fmt: skip
+            ys = np.arange(1, len(ts) + 1) / len(rs)
+            label = f"{p} (first solution)" if search else f"{p} (to 1.05 c_ref)"
+            ax_t.step([1e-3 * 0] + [1e3 * t for t in ts], [0, *ys], where="post", label=label,
+                      color=f"C{j}")  # fmt: skip
+            if search:
+                cs = sorted(r["cost_ratio"] for r in rs if r["cost_ratio"] is not None)
+                ax_c.step(cs, np.arange(1, len(cs) + 1) / len(rs), where="post", color=f"C{j}",
+                          label=p)  # fmt: skip
+        ax_t.set_xscale("symlog", linthresh=1.0)
+        ax_t.set_xlabel("time (ms)")
+        ax_t.set_ylabel("share of problems")
+        ax_t.set_title(out.name, fontsize=9)
+        ax_t.legend(fontsize=6, loc="lower right")
+        ax_c.axvline(1.05, color="0.6", lw=0.8, ls="--")
+        ax_c.set_xlabel("cost / c_ref of the first solution")
+        ax_c.set_ylabel("share of problems")
+        ax_c.set_title(f"{out.name}: Hybrid A*'s cost", fontsize=9)
+        ax_c.legend(fontsize=6, loc="lower right")
+    fig.tight_layout()
+    fig.savefig(args.out)
+    print(args.out)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     sub = ap.add_subparsers(dest="cmd", required=True)
+    c = sub.add_parser("cdf")
+    c.add_argument("--out", required=True, help="the PNG")
+    c.add_argument("runs", nargs="+", help="compare output folders")
     for name in ("compare", "scaling", "table", "figure"):
         p = sub.add_parser(name)
         p.add_argument("--out", required=True)
@@ -391,7 +438,8 @@ def main() -> None:
             p.add_argument("--problems", type=int, default=4)
             p.add_argument("--steering", default="reeds-shepp")
     args = ap.parse_args()
-    {"compare": compare, "scaling": scaling, "table": table, "figure": figure}[args.cmd](args)
+    run = {"compare": compare, "scaling": scaling, "table": table, "figure": figure, "cdf": cdf}
+    run[args.cmd](args)
 
 
 if __name__ == "__main__":
