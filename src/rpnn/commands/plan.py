@@ -130,14 +130,13 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--step",
         type=float,
-        default=defaults.step,
-        help=f"steer length in cells ({defaults.step:g})",
+        help=f"steer length in cells (the planner's default: {defaults.step:g} for RRT*; "
+        "Hybrid A*'s longest analytic expansion, no limit)",
     )
     p.add_argument(
         "--goal-radius",
         type=float,
-        default=defaults.goal_radius,
-        help=f"goal region radius in cells ({defaults.goal_radius:g})",
+        help=f"goal region radius in cells (the planner's default: {defaults.goal_radius:g})",
     )
     add_inference_args(p)
     # One run in a fresh process: starting the worker process of asynchronous guidance
@@ -177,7 +176,9 @@ def run(args: argparse.Namespace) -> int:
     # a car has no exact optimum: only a given reference cost sets a target
     c_star = (None if c_star_arg == "auto" else c_star_arg) if car else (
         resolve_c_star(c_star_arg, problem))  # fmt: skip
-    own = {"step": args.step, "goal_radius": args.goal_radius}
+    # only what the user set: a planner's own defaults differ (Hybrid A*'s step)
+    given = {"step": args.step, "goal_radius": args.goal_radius}
+    own = {k: v for k, v in given.items() if v is not None}
     if args.bias is not None:
         own["bias"] = args.bias  # refused, with the valid settings, by a planner without one
     if region is not None:
