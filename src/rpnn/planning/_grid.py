@@ -62,6 +62,24 @@ def _pop(heap_f, heap_v, size):
     return f, v, size
 
 
+@njit(cache=True)
+def move_length(free, ur, uc, dr, dc):
+    """The length of the move from cell ``(ur, uc)`` by ``(dr, dc)`` (each -1, 0 or 1).
+
+    1 or ``sqrt 2``; 0 where the move is not allowed: no move, off the map, onto a cell
+    that is not free, or a diagonal past a cell beside it that is not free (the module's
+    rule, shared by every 8-connected grid search).
+    """
+    h, w = free.shape
+    vr = ur + dr
+    vc = uc + dc
+    if (dr == 0 and dc == 0) or vr < 0 or vc < 0 or vr >= h or vc >= w or not free[vr, vc]:
+        return 0.0
+    if dr != 0 and dc != 0:
+        return _SQRT2 if free[ur, vc] and free[vr, uc] else 0.0
+    return 1.0
+
+
 @njit(cache=True, nogil=True)
 def cheapest_path(free, cell_cost, sources, targets):
     """The cheapest cell path from any source cell to any target cell (A*).
@@ -121,17 +139,11 @@ def cheapest_path(free, cell_cost, sources, targets):
         uc = u % w
         for dr in range(-1, 2):
             for dc in range(-1, 2):
-                if dr == 0 and dc == 0:
+                length = move_length(free, ur, uc, dr, dc)
+                if length == 0.0:
                     continue
                 vr = ur + dr
                 vc = uc + dc
-                if vr < 0 or vc < 0 or vr >= h or vc >= w or not free[vr, vc]:
-                    continue
-                length = 1.0
-                if dr != 0 and dc != 0:
-                    if not (free[ur, vc] and free[vr, uc]):
-                        continue
-                    length = _SQRT2
                 v = vr * w + vc
                 if closed[v]:
                     continue

@@ -39,6 +39,7 @@ from rpnn.geometry import steering as st
 from rpnn.planning._car_kernel import motion_is_free
 from rpnn.planning._grid import _pop as grid_pop
 from rpnn.planning._grid import _push as grid_push
+from rpnn.planning._grid import move_length as grid_move_length
 
 __all__ = ["distance_field", "heading_bin", "init_search", "search"]
 
@@ -58,7 +59,6 @@ N_OPTIONS = 4
 # search() status
 RUNNING, STOPPED, EXHAUSTED = 0, 1, 2
 
-_SQRT2 = math.sqrt(2.0)
 _EPS = 1e-9  # a g that is not smaller than this margin does not replace a cell's best
 _INV_TWO_PI = 1.0 / (2.0 * math.pi)
 
@@ -100,18 +100,10 @@ def distance_field(keep, goal_r, goal_c):
         uc = u % w
         for dr in range(-1, 2):
             for dc in range(-1, 2):
-                if dr == 0 and dc == 0:
+                length = grid_move_length(keep, ur, uc, dr, dc)
+                if length == 0.0:
                     continue
-                vr = ur + dr
-                vc = uc + dc
-                if vr < 0 or vc < 0 or vr >= h or vc >= w or not keep[vr, vc]:
-                    continue
-                length = 1.0
-                if dr != 0 and dc != 0:
-                    if not (keep[ur, vc] and keep[vr, uc]):
-                        continue
-                    length = _SQRT2
-                v = vr * w + vc
+                v = (ur + dr) * w + uc + dc
                 nd = dist[u] + length
                 if nd < dist[v]:
                     dist[v] = nd
