@@ -61,3 +61,17 @@ def test_car_demo_problem_is_deterministic():
     a, b = car_problem(3), car_problem(3)
     assert a.start == b.start and a.goal == b.goal
     assert (a.map.occupancy == b.map.occupancy).all() and a.robot.reverse
+
+
+def test_car_demo_names_a_missing_extra(monkeypatch):
+    import importlib.util
+
+    from rpnn.evaluation import demo_car
+
+    real = importlib.util.find_spec
+    monkeypatch.setattr(
+        demo_car.importlib.util, "find_spec", lambda name: None if name == "ompl" else real(name)
+    )
+    run, missing = demo_car.car_demo_planners()
+    assert run == demo_car.CAR_PLANNERS
+    assert missing == ("ompl-car-rrt-star (pip install 'rpnn[ompl]')",)
