@@ -20,6 +20,7 @@ import numbers
 from dataclasses import dataclass, field
 
 import numpy as np
+from numba import njit
 
 from rpnn.errors import ConfigError, InvalidProblemError
 from rpnn.geometry.footprint import KIND_DISC, KIND_RECTANGLE, pose_is_free_exact
@@ -296,10 +297,129 @@ class CarRobot:
         """
         return [self.footprint.polygon(q) for q in self.curve_poses(poses, every)]
 
+    def swept_cells(self, poses, shape, ds: float | None = None) -> np.ndarray:
+        """The cells the footprint sweeps along the steering curves through ``poses``.
+
+        The rule: the path is sampled at the dense poses of :meth:`curve_poses` (at most
+        ``ds`` of arc length apart), and cell ``(r, c)`` is swept iff the *closed*
+        footprint at some dense pose overlaps the cell's *open* interior
+        ``(c, c + 1) x (r, r + 1)``; a footprint that only touches a cell's edge or corner
+        does not sweep it. A rectangle overlaps iff no edge normal of the rectangle or the
+        cell separates them (touching counts as separated); a disc iff its centre is
+        closer than its radius to the closed cell square. Cells outside the map are
+        dropped. With the default ``ds`` no point of the footprint moves more than half
+        a cell between two dense poses, so a cell the continuous sweep only grazes between
+        them may be missed.
+
+        Parameters
+        ----------
+        poses : array_like of shape (N, 3)
+            Waypoints ``(x, y, theta)`` (a planner's ``PlanResult.poses``; one pose: the
+            footprint there).
+        shape : tuple of int
+            The map's ``(H, W)``.
+        ds : float, optional
+            Largest arc length between two dense poses (default :attr:`check_step`).
+
+        Returns
+        -------
+        ndarray of shape (H, W), bool
+            ``True`` where swept.
+
+        Raises
+        ------
+        InvalidProblemError
+            When ``poses`` is not an ``(N, 3)`` array of finite numbers with ``N >= 1``.
+        ConfigError
+            When ``shape`` is not two positive integers or ``ds`` is not > 0.
+
+        Examples
+        --------
+        >>> car = CarRobot(4.0, Footprint.rectangle(2.0, 1.0))
+        >>> np.argwhere(car.swept_cells([(2.5, 1.5, 0.0)], (3, 5))).tolist()
+        [[1, 1], [1, 2], [1, 3]]
+        """
+        arr = np.asarray(poses, dtype=np.float64)
+        if arr.ndim != 2 or arr.shape[1] != 3 or len(arr) == 0 or not np.all(np.isfinite(arr)):
+            raise InvalidProblemError(
+                f"poses must be an (N, 3) array of finite (x, y, theta) with N >= 1, got shape "
+                f"{arr.shape}"
+            )
+        try:
+            h, w = (int(v) for v in shape)
+        except (TypeError, ValueError):
+            h = w = 0
+        if h <= 0 or w <= 0:
+            raise ConfigError(f"shape must be the map's (H, W), two integers > 0, got {shape!r}")
+        if ds is not None and not (math.isfinite(ds) and ds > 0):
+            raise ConfigError(f"ds must be > 0 cells of arc length, got {ds!r}")
+        dense = self.curve_poses(arr, ds) if len(arr) > 1 else arr
+        out = np.zeros((h, w), dtype=np.bool_)
+        _sweep_kernel(np.ascontiguousarray(dense), self.footprint.kernel_params(), out)
+        return out
+
     def describe(self) -> dict:
         """JSON-ready values."""
         return {"kind": "car", "turning_radius": self.turning_radius, "reverse": self.reverse,
                 "steering": self.steering, "footprint": self.footprint.describe()}  # fmt: skip
+
+
+@njit(cache=True, nogil=True)
+def _sweep_kernel(poses: np.ndarray, fp: np.ndarray, out: np.ndarray) -> None:
+    """Mark in ``out`` (H, W) every cell whose open interior the closed footprint
+    ``fp`` (:meth:`Footprint.kernel_params`) overlaps at some pose of ``poses`` (M, 3)."""
+    h, w = out.shape
+    kind, front, back, hw = fp[0], fp[1], fp[2], fp[3]
+    px = np.empty(4)
+    py = np.empty(4)
+    for k in range(poses.shape[0]):
+        x, y, th = poses[k, 0], poses[k, 1], poses[k, 2]
+        c, s = math.cos(th), math.sin(th)
+        if kind == KIND_DISC:
+            cx, cy, rad = x + front * c, y + front * s, hw
+            x0, x1, y0, y1 = cx - rad, cx + rad, cy - rad, cy + rad
+        else:
+            # corners: front-right, front-left, back-left, back-right
+            for i in range(4):
+                a = front if i < 2 else -back
+                b = -hw if (i == 0 or i == 3) else hw
+                px[i] = x + a * c - b * s
+                py[i] = y + a * s + b * c
+            x0, x1 = px.min(), px.max()
+            y0, y1 = py.min(), py.max()
+        # cells whose open interior can meet the bounding box [x0, x1] x [y0, y1]
+        c0 = max(int(math.floor(x0)), 0)
+        c1 = min(int(math.ceil(x1)) - 1, w - 1)
+        r0 = max(int(math.floor(y0)), 0)
+        r1 = min(int(math.ceil(y1)) - 1, h - 1)
+        for r in range(r0, r1 + 1):
+            for cc in range(c0, c1 + 1):
+                if out[r, cc]:
+                    continue
+                if kind == KIND_DISC:
+                    dx = max(cc - cx, 0.0, cx - (cc + 1))
+                    dy = max(r - cy, 0.0, cy - (r + 1))
+                    hit = dx * dx + dy * dy < rad * rad
+                else:
+                    # the cell's axes: strict overlap of the projections
+                    hit = x0 < cc + 1 and x1 > cc and y0 < r + 1 and y1 > r
+                    if hit:
+                        # the rectangle's axes: along (c, s) and across (-s, c)
+                        for ax, ay, lo, hi in (
+                            (c, s, x * c + y * s - back, x * c + y * s + front),
+                            (-s, c, -x * s + y * c - hw, -x * s + y * c + hw),
+                        ):
+                            p00 = cc * ax + r * ay
+                            p10 = (cc + 1) * ax + r * ay
+                            p01 = cc * ax + (r + 1) * ay
+                            p11 = (cc + 1) * ax + (r + 1) * ay
+                            smin = min(min(p00, p10), min(p01, p11))
+                            smax = max(max(p00, p10), max(p01, p11))
+                            if not (smin < hi and smax > lo):
+                                hit = False
+                                break
+                if hit:
+                    out[r, cc] = True
 
 
 #: What :func:`rpnn.plan` plans for.
