@@ -22,6 +22,7 @@ from rpnn.geometry.footprint import (
     KIND_RECTANGLE,
     pose_is_free_exact,
     poses_are_free_exact,
+    straight_is_free_exact,
 )
 from rpnn.maps import GridMap
 from rpnn.maps.families import generate_map
@@ -507,3 +508,25 @@ def test_car_problem_validation():
             CarRobot(radius)
     with pytest.raises(ConfigError, match="footprint must be a Footprint"):
         CarRobot(2.0, footprint=(3.0, 1.5))
+
+
+@pytest.mark.parametrize("name", ["rect-car", "disc-offset"])
+def test_straight_drive_matches_the_plain_test_at_every_step(name):
+    # the plain reference at the same evenly spaced poses, the end included
+    fp = FOOTPRINTS[name]
+    rng = np.random.default_rng(7)
+    occ = maps()["city"]
+    step = fp.check_step(3.0)
+    agree = {True: 0, False: 0}
+    for x, y, th in random_poses(occ, 300, rng):
+        length = float(rng.uniform(-6.0, 6.0))
+        n = max(math.ceil(abs(length) / step), 1)
+        steps = [(x, y, th)] + [
+            (x + length * i / n * math.cos(th), y + length * i / n * math.sin(th), th)
+            for i in range(1, n + 1)
+        ]
+        want = all(footprint_slow.pose_is_free_slow(occ, fp, q) for q in steps)
+        got = straight_is_free_exact(occ, fp.kernel_params(), x, y, th, length, step)
+        assert got == want, (x, y, th, length)
+        agree[want] += 1
+    assert min(agree.values()) > 10  # both answers occur

@@ -410,7 +410,7 @@ def _grown(fp: Footprint, margin: float) -> np.ndarray:
 
 def draw_candidate(config: CarSetConfig, index: int) -> Candidate:
     """Candidate ``index`` of a set (deterministic from ``config.seed`` and ``index``)."""
-    from rpnn.geometry.footprint import pose_is_free_exact
+    from rpnn.geometry.footprint import pose_is_free_exact, straight_is_free_exact
     from rpnn.maps.families import generate_map
     from rpnn.maps.families.parking import bay_poses
     from rpnn.planning.car import check_car_problem
@@ -431,13 +431,7 @@ def draw_candidate(config: CarSetConfig, index: int) -> Candidate:
 
     def straight_free(pose, sign: float) -> bool:
         # the car leaves the start (sign +1) / enters the goal (sign -1) along a straight
-        x, y, th = pose
-        c, s = math.cos(th), math.sin(th)
-        n = max(math.ceil(run / ds), 1)
-        return all(
-            pose_is_free_exact(occ, fp, x + sign * d * c, y + sign * d * s, th)
-            for d in run * np.arange(1, n + 1) / n
-        )
+        return straight_is_free_exact(occ, fp, *pose, sign * run, ds)
 
     def free_pose(sign: float):
         for _ in range(config.pose_attempts):

@@ -33,7 +33,13 @@ import math
 
 from numba import njit
 
-__all__ = ["KIND_DISC", "KIND_RECTANGLE", "pose_is_free_exact", "poses_are_free_exact"]
+__all__ = [
+    "KIND_DISC",
+    "KIND_RECTANGLE",
+    "pose_is_free_exact",
+    "poses_are_free_exact",
+    "straight_is_free_exact",
+]
 
 #: ``fp[0]`` of a disc footprint.
 KIND_DISC = 0
@@ -156,5 +162,40 @@ def poses_are_free_exact(occ, fp, poses):
     """
     for i in range(poses.shape[0]):
         if not pose_is_free_exact(occ, fp, poses[i, 0], poses[i, 1], poses[i, 2]):
+            return False
+    return True
+
+
+@njit(cache=True, _nrt=False)
+def straight_is_free_exact(occ, fp, x, y, theta, length, step):
+    """Whether the footprint is free at a pose and along a straight drive from it.
+
+    The drive keeps the heading and covers ``length`` cells of arc length (negative:
+    backwards); it is checked at ``max(ceil(|length| / step), 1)`` evenly spaced poses, its
+    end included. The car problem sets and the page's generated car problems ask this of
+    a start (driving out) and a goal (driving in, ``length < 0``).
+
+    Parameters
+    ----------
+    occ : ndarray of shape (H, W), bool
+    fp : ndarray of shape (4,), float64
+    x, y, theta : float
+        The pose.
+    length : float
+        Signed length of the straight, cells.
+    step : float
+        Largest spacing of the checks (``Footprint.check_step``), > 0.
+
+    Returns
+    -------
+    bool
+    """
+    if not pose_is_free_exact(occ, fp, x, y, theta):
+        return False
+    n = max(math.ceil(abs(length) / step), 1)
+    c, s = math.cos(theta), math.sin(theta)
+    for i in range(1, n + 1):
+        d = length * i / n
+        if not pose_is_free_exact(occ, fp, x + d * c, y + d * s, theta):
             return False
     return True

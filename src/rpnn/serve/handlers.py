@@ -16,7 +16,7 @@ from PIL import Image
 
 from rpnn.api import PlanSettings, plan
 from rpnn.errors import ConfigError, InvalidProblemError, UnreachableGoalError
-from rpnn.geometry.footprint import pose_is_free_exact, poses_are_free_exact
+from rpnn.geometry.footprint import straight_is_free_exact
 from rpnn.guided import Guidance
 from rpnn.maps.families import FAMILIES, MIN_SIDE, generate_map, sample_problem
 from rpnn.maps.families.parking import bay_poses
@@ -249,13 +249,7 @@ def _drivable(occ, fp, robot: CarRobot, pose, sign: float) -> bool:
 
 
 def _straight_free(occ, fp, robot: CarRobot, pose, sign: float) -> bool:
-    x, y, th = pose
-    if not pose_is_free_exact(occ, fp, x, y, th):  # most candidates fail here, cheaply
-        return False
-    n = max(math.ceil(robot.turning_radius / robot.check_step), 1)
-    d = sign * robot.turning_radius * np.arange(1, n + 1) / n
-    run = np.column_stack([x + d * math.cos(th), y + d * math.sin(th), np.full(n, th)])
-    return bool(poses_are_free_exact(occ, fp, run))
+    return straight_is_free_exact(occ, fp, *pose, sign * robot.turning_radius, robot.check_step)
 
 
 def upload(map_name, map_data, scen_name, scen_data, index, config: ServeConfig) -> dict:
