@@ -26,6 +26,11 @@ Examples::
 
     python benchmarks/car_label_reference.py run --out reports/bench/car-label-reference
     python benchmarks/car_label_reference.py table --out reports/bench/car-label-reference
+    python benchmarks/car_label_reference.py widen --out reports/bench/car-label-reference
+
+``widen`` re-plans the valid runs (deterministic: same seeds, no clock in the stopping
+rule of a run that finished) and reports the overlap after widening both regions by a disc
+of ``k`` cells, the kind of label rule item 1 asks for.
 """
 
 from __future__ import annotations
@@ -155,6 +160,67 @@ def run(args) -> None:
     table(args)
 
 
+def _disc(k: int) -> np.ndarray:
+    yy, xx = np.mgrid[-k : k + 1, -k : k + 1]
+    return xx * xx + yy * yy <= k * k
+
+
+def widen(args) -> None:
+    """The overlap after widening both regions by a disc of ``k`` cells, for each ``k``.
+
+    Not a timing run: it re-plans the stored runs with their seeds (Hybrid A* is
+    deterministic, ``car-rrt-star`` stopped at its sample count is too) and checks the cost
+    is the recorded one before measuring.
+    """
+    from scipy.ndimage import binary_dilation
+
+    out = Path(args.out)
+    recs, _ = _done(out / "records.jsonl")
+    todo = [r for r in recs if r["valid"] and r["candidate"] in args.candidates]
+    if args.rrt_problems is not None:
+        todo = [
+            r for r in todo if CANDIDATES[r["candidate"]][3] or r["problem"] < args.rrt_problems
+        ]
+    rows = {}
+    res_out = []
+    for r in tqdm(todo, desc="widen", unit="run"):
+        key = (r["set"], r["problem"])
+        if key not in rows:
+            row = read_car_set(r["set"])[r["problem"]]
+            ref = _c_ref_paths(Path(r["set"]))[row.map]
+            problem = row.problem(load_map(Path(r["set"]) / row.map))
+            rows = {key: (problem, problem.robot.swept_cells(ref["poses"], problem.map.shape))}
+        problem, ref_cells = rows[key]
+        name, settings, samples, _ = CANDIDATES[r["candidate"]]
+        term = Termination(epsilon=None, max_samples=samples, time_limit_s=60.0)
+        rng = np.random.default_rng(r["seed"])
+        res = make_planner(name, **settings).solve(problem, rng, c_star=None, termination=term,
+                                                   seed=r["seed"])  # fmt: skip
+        same = bool(res.solved and abs(res.cost - r["cost"]) <= 1e-9 * r["cost"])
+        cells = problem.robot.swept_cells(res.poses, problem.map.shape)
+        rec = {"set": r["set"], "problem": r["problem"], "candidate": r["candidate"],
+               "same_path": same}  # fmt: skip
+        for k in args.widths:
+            a = binary_dilation(cells, _disc(k)) if k else cells
+            b = binary_dilation(ref_cells, _disc(k)) if k else ref_cells
+            rec[f"iou_{k}"], rec[f"covered_{k}"] = _overlap(a, b)
+        res_out.append(rec)
+    (out / "widen.jsonl").write_text("".join(json.dumps(x) + "\n" for x in res_out))
+    lines = ["| candidate | runs | same path as the timed run | "
+             + " | ".join(f"IoU median / p10, widened {k}" for k in args.widths) + " |",
+             "|---|---:|---:|" + "---:|" * len(args.widths)]  # fmt: skip
+    for c in dict.fromkeys(x["candidate"] for x in res_out):
+        xs = [x for x in res_out if x["candidate"] == c]
+        cells = [f"{_pct([x[f'iou_{k}'] for x in xs], 50):.2f} / "
+                 f"{_pct([x[f'iou_{k}'] for x in xs], 10):.2f}" for k in args.widths]  # fmt: skip
+        lines.append(f"| {c} | {len(xs)} | {sum(x['same_path'] for x in xs)} | "
+                     + " | ".join(cells) + " |")  # fmt: skip
+    text = "\n".join(["Widened both regions by a disc of k cells (scipy binary_dilation):", "",
+                       f"`.venv/bin/python {' '.join(sys.argv)}`", "", *lines, ""])  # fmt: skip
+    (out / "widen.md").write_text(text)
+    print(text)
+
+
 def _pct(xs, q):
     return float(np.percentile(xs, q)) if xs else math.nan
 
@@ -232,7 +298,7 @@ def table(args) -> None:
 def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     sub = ap.add_subparsers(dest="cmd", required=True)
-    for name in ("run", "table"):
+    for name in ("run", "table", "widen"):
         p = sub.add_parser(name)
         p.add_argument("--out", default="reports/bench/car-label-reference")
         if name == "run":
@@ -252,8 +318,18 @@ def main(argv=None) -> None:
             )
             p.add_argument("--max-problems", type=int, default=None)
             p.add_argument("--seed", type=int, default=0)
+        if name == "widen":
+            p.add_argument("--candidates", type=lambda s: s.split(","), default=list(CANDIDATES))
+            p.add_argument("--widths", type=lambda s: [int(v) for v in s.split(",")],
+                           default=[0, 1, 2, 3])  # fmt: skip
+            p.add_argument(
+                "--rrt-problems",
+                type=int,
+                default=None,
+                help="re-plan car-rrt-star only on the first N problems of each set",
+            )
     args = ap.parse_args(argv)
-    {"run": run, "table": table}[args.cmd](args)
+    {"run": run, "table": table, "widen": widen}[args.cmd](args)
 
 
 if __name__ == "__main__":
