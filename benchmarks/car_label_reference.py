@@ -246,7 +246,7 @@ def table(args) -> None:
         iou = [r["iou"] for r in ok]
         cov = [r["ref_covered"] for r in ok]
         return (f"| {label} | {rs[0]['candidate']} | {len(rs)} | "
-                f"{100 * len(ok) / len(rs):.0f} % | {_fmt_ms(_pct(t, 50))} | "
+                f"{len(ok)}/{len(rs)} | {_fmt_ms(_pct(t, 50))} | "
                 f"{_fmt_ms(_pct(t, 90))} | "
                 f"{_pct(cr, 50):.3f} | {_pct(cr, 90):.3f} | {max(cr) if cr else math.nan:.3f} | "
                 f"{_pct(iou, 50):.2f} | {_pct(iou, 10):.2f} | {_pct(cov, 50):.2f} | "
@@ -279,7 +279,18 @@ def table(args) -> None:
         bad = sum(r["invalid"] not in (None, "no path") for r in rs)
         cost_lines.append(f"| {c} | {len(rs)} | {bad} | {run_cpu:.3f} s | "
                           f"{run_cpu + extra:.3f} s | "
-                          f"{hours:.1f} | {hours / 2:.1f} | {hours / 16:.2f} |")  # fmt: skip
+                          f"{hours:.2f} | {hours / 2:.2f} | {hours / 16:.3f} |")  # fmt: skip
+    notes = ["", "Checks:", ""]
+    for c in cands:
+        rs = [r for r in recs if r["candidate"] == c]
+        ok = [r for r in rs if r["valid"]]
+        fails = [f"{Path(r['set']).name} #{r['problem']} ({r['family']})" for r in rs
+                 if not r["valid"]]  # fmt: skip
+        limit = [r for r in rs if r["time_s"] >= prov["time_limit_s"]]
+        below = sum(r["cost_ratio"] < 1 - 1e-9 for r in ok)
+        notes.append(f"- {c}: no valid path on {', '.join(fails) or 'none'}; "
+                     f"{len(limit)} run(s) stopped by the {prov['time_limit_s']:g} s limit; "
+                     f"cheaper than c_ref on {below}/{len(ok)}.")  # fmt: skip
     text = ["# Car label reference: cheap planners against the c_ref paths (issue #28 item 1)",
             "", f"Date: {prov['date']}, commit {prov['commit']}"
             f"{' (dirty tree)' if prov.get('dirty') else ''}, CPU: {prov['cpu']}, "
@@ -289,8 +300,11 @@ def table(args) -> None:
             "IoU and coverage over valid paths only. Regions: "
             "`CarRobot.swept_cells` at the robot's check step, against the c_ref path's "
             "(its waypoints are stored in each set's c-ref.jsonl).", "",
-            *lines, "", "Extrapolated labelling cost (mean over all runs, failures included "
-            "at the time they took):", *cost_lines, ""]  # fmt: skip
+            *lines, *notes, "",
+            "Extrapolated labelling cost (mean over all runs, failures included at the time "
+            "they took):", *cost_lines, ""]  # fmt: skip
+    if (out / "widen.md").exists():  # written by ``widen``, after the timing run
+        text += ["## Widened regions", "", (out / "widen.md").read_text()]
     (out / "summary.md").write_text("\n".join(text))
     print("\n".join(text))
 
