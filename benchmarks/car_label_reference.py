@@ -38,7 +38,6 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import platform
 import sys
 import time
 from pathlib import Path
@@ -47,6 +46,7 @@ import numpy as np
 from tqdm import tqdm
 
 from rpnn.evaluation.car_sets import LOG_FILE, check_path, read_car_set
+from rpnn.evaluation.records import read_records
 from rpnn.maps.io import load_map
 from rpnn.planners import make_planner
 from rpnn.planning import Termination
@@ -64,25 +64,13 @@ CANDIDATES = {
 DATASET_PROBLEMS = 16_000
 
 
-def _cpu_model() -> str:
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown"
+def _cpu_text(cpu) -> str:
+    # provenance.stamp's cpu dict; the first run wrote the model name alone
+    return cpu if isinstance(cpu, str) else f"{cpu['model']} ({cpu['class']})"
 
 
 def _done(path: Path) -> tuple[list[dict], set]:
-    if not path.exists():
-        return [], set()
-    recs = []
-    for line in path.read_text().splitlines():
-        try:
-            recs.append(json.loads(line))
-        except json.JSONDecodeError:  # a torn last line
-            break
+    recs = read_records(path)  # a torn last line is dropped
     return recs, {(r["set"], r["problem"], r["candidate"]) for r in recs}
 
 
@@ -107,7 +95,7 @@ def run(args) -> None:
     out.mkdir(parents=True, exist_ok=True)
     log = out / "records.jsonl"
     _, done = _done(log)
-    (out / "provenance.json").write_text(json.dumps({**stamp(), "cpu": _cpu_model(),
+    (out / "provenance.json").write_text(json.dumps({**stamp(),
         "sets": args.sets, "candidates": args.candidates, "time_limit_s": args.time_limit,
         "rrt_problems": args.rrt_problems, "command": " ".join(sys.argv)}, indent=2))  # fmt: skip
     jobs = []
@@ -293,7 +281,7 @@ def table(args) -> None:
                      f"cheaper than c_ref on {below}/{len(ok)}.")  # fmt: skip
     text = ["# Car label reference: cheap planners against the c_ref paths (issue #28 item 1)",
             "", f"Date: {prov['date']}, commit {prov['commit']}"
-            f"{' (dirty tree)' if prov.get('dirty') else ''}, CPU: {prov['cpu']}, "
+            f"{' (dirty tree)' if prov.get('dirty') else ''}, CPU: {_cpu_text(prov['cpu'])}, "
             f"Python {prov['python']}.", "", "Command:", "", "```",
             f"/work/quiet_bench.sh .venv/bin/python {prov['command']}", "```", "",
             "Time: the planner's wall clock (C-space lookup built before, apart). Cost / c_ref, "
