@@ -47,7 +47,23 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         help="make only part I of K (merge the parts with `rpnn dataset merge`)",
     )
     p.add_argument("--shard-size", type=positive_int, default=500, help="samples per shard file")
-    p.add_argument("--region-radius", type=float, help="label radius in cells (3%% of side)")
+    p.add_argument(
+        "--region-radius", type=float,
+        help="label radius in cells (3%% of side; a car's widening: 2 side / 128)",
+    )  # fmt: skip
+    p.add_argument(
+        "--robot", choices=("point", "car"), default="point",
+        help="car: an SE(2) dataset (poses, turning radius and steering per sample, swept "
+        "labels by Hybrid A*; the car sets' footprint scaled to the side)",
+    )  # fmt: skip
+    p.add_argument(
+        "--steering", choices=("both", "dubins", "reeds-shepp"), default="both",
+        help="car only: which steerings the samples get, in turn (both)",
+    )  # fmt: skip
+    p.add_argument(
+        "--min-distance", type=float,
+        help="least start-goal distance as a share of the side (0.5; a car: 0.3)",
+    )  # fmt: skip
     add_executor_args(p, workers=False)
     p.add_argument("--no-progress", action="store_true", help="hide the progress bar")
     p.set_defaults(func=run)
@@ -55,10 +71,15 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from rpnn.data.generate import generate_dataset
-    from rpnn.data.layout import GenerationConfig
+    from rpnn.data.layout import CarSpec, GenerationConfig
     from rpnn.executors import open_executor
     from rpnn.maps.families import resolve_families
 
+    car = None
+    if args.robot == "car":
+        steerings = ("dubins", "reeds-shepp") if args.steering == "both" else (args.steering,)
+        car = CarSpec.scaled(max(args.size), steerings=steerings)
+    distance = args.min_distance if args.min_distance is not None else (0.3 if car else 0.5)
     config = GenerationConfig(
         count=args.count,
         size=args.size,
@@ -66,6 +87,8 @@ def run(args: argparse.Namespace) -> int:
         seed=args.seed,
         shard_size=args.shard_size,
         region_radius=args.region_radius,
+        min_distance_fraction=distance,
+        car=car,
     )
     with open_executor(executor_spec(args)) as executor:
         path = generate_dataset(

@@ -57,10 +57,16 @@ def make_sample(index: int, config: GenerationConfig) -> dict:
     -------
     dict
         ``seed, family, occupancy (H, W) bool, start_xy, goal_xy, cost, path_xy (N, 2),
-        region (H, W) bool, oracle_time_s, total_time_s``.
+        region (H, W) bool, oracle_time_s, total_time_s``; a car dataset's
+        (:func:`rpnn.data.car.make_car_sample`) holds poses, the label path's waypoints
+        ``(N, 3)``, ``radius`` and ``reverse``.
     """
     t0 = time.perf_counter()
     seed = sample_seed(config.seed, index)
+    if config.car is not None:
+        from rpnn.data.car import make_car_sample
+
+        return make_car_sample(index, config, seed)
     family = config.families[index % len(config.families)]
     rng = np.random.default_rng(seed)
     for _ in range(_MAP_ATTEMPTS):
@@ -106,6 +112,14 @@ def _build_shard(config: GenerationConfig, shard_id: int) -> tuple[bytes, dict]:
         "costs": np.array([s["cost"] for s in samples], dtype=np.float64),
         "path_offsets": np.concatenate([[0], np.cumsum(lengths)]).astype(np.int64),
         "paths": np.concatenate([s["path_xy"] for s in samples]).astype(np.float64),
+        **(
+            {
+                "radii": np.array([s["radius"] for s in samples], dtype=np.float64),
+                "reverse": np.array([s["reverse"] for s in samples], dtype=bool),
+            }
+            if config.car is not None
+            else {}
+        ),
         "meta": fmt.encode_meta(
             {
                 "format_version": fmt.FORMAT_VERSION,

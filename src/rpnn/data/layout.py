@@ -30,6 +30,7 @@ log = logging.getLogger(__name__)
 __all__ = [
     "GENERATION_FILE",
     "MANIFEST_FILE",
+    "CarSpec",
     "GenerationConfig",
     "load_complete_shard",
     "load_generation_config",
@@ -91,6 +92,77 @@ def _default_families() -> tuple[str, ...]:
 
 
 @dataclass(frozen=True)
+class CarSpec:
+    """What makes a dataset an SE(2) car dataset (issue #28): the robot and the label rule.
+
+    Sample ``i`` gets steering ``steerings[(i // len(families)) % len(steerings)]`` (so
+    every family sees every steering equally often) and a turning radius drawn uniformly
+    in ``radius_range``; poses are drawn by
+    :func:`rpnn.planning.car_poses.draw_car_poses`. Its label is the region the footprint
+    sweeps along the path that Hybrid A* finds with heuristic weight ``label_weight``
+    (:meth:`rpnn.maps.poses.CarRobot.swept_cells`), widened by a disc of the dataset's
+    ``region_radius`` cells and cut to free cells (:func:`rpnn.data.car.car_region`).
+
+    Parameters
+    ----------
+    footprint : str
+        :meth:`rpnn.maps.poses.Footprint.parse` text (cells), one footprint for the set.
+    radius_range : (float, float)
+        Turning radii, cells.
+    steerings : tuple of str
+        ``"dubins"`` and/or ``"reeds-shepp"``.
+    clearance : float
+        Free margin around the footprint at a drawn pose (cells).
+    straight : float or None
+        Straight run out of the start and into the goal (cells); ``None``: the radius.
+    label_weight : float
+        Hybrid A*'s heuristic weight for the label path (1.0: BENCHMARKS.md, "label
+        reference": cost 1.000 c_ref median, 259/260 solved).
+    """
+
+    footprint: str = "2.5,1.25,0.75"
+    radius_range: tuple[float, float] = (2.5, 5.0)
+    steerings: tuple[str, ...] = ("dubins", "reeds-shepp")
+    clearance: float = 0.5
+    straight: float | None = None
+    label_weight: float = 1.0
+
+    def __post_init__(self) -> None:
+        from rpnn.maps.poses import STEERINGS, Footprint
+
+        object.__setattr__(self, "radius_range", tuple(float(r) for r in self.radius_range))
+        object.__setattr__(self, "steerings", tuple(self.steerings))
+        lo, hi = self.radius_range if len(self.radius_range) == 2 else (0.0, -1.0)
+        if not 0 < lo <= hi:
+            raise ConfigError(
+                f"radius_range must be (low, high) with 0 < low <= high, got {self.radius_range}"
+            )
+        bad = [s for s in self.steerings if s not in STEERINGS]
+        if bad or not self.steerings:
+            raise ConfigError(f"unknown steerings {bad}; valid: {', '.join(STEERINGS)}")
+        Footprint.parse(self.footprint)  # a bad footprint says how to write one
+        if self.clearance < 0 or (self.straight is not None and self.straight < 0):
+            raise ConfigError("clearance and straight must be non-negative cells")
+        if not self.label_weight >= 1.0:
+            raise ConfigError(f"label_weight must be >= 1, got {self.label_weight}")
+
+    @classmethod
+    def scaled(cls, side: int, **overrides) -> CarSpec:
+        """The car sets' robot at map side ``side`` (their 128-cell values times
+        ``side / 128``: :class:`rpnn.evaluation.car_sets.CarSetConfig`)."""
+        u = side / 128
+        base = {"footprint": f"{2.5 * u:g},{1.25 * u:g},{0.75 * u:g}",
+                "radius_range": (2.5 * u, 5.0 * u), "clearance": 0.5 * u}  # fmt: skip
+        return cls(**{**base, **overrides})
+
+    def params(self) -> dict:
+        d = asdict(self)
+        d["radius_range"] = list(self.radius_range)
+        d["steerings"] = list(self.steerings)
+        return d
+
+
+@dataclass(frozen=True)
 class GenerationConfig:
     """Parameters of a dataset; all of them are recorded in the manifest.
 
@@ -113,6 +185,10 @@ class GenerationConfig:
         Start and goal are at least this share of the map side apart.
     split : tuple of float
         Train/val/test shares, stratified by family.
+    car : CarSpec or None
+        A car dataset (poses, a turning radius and steering per sample, swept labels);
+        ``None``: a point-robot dataset. Its ``region_radius`` is the label's widening
+        (default ``2 side / 128``).
     """
 
     count: int
@@ -123,6 +199,7 @@ class GenerationConfig:
     region_radius: float | None = None
     min_distance_fraction: float = 0.5
     split: tuple[float, float, float] = (0.8, 0.1, 0.1)
+    car: CarSpec | None = None
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "size", tuple(int(s) for s in self.size))
@@ -143,6 +220,8 @@ class GenerationConfig:
             raise ConfigError(f"shard_size must be at least 1, got {self.shard_size}")
         if not (len(self.split) == 3 and min(self.split) >= 0 and abs(sum(self.split) - 1) < 1e-9):
             raise ConfigError(f"split must be three non-negative shares summing to 1: {self.split}")
+        if self.region_radius is None and self.car is not None:
+            object.__setattr__(self, "region_radius", 2.0 * max(self.size) / 128)
         if self.region_radius is None:
             from rpnn.oracle.region import default_region_radius
 
@@ -162,6 +241,10 @@ class GenerationConfig:
         d["size"] = list(self.size)
         d["families"] = list(self.families)
         d["split"] = list(self.split)
+        if self.car is None:
+            del d["car"]  # a point dataset's parameters (and hash) predate the field
+        else:
+            d["car"] = self.car.params()
         return d
 
     def params_hash(self) -> str:
@@ -190,6 +273,8 @@ def load_generation_config(root: Path) -> GenerationConfig:
     p["size"] = tuple(p["size"])
     p["families"] = tuple(p["families"])
     p["split"] = tuple(p["split"])
+    if p.get("car") is not None:
+        p["car"] = CarSpec(**p["car"])
     return GenerationConfig(**p)
 
 

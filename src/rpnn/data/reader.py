@@ -39,6 +39,17 @@ class Sample:
         Exact optimal cost ``c*``.
     path_xy : ndarray of shape (N, 2), float64
         Exact optimal path.
+    start_theta, goal_theta : float or None
+        A car sample's headings (radians; ``start_xy``/``goal_xy`` hold the positions).
+    path_theta : ndarray of shape (N,), float64, or None
+        A car sample's label-path headings (``path_xy`` its waypoints' positions, joined
+        by the robot's steering curves; ``cost`` its length).
+    turning_radius : float or None
+        A car sample's turning radius (cells).
+    reverse : bool or None
+        Whether a car sample's robot may reverse (Reeds–Shepp).
+    footprint : str or None
+        A car dataset's footprint (:meth:`rpnn.maps.poses.Footprint.parse` text).
     """
 
     index: int
@@ -51,10 +62,41 @@ class Sample:
     goal_xy: np.ndarray
     cost: float
     path_xy: np.ndarray
+    start_theta: float | None = None
+    goal_theta: float | None = None
+    path_theta: np.ndarray | None = None
+    turning_radius: float | None = None
+    reverse: bool | None = None
+    footprint: str | None = None
 
-    def problem(self) -> PlanningProblem:
-        """The sample as a :class:`PlanningProblem`."""
-        return PlanningProblem(GridMap(self.occupancy), self.start_xy, self.goal_xy)
+    @property
+    def is_car(self) -> bool:
+        return self.turning_radius is not None
+
+    def problem(self):
+        """The sample as a :class:`PlanningProblem` (a car sample: a
+        :class:`~rpnn.maps.poses.CarProblem`)."""
+        if not self.is_car:
+            return PlanningProblem(GridMap(self.occupancy), self.start_xy, self.goal_xy)
+        from rpnn.maps.poses import CarProblem, CarRobot, Footprint
+
+        robot = CarRobot(self.turning_radius, Footprint.parse(self.footprint), self.reverse)
+        return CarProblem(GridMap(self.occupancy), self.start_pose, self.goal_pose, robot)
+
+    @property
+    def start_pose(self) -> np.ndarray:
+        """A car sample's start ``(x, y, theta)``, shape (3,)."""
+        return np.array([*self.start_xy, self.start_theta], dtype=np.float64)
+
+    @property
+    def goal_pose(self) -> np.ndarray:
+        """A car sample's goal ``(x, y, theta)``, shape (3,)."""
+        return np.array([*self.goal_xy, self.goal_theta], dtype=np.float64)
+
+    @property
+    def path_poses(self) -> np.ndarray:
+        """A car sample's label-path waypoints ``(N, 3)``."""
+        return np.column_stack([self.path_xy, self.path_theta])
 
 
 class CempDataset:
@@ -99,6 +141,8 @@ class CempDataset:
             )
         self.shape: tuple[int, int] = tuple(self.manifest["shape"])  # type: ignore[assignment]
         self.families: list[str] = list(self.manifest["families"])
+        #: A car dataset's :class:`~rpnn.data.layout.CarSpec` parameters, else ``None``.
+        self.car: dict | None = self.manifest.get("params", {}).get("car")
         self._shards = self.manifest["shards"]
         self._starts = np.array([s["first_index"] for s in self._shards], dtype=np.int64)
         self._split_of = np.empty(len(self), dtype=np.int8)
@@ -151,6 +195,17 @@ class CempDataset:
         a = self._load(shard)
         k = index - int(self._starts[shard])
         lo, hi = a["path_offsets"][k], a["path_offsets"][k + 1]
+        path = a["paths"][lo:hi]
+        car = {}
+        if "radii" in a:
+            car = {
+                "start_theta": float(a["starts"][k, 2]),
+                "goal_theta": float(a["goals"][k, 2]),
+                "path_theta": path[:, 2].copy(),
+                "turning_radius": float(a["radii"][k]),
+                "reverse": bool(a["reverse"][k]),
+                "footprint": self.car["footprint"],
+            }
         return Sample(
             index=index,
             seed=int(a["seeds"][k]),
@@ -158,10 +213,11 @@ class CempDataset:
             split=SPLITS[self._split_of[index]],
             occupancy=fmt.unpack_masks(a["maps"][k : k + 1], self.shape)[0],
             region=fmt.unpack_masks(a["regions"][k : k + 1], self.shape)[0],
-            start_xy=a["starts"][k].copy(),
-            goal_xy=a["goals"][k].copy(),
+            start_xy=a["starts"][k, :2].copy(),
+            goal_xy=a["goals"][k, :2].copy(),
             cost=float(a["costs"][k]),
-            path_xy=a["paths"][lo:hi].copy(),
+            path_xy=path[:, :2].copy(),
+            **car,
         )
 
     def stats(self) -> dict[str, np.ndarray]:

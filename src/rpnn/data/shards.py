@@ -20,6 +20,12 @@ name               dtype, shape       meaning
 ``meta``           uint8 (m,)         UTF-8 JSON: format version, shard id, parameter hash
 =================  =================  ====================================================
 
+A car dataset (issue #28, :class:`rpnn.data.layout.CarSpec`) stores poses instead of
+points: ``starts``, ``goals`` are ``(n, 3)`` ``(x, y, theta)``, ``paths`` ``(P, 3)`` the
+label path's waypoints (joined by the robot's steering curves), ``costs`` that path's
+length, and it adds :data:`CAR_ARRAYS`: ``radii`` float64 (n,) the turning radius (cells)
+and ``reverse`` bool (n,) (Reeds–Shepp or Dubins).
+
 Zip entries carry a fixed timestamp so the same content gives the same bytes. The
 generator writes a shard with :func:`rpnn.fileio.atomic_write_bytes`, so a file under its
 final name (:func:`rpnn.data.layout.shard_name`) is always complete.
@@ -50,6 +56,8 @@ SHARD_ARRAYS = (
     "paths",
     "meta",
 )
+#: The extra arrays of a car dataset's shards.
+CAR_ARRAYS = ("radii", "reverse")
 _ZIP_DATE = (1980, 1, 1, 0, 0, 0)
 
 
@@ -60,7 +68,7 @@ def encode_shard(arrays: dict[str, np.ndarray]) -> bytes:
         raise ValueError(f"shard is missing arrays {sorted(missing)}")
     buf = io.BytesIO()
     with zipfile.ZipFile(buf, "w", compression=zipfile.ZIP_DEFLATED) as zf:
-        for name in SHARD_ARRAYS:
+        for name in (*SHARD_ARRAYS, *(n for n in CAR_ARRAYS if n in arrays)):
             info = zipfile.ZipInfo(f"{name}.npy", date_time=_ZIP_DATE)
             info.compress_type = zipfile.ZIP_DEFLATED
             arr_buf = io.BytesIO()
@@ -79,11 +87,13 @@ def read_shard(path: Path) -> dict[str, np.ndarray]:
     Returns
     -------
     dict
-        The arrays of the table above, plus ``meta`` decoded to a dict.
+        The arrays of the table above (and :data:`CAR_ARRAYS` where stored), ``meta``
+        decoded to a dict.
     """
     try:
         with np.load(path, allow_pickle=False) as z:
             arrays = {name: z[name] for name in SHARD_ARRAYS}
+            arrays.update({name: z[name] for name in CAR_ARRAYS if name in z.files})
     except FileNotFoundError:
         raise DatasetError(
             f"shard {path} is missing; rerun the generate command to finish it"

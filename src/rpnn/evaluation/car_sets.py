@@ -74,9 +74,7 @@ import numpy as np
 from rpnn.errors import (
     ConfigError,
     InvalidMapError,
-    InvalidProblemError,
     MapFormatError,
-    UnreachableGoalError,
 )
 from rpnn.evaluation.records import RecordStore, read_records
 from rpnn.evaluation.report import write_json
@@ -84,6 +82,7 @@ from rpnn.fileio import atomic_output, atomic_write_text
 from rpnn.maps.families import CAR_FAMILIES
 from rpnn.maps.grid import GridMap
 from rpnn.maps.poses import CarProblem, CarRobot, Footprint
+from rpnn.planning.car_poses import DISCONNECTED, NO_POSES
 
 log = logging.getLogger(__name__)
 
@@ -117,8 +116,6 @@ _FORMAT = 1
 
 #: Why a candidate problem was discarded.
 NO_MAP = "no map"
-NO_POSES = "no free pose pair"
-DISCONNECTED = "start and goal disconnected (eroded free space)"
 UNSOLVED = "no reference run found a path"
 REJECTED = "every reference path failed its check"
 REASONS = (NO_MAP, NO_POSES, DISCONNECTED, UNSOLVED, REJECTED)
@@ -398,22 +395,11 @@ class Candidate:
     reason: str | None = None
 
 
-def _grown(fp: Footprint, margin: float) -> np.ndarray:
-    if margin <= 0:
-        return fp.kernel_params()
-    if fp.kind == "disc":
-        return Footprint.disc(fp.radius + margin, fp.offset).kernel_params()
-    return Footprint.rectangle(
-        fp.length + 2 * margin, fp.width + 2 * margin, fp.offset
-    ).kernel_params()
-
-
 def draw_candidate(config: CarSetConfig, index: int) -> Candidate:
-    """Candidate ``index`` of a set (deterministic from ``config.seed`` and ``index``)."""
-    from rpnn.geometry.footprint import pose_is_free_exact, straight_is_free_exact
+    """Candidate ``index`` of a set (deterministic from ``config.seed`` and ``index``;
+    poses by :func:`rpnn.planning.car_poses.draw_car_poses`)."""
     from rpnn.maps.families import generate_map
-    from rpnn.maps.families.parking import bay_poses
-    from rpnn.planning.car import check_car_problem
+    from rpnn.planning.car_poses import draw_car_poses
 
     family = config.families[index % len(config.families)]
     rng = np.random.default_rng(np.random.SeedSequence(config.seed, spawn_key=(index, 0)))
@@ -422,56 +408,12 @@ def draw_candidate(config: CarSetConfig, index: int) -> Candidate:
         grid = generate_map(family, (side, side), rng)
     except InvalidMapError:
         return Candidate(index, family, None, NO_MAP)
-    occ = grid.occupancy
-    robot = config.robot()
-    fp = robot.footprint.kernel_params()
-    roomy = _grown(robot.footprint, config.margin())
-    min_d = config.min_separation * side
-    run, ds = config.straight_run(), robot.check_step
-
-    def straight_free(pose, sign: float) -> bool:
-        # the car leaves the start (sign +1) / enters the goal (sign -1) along a straight
-        return straight_is_free_exact(occ, fp, *pose, sign * run, ds)
-
-    def free_pose(sign: float):
-        for _ in range(config.pose_attempts):
-            x, y = rng.uniform(0.0, side, 2)
-            th = rng.uniform(-math.pi, math.pi)
-            if (
-                not occ[int(y), int(x)]
-                and pose_is_free_exact(occ, roomy, x, y, th)
-                and straight_free((x, y, th), sign)
-            ):
-                return float(x), float(y), float(th)
-        return None
-
-    goal = None
-    if family == "parking":
-        bays = bay_poses(occ, robot.footprint.length)
-        bays = [tuple(map(float, b)) for b in bays]
-        bays = [b for b in bays if pose_is_free_exact(occ, fp, *b) and straight_free(b, -1.0)]
-        if bays:
-            goal = bays[int(rng.integers(len(bays)))]
-    goal = goal or free_pose(-1.0)
-    start = None
-    for _ in range(50):
-        if goal is None:
-            break
-        s = free_pose(1.0)
-        if s is not None and math.hypot(s[0] - goal[0], s[1] - goal[1]) >= min_d:
-            start = s
-            break
-    if start is None or goal is None:
-        return Candidate(index, family, None, NO_POSES)
-    try:
-        problem = CarProblem(grid, start, goal, robot)
-    except InvalidProblemError:
-        return Candidate(index, family, None, NO_POSES)
-    try:
-        check_car_problem(problem)
-    except UnreachableGoalError:
-        return Candidate(index, family, None, DISCONNECTED)
-    return Candidate(index, family, problem)
+    problem, reason = draw_car_poses(
+        grid, family, config.robot(), rng, clearance=config.margin(),
+        straight=config.straight_run(), min_distance=config.min_separation * side,
+        pose_attempts=config.pose_attempts,
+    )  # fmt: skip
+    return Candidate(index, family, problem, reason)
 
 
 # ------------------------------------------------------------------------ checks

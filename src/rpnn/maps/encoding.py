@@ -44,6 +44,15 @@ Input encodings (:data:`ENCODINGS`)
     the rgb image away from the disks), ``[1]`` the start disk and ``[2]`` the goal disk
     (1 inside, 0 outside; same disks as ``"rgb"``, but they never hide each other or the
     obstacles).
+``"car"`` (:func:`car_encoding`, issue #28)
+    A car problem: poses ``(x, y, theta)`` and the robot's turning radius and steering.
+    Nine channels (:data:`CAR_CHANNELS`): ``[0..2]`` as ``"channels"`` (the disks at the
+    poses' reference points), ``[3]``/``[4]`` ``cos``/``sin`` of the start heading and
+    ``[5]``/``[6]`` of the goal heading inside their disks (0 outside; in ``[-1, 1]``),
+    ``[7]`` the turning radius in pixels of the encoded image over
+    :data:`RADIUS_UNIT_PX`, constant over the image, ``[8]`` 1 where reverse is allowed
+    (Reeds–Shepp), 0 otherwise (Dubins). The footprint is not an input: a car model is
+    trained for one footprint (recorded in its dataset's manifest).
 
 Label resampling
 ----------------
@@ -80,12 +89,17 @@ is 1 (for a point on a pixel edge, at least one of the pixels sharing that edge)
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 
 import numpy as np
 
 __all__ = [
+    "CAR_CHANNELS",
+    "CAR_ENCODINGS",
     "ENCODINGS",
+    "ENCODING_CHANNELS",
+    "RADIUS_UNIT_PX",
     "GOAL_RGB",
     "MARK_RADIUS_FRACTION",
     "NET_MULTIPLE",
@@ -94,10 +108,12 @@ __all__ = [
     "area_resample",
     "channel_encoding",
     "check_encoding",
+    "car_encoding",
     "check_label_rule",
     "default_mark_radius",
     "disk_mask",
     "encode_input",
+    "encode_problem",
     "label_at",
     "net_input_shape",
     "resample_label",
@@ -547,12 +563,99 @@ def channel_encoding(occupancy, start_xy, goal_xy, size=None, mark_radius=None) 
     return out
 
 
-#: Input encodings by name:
-#: ``f(occupancy (H, W), start_xy, goal_xy, (H', W'), mark_radius=None) -> (3, H', W')``.
+#: Channels of the ``"car"`` encoding (:func:`car_encoding`).
+CAR_CHANNELS = 9
+#: The ``"car"`` encoding's radius channel is the turning radius in pixels over this.
+RADIUS_UNIT_PX = 8.0
+
+
+def car_encoding(
+    occupancy,
+    start_pose,
+    goal_pose,
+    size=None,
+    mark_radius=None,
+    *,
+    turning_radius: float,
+    reverse: bool,
+) -> np.ndarray:
+    """Encode a car problem: obstacles, pose marks with headings, radius and steering.
+
+    Parameters
+    ----------
+    occupancy : ndarray of shape (H, W), bool
+        ``True`` = obstacle.
+    start_pose, goal_pose : array_like of shape (3,), float
+        Poses ``(x, y, theta)``: cell units, radians counter-clockwise in ``(x, y)``
+        (:mod:`rpnn.maps.poses`).
+    size : None, int or (int, int)
+        Target resolution, as ``resolution`` of :func:`target_shape`.
+    mark_radius : float or None
+        Disk radius in pixels of the encoded image; ``None`` = :func:`default_mark_radius`.
+    turning_radius : float
+        Cells (of the map).
+    reverse : bool
+        Whether the car may reverse (Reeds–Shepp) or not (Dubins).
+
+    Returns
+    -------
+    ndarray of shape (9, H', W'), float32
+        The channels of the module docstring (:data:`CAR_CHANNELS`).
+
+    Raises
+    ------
+    ValueError
+        A pose that is not three finite numbers, or a turning radius that is not positive.
+
+    Examples
+    --------
+    >>> occ = np.zeros((64, 64), dtype=bool)
+    >>> x = car_encoding(occ, (10.5, 10.5, 0.0), (50.5, 50.5, np.pi / 2), size=32,
+    ...                  turning_radius=4.0, reverse=True)
+    >>> x.shape, x[3:7, 5, 5].round(3).tolist(), x[3:7, 25, 25].round(3).tolist()
+    ((9, 32, 32), [1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0])
+    >>> float(x[7, 0, 0]), float(x[8, 0, 0])  # 4 cells = 2 pixels, over 8
+    (0.25, 1.0)
+    """
+    occ = _occupancy(occupancy)
+    shape = target_shape(occ.shape, size)
+    poses = [_pose(start_pose, "start"), _pose(goal_pose, "goal")]
+    r = float(turning_radius)
+    if not np.isfinite(r) or r <= 0:
+        raise ValueError(f"the turning radius must be a positive number of cells, got {r!r}")
+    out = np.zeros((CAR_CHANNELS, *shape), dtype=np.float32)
+    out[0] = area_resample(occ, shape)
+    disks = _mark_disks(occ.shape, shape, poses[0][:2], poses[1][:2], mark_radius)
+    for k, (disk, pose) in enumerate(zip(disks, poses)):
+        out[1 + k] = disk
+        out[3 + 2 * k][disk] = math.cos(pose[2])
+        out[4 + 2 * k][disk] = math.sin(pose[2])
+    out[7] = r * (max(shape) / max(occ.shape)) / RADIUS_UNIT_PX
+    out[8] = 1.0 if reverse else 0.0
+    return out
+
+
+def _pose(pose, name: str) -> np.ndarray:
+    p = np.asarray(pose, dtype=np.float64).reshape(-1)
+    if p.shape != (3,) or not np.all(np.isfinite(p)):
+        raise ValueError(
+            f"the {name} pose must be three finite numbers (x, y, theta), got {pose!r}"
+        )
+    return p
+
+
+#: Input encodings by name: ``f(occupancy (H, W), start, goal, (H', W'), mark_radius=None,
+#: **robot) -> (C, H', W')`` (:data:`ENCODING_CHANNELS`; ``"car"`` takes poses and the
+#: keywords ``turning_radius`` and ``reverse``).
 ENCODINGS: dict[str, Callable[..., np.ndarray]] = {
     "rgb": rgb_encoding,
     "channels": channel_encoding,
+    "car": car_encoding,
 }
+#: Input channels of each encoding (a model's ``in_channels``).
+ENCODING_CHANNELS: dict[str, int] = {"rgb": 3, "channels": 3, "car": CAR_CHANNELS}
+#: Encodings of car problems (they take poses and the robot).
+CAR_ENCODINGS: tuple[str, ...] = ("car",)
 
 
 def check_encoding(encoding: str) -> str:
@@ -575,6 +678,9 @@ def encode_input(
     shape: tuple[int, int],
     encoding: str = "rgb",
     mark_radius: float | None = None,
+    *,
+    turning_radius: float | None = None,
+    reverse: bool | None = None,
 ) -> np.ndarray:
     """Encode a planning problem as a model input.
 
@@ -583,24 +689,62 @@ def encode_input(
     occupancy : ndarray of shape (H, W), bool
         ``True`` = obstacle.
     start_xy, goal_xy : array_like of shape (2,), float
-        Points ``(x, y)`` in map cell units.
+        Points ``(x, y)`` in map cell units; poses ``(x, y, theta)`` (3,) for a car
+        encoding (:data:`CAR_ENCODINGS`).
     shape : (int, int)
         Target ``(H', W')`` (see :func:`target_shape`).
     encoding : str
-        A key of :data:`ENCODINGS` (``"rgb"`` or ``"channels"``, see the module docstring).
+        A key of :data:`ENCODINGS` (``"rgb"``, ``"channels"`` or ``"car"``, see the module
+        docstring).
     mark_radius : float or None
         Start/goal disk radius in pixels of the input (a run's ``mark_radius_px``);
         ``None`` = :func:`default_mark_radius` of ``shape``.
+    turning_radius, reverse : float, bool
+        The car's (car encodings only; required there, refused elsewhere).
 
     Returns
     -------
-    ndarray of shape (3, H', W'), float32
-        Values in ``[0, 1]``.
+    ndarray of shape (C, H', W'), float32
+        ``C = ENCODING_CHANNELS[encoding]``; values in ``[0, 1]`` (``[-1, 1]`` for a car's
+        heading channels).
 
     Raises
     ------
     ValueError
-        If ``encoding`` is unknown or ``mark_radius`` is not a positive number.
+        If ``encoding`` is unknown, ``mark_radius`` is not a positive number, or the robot
+        arguments do not fit the encoding.
     """
     fn = ENCODINGS[check_encoding(encoding)]
-    return fn(occupancy, start_xy, goal_xy, (int(shape[0]), int(shape[1])), mark_radius)
+    size = (int(shape[0]), int(shape[1]))
+    car = (turning_radius, reverse)
+    if encoding in CAR_ENCODINGS:
+        if None in car:
+            raise ValueError(
+                f"encoding {encoding!r} is for car problems: give turning_radius and reverse "
+                "(a model trained on car problems cannot plan for a point robot)"
+            )
+        return fn(occupancy, start_xy, goal_xy, size, mark_radius,
+                  turning_radius=turning_radius, reverse=bool(reverse))  # fmt: skip
+    if car != (None, None):
+        raise ValueError(
+            f"encoding {encoding!r} is for point problems; a car problem needs a model "
+            f"trained with a car encoding ({', '.join(CAR_ENCODINGS)})"
+        )
+    return fn(occupancy, start_xy, goal_xy, size, mark_radius)
+
+
+def encode_problem(problem, shape: tuple[int, int], encoding: str = "rgb",
+                   mark_radius: float | None = None) -> np.ndarray:  # fmt: skip
+    """:func:`encode_input` of a problem object: a point ``PlanningProblem`` (``start``,
+    ``goal`` points) or a car ``CarProblem`` (``start``, ``goal`` poses and a ``robot``
+    with ``turning_radius`` and ``reverse``).
+
+    Returns
+    -------
+    ndarray of shape (C, H', W'), float32
+    """
+    robot = getattr(problem, "robot", None)
+    car = {} if robot is None else {"turning_radius": robot.turning_radius,
+                                    "reverse": robot.reverse}  # fmt: skip
+    return encode_input(problem.map.occupancy, problem.start, problem.goal, shape, encoding,
+                        mark_radius, **car)  # fmt: skip
