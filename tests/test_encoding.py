@@ -1,4 +1,5 @@
-"""The model-input contract (rpnn.maps.encoding): shapes, resampling, marks, encodings."""
+"""The model-input contract (rpnn.maps.encoding): shapes, resampling, marks, encodings
+(the point encodings and the car encoding of issue #28)."""
 
 from __future__ import annotations
 
@@ -13,21 +14,28 @@ from torch.nn import functional as F
 import rpnn.maps.encoding as enc
 from rpnn.maps import GridMap, PlanningProblem
 from rpnn.maps.encoding import (
+    CAR_CHANNELS,
+    CAR_ENCODINGS,
+    ENCODING_CHANNELS,
     ENCODINGS,
     GOAL_RGB,
     NET_MULTIPLE,
+    RADIUS_UNIT_PX,
     START_RGB,
     area_resample,
+    car_encoding,
     channel_encoding,
     default_mark_radius,
     disk_mask,
     encode_input,
+    encode_problem,
     net_input_shape,
     resample_label,
     rgb_encoding,
     target_shape,
 )
 from rpnn.maps.io import render_problem_rgb
+from rpnn.maps.poses import CarProblem, CarRobot, Footprint
 
 
 def _reference_resample(values: np.ndarray, out_shape) -> np.ndarray:
@@ -67,7 +75,7 @@ def test_encoding_imports_only_numpy_errors_and_geometry():
         if name.startswith("rpnn"):
             assert name.startswith(allowed_rpnn), name
         else:
-            assert name in {"__future__", "collections.abc", "numpy"}, name
+            assert name in {"__future__", "collections.abc", "math", "numpy"}, name
 
 
 # ------------------------------------------------------------------ shapes
@@ -280,9 +288,127 @@ def test_channel_disks_are_the_rgb_disks(shape):
 def test_encode_input_dispatches_and_checks_the_name():
     p = _problem()
     for name, fn in ENCODINGS.items():
+        if name in CAR_ENCODINGS:  # they take poses and a robot: the car section below
+            continue
         np.testing.assert_array_equal(
             encode_input(p.map.occupancy, p.start_xy, p.goal_xy, (32, 32), name),
             fn(p.map.occupancy, p.start_xy, p.goal_xy, (32, 32)),
         )
-    with pytest.raises(ValueError, match="valid: rgb, channels"):
+    with pytest.raises(ValueError, match="valid: rgb, channels, car"):
         encode_input(p.map.occupancy, p.start_xy, p.goal_xy, (32, 32), "onehot")
+
+
+# ------------------------------------------------------------------ the car encoding
+
+
+def _car_problem(shape=(48, 96), reverse=True) -> CarProblem:
+    occ = np.zeros(shape, dtype=bool)
+    h, w = shape
+    occ[h // 4 : 3 * h // 4, w // 2 - 2 : w // 2 + 2] = True
+    robot = CarRobot(3.5, Footprint.rectangle(2.5, 1.25, 0.75), reverse=reverse)
+    return CarProblem(GridMap(occ), (10.5, 12.25, 0.7), (w - 12.5, h - 10.0, -2.2), robot)
+
+
+@pytest.mark.parametrize(
+    ("map_shape", "size", "out_shape"),
+    [((48, 96), 64, (32, 64)), ((64, 64), 32, (32, 32)), ((40, 40), 100, (100, 100))],
+)
+def test_car_encoding_channel_layout(map_shape, size, out_shape):
+    p = _car_problem(map_shape)
+    occ, (sx, sy, st), (gx, gy, gt) = p.map.occupancy, p.start, p.goal
+    x = car_encoding(occ, p.start, p.goal, size, turning_radius=3.5, reverse=True)
+    assert x.shape == (CAR_CHANNELS, *out_shape) and x.dtype == np.float32
+    assert ENCODING_CHANNELS["car"] == CAR_CHANNELS == 9
+    point = channel_encoding(occ, (sx, sy), (gx, gy), out_shape)
+    np.testing.assert_array_equal(x[:3], point)  # obstacles and disks as "channels"
+    start, goal = point[1] == 1, point[2] == 1
+    for k, (disk, theta) in enumerate(((start, st), (goal, gt))):
+        cos, sin = x[3 + 2 * k], x[4 + 2 * k]
+        assert disk.any()
+        np.testing.assert_allclose(cos[disk], np.cos(theta), atol=1e-7)
+        np.testing.assert_allclose(sin[disk], np.sin(theta), atol=1e-7)
+        assert not cos[~disk].any() and not sin[~disk].any()  # headings inside the disk only
+    # the radius in pixels of the encoded image (not in map cells), over RADIUS_UNIT_PX
+    px = 3.5 * max(out_shape) / max(map_shape)
+    np.testing.assert_allclose(x[7], np.float32(px / RADIUS_UNIT_PX))
+    assert np.all(x[8] == 1.0)
+    dubins = car_encoding(occ, p.start, p.goal, size, turning_radius=3.5, reverse=False)
+    assert np.all(dubins[8] == 0.0)
+    np.testing.assert_array_equal(dubins[:8], x[:8])
+
+
+def test_car_encoding_radius_plane_scales_with_the_resolution_not_the_map():
+    occ = np.zeros((64, 64), dtype=bool)
+    pose_a, pose_b = (10.5, 10.5, 0.0), (50.5, 50.5, 1.0)
+    planes = [
+        car_encoding(occ, pose_a, pose_b, size, turning_radius=r, reverse=False)[7, 0, 0]
+        for size, r in ((64, 4.0), (32, 4.0), (128, 4.0), (64, 8.0))
+    ]
+    # 4 cells at 64 px are 4 px; at 32 px 2 px, at 128 px 8 px; 8 cells at 64 px are 8 px
+    assert planes == pytest.approx([0.5, 0.25, 1.0, 1.0])
+
+
+def test_car_encoding_mark_radius_is_in_pixels_of_the_encoded_image():
+    p = _car_problem((64, 64))
+    occ = p.map.occupancy
+    x = car_encoding(occ, p.start, p.goal, 32, 3.0, turning_radius=2.0, reverse=True)
+    disk = disk_mask((32, 32), (p.start[0] / 2, p.start[1] / 2), 3.0)
+    np.testing.assert_array_equal(x[1] == 1, disk)
+    np.testing.assert_array_equal(x[3] != 0, disk & (np.cos(p.start[2]) != 0))
+
+
+def test_car_encoding_rejects_bad_poses_and_radii():
+    occ = np.zeros((32, 32), dtype=bool)
+    good = (5.5, 5.5, 0.0)
+    for bad in ((5.5, 5.5), (5.5, 5.5, 0.0, 1.0), (5.5, np.nan, 0.0), (5.5, 5.5, np.inf)):
+        with pytest.raises(ValueError, match="start pose must be three finite numbers"):
+            car_encoding(occ, bad, good, turning_radius=2.0, reverse=False)
+        with pytest.raises(ValueError, match="goal pose must be three finite numbers"):
+            car_encoding(occ, good, bad, turning_radius=2.0, reverse=False)
+    for radius in (0.0, -1.0, np.nan, np.inf):
+        with pytest.raises(ValueError, match="turning radius must be a positive number"):
+            car_encoding(occ, good, (20.5, 20.5, 1.0), turning_radius=radius, reverse=True)
+    with pytest.raises(ValueError, match="2-D"):
+        car_encoding(np.zeros((2, 3, 4), bool), good, good, turning_radius=1.0, reverse=True)
+
+
+def test_encode_input_checks_the_robot_against_the_encoding():
+    p = _car_problem((64, 64))
+    occ, start, goal = p.map.occupancy, p.start, p.goal
+    for robot in ({}, {"turning_radius": 3.0}, {"reverse": True}):
+        with pytest.raises(ValueError, match="is for car problems: give turning_radius"):
+            encode_input(occ, start, goal, (32, 32), "car", **robot)
+    for name in ("rgb", "channels"):
+        for robot in ({"turning_radius": 3.0, "reverse": True}, {"reverse": False}):
+            with pytest.raises(ValueError, match="is for point problems; a car problem"):
+                encode_input(occ, start[:2], goal[:2], (32, 32), name, **robot)
+    np.testing.assert_array_equal(
+        encode_input(occ, start, goal, (32, 32), "car", 2.5, turning_radius=3.0, reverse=1),
+        car_encoding(occ, start, goal, (32, 32), 2.5, turning_radius=3.0, reverse=True),
+    )
+    assert set(CAR_ENCODINGS) <= set(ENCODINGS) and set(ENCODING_CHANNELS) == set(ENCODINGS)
+
+
+@pytest.mark.parametrize("encoding", ["rgb", "channels"])
+def test_encode_problem_of_a_point_problem_is_encode_input(encoding):
+    p = _problem((48, 80))
+    for shape, mark in (((32, 48), None), ((64, 96), 2.5)):
+        np.testing.assert_array_equal(
+            encode_problem(p, shape, encoding, mark),
+            encode_input(p.map.occupancy, p.start_xy, p.goal_xy, shape, encoding, mark),
+        )
+    with pytest.raises(ValueError, match="is for car problems"):
+        encode_problem(p, (32, 48), "car")
+
+
+@pytest.mark.parametrize("reverse", [True, False])
+def test_encode_problem_of_a_car_problem_is_the_car_encoding(reverse):
+    p = _car_problem((48, 96), reverse=reverse)
+    x = encode_problem(p, (32, 64), "car", 1.5)
+    expected = car_encoding(
+        p.map.occupancy, p.start, p.goal, (32, 64), 1.5, turning_radius=3.5, reverse=reverse
+    )
+    np.testing.assert_array_equal(x, expected)
+    assert x[8, 0, 0] == float(reverse)
+    with pytest.raises(ValueError, match="is for point problems"):
+        encode_problem(p, (32, 64), "channels")  # a point model cannot take a car
