@@ -13,7 +13,14 @@ from rpnn.data import CempDataset, GenerationConfig, generate_dataset
 from rpnn.data.reader import SPLITS
 from rpnn.data.torch_dataset import RegionDataset
 from rpnn.errors import DatasetError
-from rpnn.maps.encoding import ENCODINGS, GOAL_RGB, START_RGB, resample_label, rgb_encoding
+from rpnn.maps.encoding import (
+    CAR_ENCODINGS,
+    ENCODINGS,
+    GOAL_RGB,
+    START_RGB,
+    resample_label,
+    rgb_encoding,
+)
 
 COUNT = 10
 SIZE = 64
@@ -113,7 +120,7 @@ def test_unknown_split_raises(root):
         RegionDataset(root, split="training")
 
 
-@pytest.mark.parametrize("encoding", sorted(ENCODINGS))
+@pytest.mark.parametrize("encoding", sorted(set(ENCODINGS) - set(CAR_ENCODINGS)))
 @pytest.mark.parametrize("resolution", RESOLUTIONS)
 def test_item_shapes_dtypes_and_ranges(cemp, encoding, resolution):
     ds = RegionDataset(cemp, split=None, resolution=resolution, encoding=encoding)

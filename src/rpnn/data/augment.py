@@ -27,7 +27,7 @@ from rpnn.data.reader import Sample
 from rpnn.errors import ConfigError, InvalidMapError
 from rpnn.maps.families import sample_problem
 from rpnn.maps.grid import GridMap
-from rpnn.maps.transforms import DIHEDRAL, transform_grid, transform_points
+from rpnn.maps.transforms import DIHEDRAL, transform_grid, transform_headings, transform_points
 from rpnn.oracle import region_mask, shortest_path
 
 __all__ = ["Augmentation", "item_rng", "symmetric"]
@@ -90,6 +90,11 @@ class Augmentation:
         Sample
             ``occupancy`` and ``region`` of shape ``(H, W)`` or ``(W, H)``.
         """
+        if self.fresh_pairs > 0 and sample.is_car:
+            raise ConfigError(
+                "fresh_pairs draws point-robot pairs and labels: set fresh_pairs: 0 for a car "
+                "dataset (its labels come from Hybrid A* at generation)"
+            )
         if self.fresh_pairs > 0 and rng.random() < self.fresh_pairs:
             sample = self._fresh_pair(sample, rng, region_radius)
         if self.symmetries:
@@ -124,6 +129,13 @@ def symmetric(sample: Sample, k: int) -> Sample:
     if k == 0:
         return sample
     shape = sample.occupancy.shape
+    car = {}
+    if sample.is_car:  # headings turn with the map
+        car = {
+            "start_theta": float(transform_headings(sample.start_theta, k)),
+            "goal_theta": float(transform_headings(sample.goal_theta, k)),
+            "path_theta": transform_headings(sample.path_theta, k),
+        }
     return dataclasses.replace(
         sample,
         occupancy=transform_grid(sample.occupancy, k),
@@ -131,4 +143,5 @@ def symmetric(sample: Sample, k: int) -> Sample:
         start_xy=transform_points(sample.start_xy, shape, k),
         goal_xy=transform_points(sample.goal_xy, shape, k),
         path_xy=transform_points(sample.path_xy, shape, k),
+        **car,
     )

@@ -93,6 +93,14 @@ class Sample:
         """A car sample's goal ``(x, y, theta)``, shape (3,)."""
         return np.array([*self.goal_xy, self.goal_theta], dtype=np.float64)
 
+    def route_xy(self, spacing: float = 0.25) -> np.ndarray:
+        """The reference path as a polyline ``(M, 2)``: ``path_xy`` itself for a point
+        sample; a car sample's steering curves through its waypoints, every ``spacing``
+        cells of arc length at most (what path coverage is measured on)."""
+        if not self.is_car:
+            return self.path_xy
+        return self.problem().robot.curve_poses(self.path_poses, spacing)[:, :2]
+
     @property
     def path_poses(self) -> np.ndarray:
         """A car sample's label-path waypoints ``(N, 3)``."""

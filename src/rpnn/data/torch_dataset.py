@@ -33,7 +33,9 @@ from torch.utils.data import Dataset
 
 from rpnn.data.augment import Augmentation, item_rng
 from rpnn.data.reader import CempDataset, Sample
+from rpnn.errors import ConfigError
 from rpnn.maps.encoding import (
+    CAR_ENCODINGS,
     check_encoding,
     check_label_rule,
     encode_input,
@@ -58,8 +60,9 @@ class RegionDataset(Dataset):
         Model-side shape (see :func:`~rpnn.maps.encoding.target_shape`): ``None`` = map
         shape, an int ``R`` gives ``(R, R)`` for square maps (longer side ``R`` otherwise),
         a pair is ``(H', W')``.
-    encoding : {"rgb", "channels"}
-        Input encoding (see :mod:`rpnn.maps.encoding`).
+    encoding : {"rgb", "channels", "car"}
+        Input encoding (see :mod:`rpnn.maps.encoding`); ``"car"`` for a car dataset
+        (its items' inputs are ``(9, H', W')``), one of the others for a point dataset.
     in_memory : bool
         Passed to :class:`~rpnn.data.CempDataset` when ``root_or_dataset`` is a path;
         ignored for an already open dataset.
@@ -140,6 +143,13 @@ class RegionDataset(Dataset):
         self.shape = target_shape(self.map_shape, resolution)
         self.mark_radius = resolve_mark_radius(self.shape, mark_radius)
         self._radius = float(self.dataset.manifest.get("params", {}).get("region_radius") or 0)
+        car_data = self.dataset.car is not None
+        if car_data != (encoding in CAR_ENCODINGS):
+            raise ConfigError(
+                f"{self.dataset.root} is a {'car' if car_data else 'point-robot'} dataset but "
+                f"encoding {encoding!r} is for {'car' if not car_data else 'point'} problems; "
+                f"use encoding: {'car' if car_data else 'rgb'}"
+            )
         if split is None:
             self.indices = np.arange(len(self.dataset), dtype=np.int64)
         else:
@@ -179,9 +189,15 @@ class RegionDataset(Dataset):
 
     def __getitem__(self, i: int) -> dict[str, Any]:
         s = self.augmented(i)
-        x = encode_input(
-            s.occupancy, s.start_xy, s.goal_xy, self.shape, self.encoding, self.mark_radius
-        )
+        if s.is_car:
+            x = encode_input(
+                s.occupancy, s.start_pose, s.goal_pose, self.shape, self.encoding,
+                self.mark_radius, turning_radius=s.turning_radius, reverse=s.reverse,
+            )  # fmt: skip
+        else:
+            x = encode_input(
+                s.occupancy, s.start_xy, s.goal_xy, self.shape, self.encoding, self.mark_radius
+            )
         y = label_at(s.region, self.shape, self.label)
         item = {
             "input": torch.from_numpy(x),

@@ -68,7 +68,7 @@ def iter_region_metrics(ds, predictor, indices: Sequence[int], *, batch: int = 1
         probs = predictor.probabilities([s.problem() for s in samples])
         for s, prob in zip(samples, probs):
             m = evaluate_sample(
-                prob >= threshold, s.region, s.occupancy, s.path_xy, s.start_xy, s.goal_xy
+                prob >= threshold, s.region, s.occupancy, s.route_xy(), s.start_xy, s.goal_xy
             )
             if ceiling:
                 perfect = predictor.perfect_probabilities(s.occupancy, s.region) >= threshold

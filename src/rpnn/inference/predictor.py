@@ -24,7 +24,7 @@ import numpy as np
 
 from rpnn.inference.backends import Runner, open_runner
 from rpnn.inference.cpu import requested_threads
-from rpnn.maps.encoding import encode_input, label_at, net_input_shape, resample_label
+from rpnn.maps.encoding import encode_problem, label_at, net_input_shape, resample_label
 from rpnn.maps.grid import PlanningProblem
 from rpnn.models.checkpoint import BEST, load_model
 from rpnn.weights import resolve_checkpoint
@@ -144,12 +144,7 @@ class RegionPredictor:
         self.prepare(map_shape, len(problems))
         net_shape = net_input_shape(map_shape, self.resolution)
         x = np.stack(
-            [
-                encode_input(
-                    p.map.occupancy, p.start, p.goal, net_shape, self.encoding, self.mark_radius
-                )
-                for p in problems
-            ]
+            [encode_problem(p, net_shape, self.encoding, self.mark_radius) for p in problems]
         )
         prob = _to_map(self.runner.run(x), map_shape)
         for p, out in zip(problems, prob):

@@ -23,7 +23,13 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["DIHEDRAL", "transform_grid", "transform_points", "transformed_shape"]
+__all__ = [
+    "DIHEDRAL",
+    "transform_grid",
+    "transform_headings",
+    "transform_points",
+    "transformed_shape",
+]
 
 #: The eight symmetries of a grid, ``0`` the identity.
 DIHEDRAL: tuple[int, ...] = tuple(range(8))
@@ -94,3 +100,37 @@ def transform_points(xy: np.ndarray, shape: tuple[int, int], k: int) -> np.ndarr
     if k & 1:
         p[..., 0] = w - p[..., 0]
     return p
+
+
+def transform_headings(theta, k: int) -> np.ndarray:
+    """Apply symmetry ``k`` to headings (a car pose's ``theta``, radians from ``+x``
+    towards ``+y``): the direction ``(cos, sin)`` moves as a vector does under
+    :func:`transform_points` (a reflection turns a left curve into a right one, which a
+    Dubins or Reeds–Shepp car drives as well).
+
+    Parameters
+    ----------
+    theta : array_like of shape (...,)
+    k : int
+        ``0 .. 7``.
+
+    Returns
+    -------
+    ndarray of shape (...,), float64
+        In ``(-pi, pi]``.
+
+    Examples
+    --------
+    >>> transform_headings([0.0, np.pi / 2], 4).round(4).tolist()  # transpose: x <-> y
+    [1.5708, 0.0]
+    """
+    k = _check(k)
+    t = np.asarray(theta, dtype=np.float64)
+    dx, dy = np.cos(t), np.sin(t)
+    if k & 4:
+        dx, dy = dy, dx
+    if k & 2:
+        dy = -dy
+    if k & 1:
+        dx = -dx
+    return np.arctan2(dy, dx)

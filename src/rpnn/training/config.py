@@ -26,7 +26,7 @@ from pathlib import Path
 
 from rpnn.config import check_keys, from_mapping, read_yaml_mapping, shipped_config, shipped_names
 from rpnn.errors import ConfigError
-from rpnn.maps.encoding import LABEL_RULES, resolve_mark_radius
+from rpnn.maps.encoding import ENCODING_CHANNELS, LABEL_RULES, resolve_mark_radius
 from rpnn.models.base import ModelConfig
 
 __all__ = [
@@ -74,8 +74,10 @@ class TrainConfig:
         Model-side image size (longer side, pixels; see
         :func:`rpnn.maps.encoding.target_shape`); both sides must be divisible by 16.
         ``None`` = map resolution.
-    encoding : {"rgb", "channels"}
-        Input encoding (:data:`rpnn.maps.encoding.ENCODINGS`).
+    encoding : {"rgb", "channels", "car"}
+        Input encoding (:data:`rpnn.maps.encoding.ENCODINGS`); ``model.in_channels`` must
+        match it (:data:`~rpnn.maps.encoding.ENCODING_CHANNELS`: 9 for ``"car"``, the
+        encoding of a car dataset).
     label : {"soft", "max"}
         How the map-resolution region becomes the label at ``resolution``
         (:data:`rpnn.maps.encoding.LABEL_RULES`): ``"soft"`` (area share, the default)
@@ -178,6 +180,16 @@ class TrainConfig:
         ):
             raise ConfigError(
                 f"resolution must be a multiple of 16 (e.g. 64, 128, 256), got {self.resolution!r}"
+            )
+        if self.encoding not in ENCODING_CHANNELS:
+            raise ConfigError(
+                f"unknown encoding {self.encoding!r}; valid: {', '.join(ENCODING_CHANNELS)}"
+            )
+        channels = ENCODING_CHANNELS[self.encoding]
+        if self.model.in_channels != channels:
+            raise ConfigError(
+                f"encoding {self.encoding!r} has {channels} input channels but the model takes "
+                f"{self.model.in_channels}: set model.in_channels: {channels}"
             )
         if self.label not in LABEL_RULES:
             raise ConfigError(f"unknown label rule {self.label!r}; valid: {', '.join(LABEL_RULES)}")
