@@ -158,3 +158,61 @@ def test_bad_settings_are_refused():
         CarSetConfig(families=("moon",))
     with pytest.raises(ConfigError, match="steering"):
         CarSetConfig(steering="tank")
+
+
+def test_draw_car_poses_is_the_candidate_rule():
+    """The dataset's pose rule (planning.car_poses) is the sets': same stream, same draw."""
+    from rpnn.maps.families import generate_map
+    from rpnn.planning.car_poses import draw_car_poses
+
+    config = CarSetConfig(seed=3, **TINY)
+    for i in range(4):
+        rng = np.random.default_rng(np.random.SeedSequence(config.seed, spawn_key=(i, 0)))
+        family = config.families[i % 2]
+        grid = generate_map(family, (64, 64), rng)
+        problem, reason = draw_car_poses(
+            grid, family, config.robot(), rng, clearance=config.margin(),
+            straight=config.straight_run(), min_distance=config.min_separation * 64,
+        )  # fmt: skip
+        c = draw_candidate(config, i)
+        assert (c.problem, c.reason) == (problem, reason)
+
+
+@pytest.mark.parametrize("name", ["car-dubins-128", "car-rs-128"])
+def test_candidates_still_draw_the_committed_sets(name):
+    """The committed sets were drawn before the rule moved to planning.car_poses: each
+    family's first kept problem (its map file, poses and robot) is drawn again exactly."""
+    from pathlib import Path
+
+    folder = Path(__file__).resolve().parents[1] / "benchmarks" / "problems" / name
+    settings = json.loads((folder / SET_FILE).read_text())["settings"]
+    settings.pop("sources")  # the reference runs do not touch the draw
+    config = CarSetConfig(**{**settings, "families": tuple(settings["families"])})
+    firsts = {}
+    for row in read_car_set(folder):
+        firsts.setdefault(row.family, row)
+    assert set(firsts) == set(config.families)
+    for row in firsts.values():
+        index = int(Path(row.map).name.split("-")[0])  # maps/NNNN-family.png
+        c = draw_candidate(config, index)
+        assert c.reason is None and c.family == row.family
+        assert c.problem == row.problem(load_map(folder / row.map))  # floats bit for bit
+
+
+def test_drawn_poses_cover_a_non_square_map():
+    from rpnn.planning.car_poses import draw_car_poses
+
+    grid = GridMap(np.zeros((24, 96), dtype=bool))
+    robot = CarRobot(2.0, Footprint.rectangle(2.0, 1.0, 0.5))
+    xs = []
+    for seed in range(6):
+        problem, reason = draw_car_poses(
+            grid, "city", robot, np.random.default_rng(seed), clearance=0.5, straight=2.0,
+            min_distance=30.0,
+        )  # fmt: skip
+        assert reason is None
+        for x, y, _ in (problem.start, problem.goal):
+            assert 0 < x < 96 and 0 < y < 24
+            xs.append(x)
+        assert math.dist(problem.start[:2], problem.goal[:2]) >= 30.0
+    assert max(xs) > 48  # x is drawn across the width, not the height
