@@ -13,6 +13,7 @@ from pathlib import Path
 import pytest
 
 from rpnn.data import GenerationConfig, generate_dataset
+from rpnn.data.layout import CarSpec
 from rpnn.models import ModelConfig
 from rpnn.training.config import TrainConfig
 
@@ -24,6 +25,12 @@ TINY_DATA = GenerationConfig(count=24, size=(64, 64), shard_size=8, seed=3)
 SCENARIO_DATA = GenerationConfig(
     count=21, size=(64, 64), shard_size=7, seed=3, split=(0.4, 0.2, 0.4)
 )
+
+#: A tiny SE(2) car dataset: 10 maps of 64 x 64 (train 8, val 1, test 1), both steerings.
+TINY_CAR_DATA = GenerationConfig(
+    count=10, size=(64, 64), shard_size=5, seed=3, families=("parking", "city", "rooms"),
+    car=CarSpec.scaled(64), min_distance_fraction=0.3,
+)  # fmt: skip
 
 #: A tiny RPNN at 32 px: ~15 iterations per 3-epoch run on TINY_DATA, about a second.
 TINY_TRAIN = TrainConfig(
@@ -68,6 +75,14 @@ def tiny_data(tmp_path_factory) -> Path:
     """The :data:`TINY_DATA` dataset directory."""
     out = tmp_path_factory.mktemp("cemp-tiny")
     generate_dataset(out, TINY_DATA, progress=False)
+    return out
+
+
+@pytest.fixture(scope="session")
+def car_data(tmp_path_factory) -> Path:
+    """The :data:`TINY_CAR_DATA` dataset directory (about 2 s to make)."""
+    out = tmp_path_factory.mktemp("car-tiny")
+    generate_dataset(out, TINY_CAR_DATA, progress=False)
     return out
 
 

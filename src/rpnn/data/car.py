@@ -34,10 +34,12 @@ from rpnn.maps.poses import CarRobot, Footprint
 __all__ = ["LABEL_EXPANSIONS", "MAP_ATTEMPTS", "car_region", "car_robot", "make_car_sample"]
 
 #: Maps tried per sample before generation fails.
-MAP_ATTEMPTS = 20
+MAP_ATTEMPTS = 100
 #: Hybrid A*'s expansion cap for a label path (on the 260 car-set problems its solved
-#: searches took 1 490 expansions median, 40 000 at p99, 92 000 at most).
-LABEL_EXPANSIONS = 100_000
+#: searches took 1 490 expansions median, 40 000 at p99, 92 000 at most: a cap of 50 000
+#: loses about 1 % of solvable problems, replaced by fresh maps, and bounds the cost of the
+#: many unsolvable ones, e.g. floorplan doors too narrow to turn through).
+LABEL_EXPANSIONS = 50_000
 
 
 def _disc(radius: float) -> np.ndarray:

@@ -121,7 +121,7 @@ class CarSpec:
     """
 
     footprint: str = "2.5,1.25,0.75"
-    radius_range: tuple[float, float] = (2.5, 5.0)
+    radius_range: tuple[float, float] = (2.5, 4.5)
     steerings: tuple[str, ...] = ("dubins", "reeds-shepp")
     clearance: float = 0.5
     straight: float | None = None
@@ -149,10 +149,12 @@ class CarSpec:
     @classmethod
     def scaled(cls, side: int, **overrides) -> CarSpec:
         """The car sets' robot at map side ``side`` (their 128-cell values times
-        ``side / 128``: :class:`rpnn.evaluation.car_sets.CarSetConfig`)."""
+        ``side / 128``: :class:`rpnn.evaluation.car_sets.CarSetConfig`), with turning
+        radii from 2.5 to 4.5 cells at 128 around the sets' 3.5 (up to 5 made most
+        floorplan doors impassable)."""
         u = side / 128
         base = {"footprint": f"{2.5 * u:g},{1.25 * u:g},{0.75 * u:g}",
-                "radius_range": (2.5 * u, 5.0 * u), "clearance": 0.5 * u}  # fmt: skip
+                "radius_range": (2.5 * u, 4.5 * u), "clearance": 0.5 * u}  # fmt: skip
         return cls(**{**base, **overrides})
 
     def params(self) -> dict:
