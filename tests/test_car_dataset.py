@@ -62,11 +62,10 @@ def _files(root):
 def test_the_cli_config_is_the_recorded_one_with_the_car(car_dir):
     assert load_generation_config(car_dir) == CONFIG  # CarSpec read back from JSON
     params = json.loads((car_dir / "manifest.json").read_text())["params"]
-    assert params["car"] == {
-        "footprint": "1.25,0.625,0.375", "radius_range": [1.25, 2.5],
-        "steerings": ["dubins", "reeds-shepp"], "clearance": 0.25, "straight": None,
-        "label_weight": 1.0,
-    }  # fmt: skip
+    assert params["car"] == CONFIG.car.params()
+    assert params["car"]["footprint"] == "1.25,0.625,0.375"  # the sets' car at half size
+    assert params["car"]["steerings"] == ["dubins", "reeds-shepp"]
+    assert params["car"]["radius_range"] == [r / 2 for r in CarSpec().radius_range]
     assert params["region_radius"] == 1.0 and params["min_distance_fraction"] == 0.3
     assert CempDataset(car_dir).car == params["car"]
 
@@ -125,8 +124,10 @@ def test_car_spec_refuses_bad_settings():
     for kw, message in cases:
         with pytest.raises(ConfigError, match=message):
             CarSpec(**kw)
+    assert CarSpec.scaled(128) == CarSpec()  # the defaults are the 128-cell values
     big = CarSpec.scaled(256)
-    assert (big.footprint, big.radius_range, big.clearance) == ("5,2.5,1.5", (5.0, 10.0), 1.0)
+    assert (big.footprint, big.clearance) == ("5,2.5,1.5", 1.0)
+    assert big.radius_range == tuple(2 * r for r in CarSpec().radius_range)
     assert GenerationConfig(count=1, size=(96, 64), car=big).region_radius == 1.5
 
 
