@@ -219,3 +219,17 @@ def test_cli_steering_and_min_distance(tmp_path):
         assert s.reverse
         gap = np.hypot(*(s.start_xy - s.goal_xy))
         assert gap >= 0.4 * 64
+
+
+def test_a_family_without_car_problems_is_one_error(tmp_path, monkeypatch, capsys):
+    import rpnn.data.car as car_mod
+
+    monkeypatch.setattr(car_mod, "MAP_ATTEMPTS", 2)  # each map fails at once: no pose pair
+    argv = [
+        "generate", "--out", str(tmp_path / "far"), "--count", "1", "--size", "64",
+        "--robot", "car", "--families", "city", "--min-distance", "1.5", "--no-progress",
+    ]  # fmt: skip
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert "family 'city' gave no car problem with a label path in 2 maps" in err
+    assert "lower min_distance_fraction" in err and err.count("\n") == 1
