@@ -17,6 +17,27 @@ planner                     model     sampler (``b_h`` = spec.bias)     empty-re
 ``mpt-rrt-star``            ``mpt``   ``RegionSampler``                 ``UniformSampler``
 ==========================  ========  ===============================  ===================
 
+For a car (:class:`~rpnn.maps.poses.CarProblem`, rows with ``space == "se2"``; the model
+``rpnn-car`` takes the ``"car"`` encoding):
+
+==============================  ============  ===========================================
+planner                         model         sampler
+==============================  ============  ===========================================
+``car-rpnn-rrt-star``           ``rpnn-car``  robust: repair on the reference point's
+                                              problem, then
+                                              :func:`~rpnn.planning.car_region.car_region_sampler`
+``car-rpnn-informed-rrt-star``  ``rpnn-car``  the same until the first solution, then the
+                                              informed ellipse alone
+==============================  ============  ===========================================
+
+A car row plans with :class:`~rpnn.planning.car.CarRRTStar` (positions from the same
+sampler objects, bound to the reference point's problem,
+:func:`~rpnn.planning.car.projection`; the region samples' headings by the ``heading``
+setting, :class:`~rpnn.planning.car_region.HeadingRule`), a point row with
+:class:`~rpnn.planning.RRTStar`; each refuses the other's problems. The corridor planner
+``car-corridor-rrt-star`` (:mod:`rpnn.planning.car`) is the same robust wrapper with the
+oracle's corridor as the region's source.
+
 ``rpnn-rrt-star``, the library's default neural planner, is the robust variant: when the
 thresholded region does not join start and goal it is joined along the cheapest path
 (:class:`rpnn.planning.repair.RegionRepair`), then each batch of samples comes either
@@ -63,8 +84,9 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from rpnn.errors import ConfigError
+from rpnn.errors import CheckpointError, ConfigError
 from rpnn.maps.grid import PlanningProblem
+from rpnn.maps.poses import CarProblem
 from rpnn.planning import (
     InformedSampler,
     PlannerSpec,
@@ -76,7 +98,11 @@ from rpnn.planning import (
     UniformSampler,
 )
 from rpnn.planning.arrival import ArrivalLog, ArrivingSampler
+from rpnn.planning.car import CarRRTStar, projection, require_car_problem
+from rpnn.planning.car_region import ROBUST_GAMMA, HeadingRule, car_region_sampler
+from rpnn.planning.entry import SPACES
 from rpnn.planning.guided_sampling import AdaptiveShare, GuidedSampler, ProbabilitySampler
+from rpnn.planning.registry import heading_rule
 from rpnn.planning.repair import RegionRepair
 from rpnn.planning.samplers import Sampler, as_mask
 
@@ -91,11 +117,11 @@ __all__ = [
     "Guidance",
     "NeuralKind",
     "NeuralPlanner",
+    "car_informed_sampler",
+    "car_robust_sampler",
     "robust_sampler",
 ]
 
-#: Sharpening exponent of the robust planner's probability map (density ``p^gamma``).
-ROBUST_GAMMA = 2.0
 #: What :attr:`Guidance.mode` accepts.
 GUIDANCE_MODES: tuple[str, ...] = ("auto", "sync", "async")
 
@@ -155,6 +181,18 @@ def robust_sampler(prob: np.ndarray, bias: float) -> Sampler:
     )
 
 
+def car_robust_sampler(prob: np.ndarray, bias: float, heading: HeadingRule) -> Sampler:
+    """``car-rpnn-rrt-star``'s sampler: :func:`~rpnn.planning.car_region.car_region_sampler`
+    (p^2, adaptive share from ``bias``, informed floor; headings by ``heading``)."""
+    return car_region_sampler(prob, bias, heading)
+
+
+def car_informed_sampler(prob: np.ndarray, bias: float, heading: HeadingRule) -> Sampler:
+    """``car-rpnn-informed-rrt-star``'s: the robust sampler until the first solution, then
+    the informed ellipse alone."""
+    return car_region_sampler(prob, bias, heading, informed=True)
+
+
 def _thresholded(region_sampler: Callable[[np.ndarray, float], Sampler]):
     """The paper's way: a hard mask ``p >= 0.5`` into a region sampler."""
 
@@ -175,7 +213,9 @@ class NeuralKind:
         checkpoint is used when the guidance names none.
     sampler : callable
         ``sampler(prob, bias) -> Sampler`` from the region's probabilities (ndarray (H, W),
-        float in [0, 1], or a bool mask) and ``b_h``.
+        float in [0, 1], or a bool mask) and ``b_h``; a car row's
+        ``sampler(prob, bias, heading)`` also takes the
+        :class:`~rpnn.planning.car_region.HeadingRule` of its region samples.
     fallback : callable
         ``fallback() -> Sampler``, used when the region holds no free cell (the
         sampler's non-region share on its own, so the planner stays complete).
@@ -190,6 +230,10 @@ class NeuralKind:
         planner (on 2 cores it solves more within 5-10 ms and as many from 20 ms on;
         BENCHMARKS.md, "Guidance that pays at every budget"), ``"sync"`` for the paper's
         planners, as the paper runs them.
+    space : {"r2", "se2"}
+        What it plans for (:data:`rpnn.planning.entry.SPACES`): a point robot with
+        :class:`~rpnn.planning.RRTStar`, or a car with
+        :class:`~rpnn.planning.car.CarRRTStar` (its registry entry's ``space``).
     """
 
     model: str
@@ -199,6 +243,11 @@ class NeuralKind:
     samples: str = "the predicted mask (p >= 0.5) with share b_h, else uniform"
     summary: str = ""
     mode: str = "sync"
+    space: str = "r2"
+
+    def __post_init__(self) -> None:
+        if self.space not in SPACES:
+            raise ConfigError(f"space must be one of {SPACES}, got {self.space!r}")
 
 
 #: The neural planners by registry name.
@@ -220,6 +269,19 @@ NEURAL_PLANNERS: dict[str, NeuralKind] = {
     "unet-rrt-star": NeuralKind("unet", summary="the paper's UNet baseline as guidance"),
     "need-rrt-star": NeuralKind("need", summary="NEED's region as guidance"),
     "mpt-rrt-star": NeuralKind("mpt", summary="MPT's patches as guidance"),
+    "car-rpnn-rrt-star": NeuralKind(
+        "rpnn-car", car_robust_sampler, InformedSampler, RegionRepair(),
+        samples="p^2 of the repaired region, adaptive share from b_h, else informed; "
+                "headings uniform or along the region",
+        summary="robust learned guidance for a car: repair, probability sampling, adaptive "
+                "share", mode="async", space="se2",
+    ),
+    "car-rpnn-informed-rrt-star": NeuralKind(
+        "rpnn-car", car_informed_sampler, InformedSampler, RegionRepair(),
+        samples="as car-rpnn-rrt-star until solved, then the informed ellipse alone",
+        summary="learned guidance to find a car's first path, Informed RRT* to refine it",
+        mode="async", space="se2",
+    ),
 }  # fmt: skip
 
 
@@ -283,8 +345,23 @@ class NeuralPlanner:
         from rpnn.inference import load_predictor  # torch loads on the first prediction
 
         g = self.guidance
+        self._require_bundle()
         return load_predictor(g.checkpoint, self.model, backend=g.backend,
                               precision=g.precision, threads=g.threads)  # fmt: skip
+
+    def _require_bundle(self) -> None:
+        """Without a checkpoint, the model's bundle must ship (a clear message if not)."""
+        from rpnn.weights import BUNDLED, DEFAULT_BUNDLE
+
+        if self.guidance.checkpoint is not None:
+            return
+        if DEFAULT_BUNDLE.get(self.model, self.model) not in BUNDLED:
+            raise CheckpointError(
+                f"planner {self.name!r} predicts with model {self.model!r}, whose checkpoint "
+                f"is not bundled (yet; bundled: {', '.join(BUNDLED)}); pass a trained one: "
+                f"rpnn plan --checkpoint PATH, rpnn bench --checkpoint {self.model}=PATH "
+                "(Python: checkpoint=PATH), or give the region itself (region=...)"
+            )
 
     def predict(self, problem: PlanningProblem) -> tuple[np.ndarray, float]:
         """Predict the region of ``problem`` with the model (ignores ``spec.region``).
@@ -342,12 +419,33 @@ class NeuralPlanner:
             run ended before the region arrived) and the repair's figures; ``region`` is
             the mask sampled from (or that would have been).
         """
+        self._check_space(problem)
         run = dict(c_star=c_star, termination=termination, record_tree=record_tree, seed=seed)
         if self.spec.region is not None:
             return self._solve_given(problem, rng, np.asarray(self.spec.region), run)
         if self._asynchronous():
             return self._solve_async(problem, rng, run)
         return self._solve_sync(problem, rng, run)
+
+    @property
+    def car(self) -> bool:
+        """Whether it plans for a car (``space == "se2"``)."""
+        return self.kind.space == "se2"
+
+    def _check_space(self, problem) -> None:
+        if self.car:
+            require_car_problem(problem, self.name)
+        elif isinstance(problem, CarProblem):
+            cars = ", ".join(n for n, k in NEURAL_PLANNERS.items() if k.space == "se2")
+            raise ConfigError(
+                f"planner {self.name!r} plans for a point robot; for a car use {cars} "
+                "(or give a PlanningProblem)"
+            )
+
+    def _reference(self, problem):
+        """What samplers bind to and regions are repaired on: a car's reference point's
+        problem, a point problem itself."""
+        return projection(problem) if self.car else problem
 
     def _asynchronous(self) -> bool:
         """Whether this run overlaps planning and inference (two cores needed)."""
@@ -399,6 +497,7 @@ class NeuralPlanner:
                 return None, g.predictor
         else:
             require(g.backend, g.precision)  # this process's answer, before a child starts
+            self._require_bundle()
             path = resolve_checkpoint(g.checkpoint, self.model)
             source = worker(path, g.backend, g.precision, threads)
         source.prepare(map_shape)
@@ -419,7 +518,7 @@ class NeuralPlanner:
                 done["inference"] = time.perf_counter() - t0
                 guide = self._guide(problem, prob)
             done["guide"] = guide
-            return guide.sampler.bind(problem)
+            return guide.sampler.bind(self._reference(problem))
 
         log = ArrivalLog()
         future = _guidance_thread().submit(prepare)
@@ -441,7 +540,9 @@ class NeuralPlanner:
             runtime=worker.runtime if worker else _runtime(predictor), used=arrived,
         )  # fmt: skip
 
-    def _rrt(self, sampler: Sampler) -> RRTStar:
+    def _rrt(self, sampler: Sampler) -> RRTStar | CarRRTStar:
+        if self.car:
+            return CarRRTStar(sampler, self.spec.rrt, name=self.name)
         return RRTStar(sampler, self.spec.rrt, name=self.name)
 
     def _guide(self, problem: PlanningProblem, prob: np.ndarray,
@@ -466,7 +567,7 @@ class NeuralPlanner:
         repair = self.kind.repair
         if repair is None or prob.shape != problem.map.shape:
             return prob, {}  # a wrong shape: the sampler's bind says how to fix it
-        fixed = repair.apply(prob, problem)
+        fixed = repair.apply(prob, self._reference(problem))
         return fixed.prob, {
             "region_connected": fixed.connected_before,
             "repair_cells": fixed.added_cells,
@@ -474,7 +575,8 @@ class NeuralPlanner:
 
     def _sampler(self, problem: PlanningProblem, prob: np.ndarray) -> tuple[Sampler, int]:
         """The row's sampler and the region's free-cell count (fallback when 0)."""
-        sampler = self.kind.sampler(prob, self.spec.bias)  # checks b_h
+        heading = (heading_rule(self.spec),) if self.car else ()
+        sampler = self.kind.sampler(prob, self.spec.bias, *heading)  # checks b_h
         if prob.shape != problem.map.shape:
             return sampler, 0  # its bind raises, saying how to fix the mask
         cells = int(np.count_nonzero(as_mask(prob) & ~problem.map.occupancy))

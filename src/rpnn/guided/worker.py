@@ -126,9 +126,11 @@ class PredictorWorker:
 
         Parameters
         ----------
-        problem : PlanningProblem
+        problem : PlanningProblem or CarProblem
+            A car's poses and robot travel with the request (the model encodes them).
         repair : RegionRepair, optional
-            Applied in the child after the prediction.
+            Applied in the child after the prediction (a car's region on the reference
+            point's problem, :func:`rpnn.planning.car.projection`).
 
         Returns
         -------
@@ -142,7 +144,10 @@ class PredictorWorker:
         stem, occ_buf, prob_buf = self._buffers_for(occ.size)
         flat = occ_buf[: occ.size]
         flat[:] = occ.ravel()
-        request = (occ.shape, tuple(problem.start_xy), tuple(problem.goal_xy), repair)
+        robot = getattr(problem, "robot", None)  # a CarProblem's: its poses go as they are
+        ends = (problem.start, problem.goal) if robot is not None else (
+            problem.start_xy, problem.goal_xy)  # fmt: skip
+        request = (occ.shape, tuple(ends[0]), tuple(ends[1]), robot, repair)
         figures = self._call(("predict", (stem, *request)))
         return np.array(prob_buf[: occ.size]).reshape(occ.shape), figures
 
@@ -279,14 +284,22 @@ def _warm_up(pred, shape) -> None:
 
     pred.prepare(shape)
     h, w = int(shape[0]), int(shape[1])
-    problem = PlanningProblem(GridMap(np.zeros((h, w), dtype=bool)), (0.5, 0.5), (w - 0.5, h - 0.5))
-    prob = pred.probabilities([problem])[0]
-    RegionRepair().apply(prob * 0.0, problem)  # an empty region: the repair's whole path
+    grid = GridMap(np.zeros((h, w), dtype=bool))
+    problem = PlanningProblem(grid, (0.5, 0.5), (w - 0.5, h - 0.5))
+    if getattr(pred, "encoding", None) == "car":  # a car model encodes poses and a robot
+        from rpnn.maps.poses import CarProblem, CarRobot, Footprint
+
+        robot = CarRobot(min(1.0, h / 2, w / 2), Footprint.disc(0.25))
+        pred.probabilities([CarProblem(grid, (0.5, 0.5, 0.0), (w - 0.5, h - 0.5, 0.0), robot)])
+    else:
+        pred.probabilities([problem])
+    RegionRepair().apply(np.zeros((h, w)), problem)  # an empty region: the repair's whole path
 
 
-def _predict(pred, files: dict, stem: str, shape, start, goal, repair) -> dict:
-    """Predict (and repair) the problem whose map is in ``stem``'s file; the probabilities
-    go into its ``.prob`` file."""
+def _predict(pred, files: dict, stem: str, shape, start, goal, robot, repair) -> dict:
+    """Predict (and repair) the problem whose map is in ``stem``'s file (a car's when
+    ``robot`` is given: ``start`` and ``goal`` are poses); the probabilities go into its
+    ``.prob`` file."""
     from rpnn.maps.grid import GridMap
 
     if stem not in files:
@@ -295,14 +308,21 @@ def _predict(pred, files: dict, stem: str, shape, start, goal, repair) -> dict:
                        np.memmap(stem + ".prob", dtype=np.float32, mode="r+"))  # fmt: skip
     occ_buf, prob_buf = files[stem]
     n = int(shape[0]) * int(shape[1])
-    problem = PlanningProblem(GridMap(np.array(occ_buf[:n]).reshape(shape)), start, goal)
+    grid = GridMap(np.array(occ_buf[:n]).reshape(shape))
+    reference = problem = PlanningProblem(grid, start, goal) if robot is None else None
+    if robot is not None:
+        from rpnn.maps.poses import CarProblem
+        from rpnn.planning.car import projection
+
+        problem = CarProblem(grid, start, goal, robot)
+        reference = projection(problem)
     pred.prepare(problem.map.shape)
     t0 = time.perf_counter()
     prob = pred.probabilities([problem])[0]
     figures = {"inference_time_s": time.perf_counter() - t0}
     if repair is not None:
         t0 = time.perf_counter()
-        fixed = repair.apply(prob, problem)
+        fixed = repair.apply(prob, reference)
         prob = fixed.prob
         figures.update(
             repair_time_s=time.perf_counter() - t0,

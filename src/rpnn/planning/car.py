@@ -6,7 +6,9 @@ Dubins or Reeds–Shepp curves (:mod:`rpnn.geometry.steering`) checked along the
 against the robot's footprint (:mod:`rpnn.planning.cspace`). As for the point robot, the
 variants differ only in their sampler: the position of a sample comes from any sampler of
 :mod:`rpnn.planning.samplers` bound to the reference point's problem (uniform, the
-informed ellipse, a region), its heading from a :class:`HeadingRule`.
+informed ellipse, a region), its heading from a :class:`HeadingRule` (uniform); a region
+guide may draw whole poses instead, with headings along the region
+(:mod:`rpnn.planning.car_region`).
 
 ============================  ==============================================================
 planner                       position sampler
@@ -16,12 +18,15 @@ planner                       position sampler
                               steering curve is never shorter than the straight segment
 ``car-corridor-rrt-star``     the exact point-robot optimal path of the reference point (the
                               oracle, ~1 ms), widened by the footprint's reach and half the
-                              turning radius, with an adaptive share up to ``b_h``; else the
-                              informed ellipse
+                              turning radius (``corridor_width``), sampled as the robust
+                              planners sample a region (:mod:`rpnn.planning.car_region`);
+                              headings uniform or along the path (``heading``)
 ============================  ==============================================================
 
-The corridor planner is the geometric guidance a learned region has to beat. Its uniform
-share keeps RRT*'s completeness whatever the corridor (docs/theory.md).
+The corridor planner is the geometric guidance a learned region has to beat: the same
+robust wrapper as ``car-rpnn-rrt-star`` (:mod:`rpnn.guided`), only the region's source
+differs. Its informed share keeps RRT*'s completeness whatever the corridor
+(docs/theory.md).
 """
 
 from __future__ import annotations
@@ -40,18 +45,13 @@ from rpnn.maps.grid import PlanningProblem
 from rpnn.maps.poses import CarProblem
 from rpnn.planning import _car_kernel as kernel
 from rpnn.planning._rrt_kernel import new_tree
+from rpnn.planning.car_region import HeadingRule, car_region_sampler, path_directions
 from rpnn.planning.cspace import build_cspace
-from rpnn.planning.guided_sampling import AdaptiveShare, GuidedSampler
 from rpnn.planning.neighbours import KNearestRule
+from rpnn.planning.repair import RegionRepair
 from rpnn.planning.result import PlanResult
 from rpnn.planning.rrt_star import RRTStarConfig, grow
-from rpnn.planning.samplers import (
-    DEFAULT_BIAS,
-    InformedSampler,
-    RegionSampler,
-    Sampler,
-    UniformSampler,
-)
+from rpnn.planning.samplers import DEFAULT_BIAS, Sampler, UniformSampler
 from rpnn.planning.termination import Termination
 
 __all__ = [
@@ -60,6 +60,7 @@ __all__ = [
     "CorridorSampler",
     "HeadingRule",
     "check_car_problem",
+    "projection",
     "require_car_problem",
 ]
 
@@ -72,61 +73,63 @@ TREE_CHORDS = 6
 
 
 @dataclass(frozen=True)
-class HeadingRule:
-    """How a sample's heading is drawn: uniform in ``[-pi, pi)`` (the only rule yet; a
-    learned region's local direction is the next, issue #28)."""
-
-    name: str = "uniform"
-
-    def __post_init__(self) -> None:
-        if self.name != "uniform":
-            raise ConfigError(f"heading rule must be 'uniform', got {self.name!r}")
-
-    def draw(self, rng: np.random.Generator, n: int) -> np.ndarray:
-        """``n`` headings, ndarray of shape (n,), float64."""
-        return rng.uniform(-math.pi, math.pi, n)
-
-
-@dataclass(frozen=True)
 class CorridorSampler:
     """The point-robot optimal path of the reference point, widened, as a guide.
 
-    The corridor is sampled as the robust neural planners sample their region
-    (:class:`~rpnn.planning.guided_sampling.GuidedSampler` with
-    :class:`~rpnn.planning.guided_sampling.AdaptiveShare`): batches from the corridor with
-    a share that starts at ``b_h`` and falls while they stop paying, else informed
-    samples. A forward-only car often cannot follow the point path's corners; with a fixed
-    share of 0.9 the corridor planner solved 77 % of the Dubins set within 2 s against
-    plain RRT*'s 97 % (BENCHMARKS.md, "Car-like robots").
+    The corridor is one more region source of the robust car guidance
+    (:mod:`rpnn.planning.car_region`), the same code path as the learned region of
+    ``car-rpnn-rrt-star``: the region (the free cells within ``width`` of the oracle's
+    path) is repaired (a corridor is connected: the check is all it costs), then sampled
+    by :func:`~rpnn.planning.car_region.car_region_sampler`: batches from the corridor
+    (restricted to the informed ellipse once solved) with a share that starts at ``b_h``
+    and falls while they stop paying, else informed samples. A forward-only car often
+    cannot follow the point path's corners; with a fixed share of 0.9 the corridor
+    planner solved 77 % of the Dubins set within 2 s against plain RRT*'s 97 %
+    (BENCHMARKS.md, "Car-like robots").
 
     Parameters
     ----------
     bias : float
         The corridor's largest share ``b_h`` of the batches, in ``[0, 1)``.
     width : float or None
-        Half-width in cells; ``None``: the footprint's reach plus half the turning radius
-        (filled in by :meth:`for_robot`).
+        Half-width in cells; ``None`` (or 0): the footprint's reach plus half the turning
+        radius (filled in by :meth:`for_robot`).
+    heading : HeadingRule
+        The corridor samples' headings: uniform, or along the path's nearest segment
+        (``"region"``).
+    repair : RegionRepair
     """
 
     bias: float = DEFAULT_BIAS
     width: float | None = None
+    heading: HeadingRule = field(default_factory=HeadingRule)
+    repair: RegionRepair = field(default_factory=RegionRepair)
     name: str = field(default="corridor", init=False)
 
+    def __post_init__(self) -> None:
+        if self.width is not None and not self.width >= 0:
+            raise ConfigError(f"corridor width must be >= 0 cells (0: the rule), got {self.width}")
+
     def for_robot(self, robot) -> CorridorSampler:
-        if self.width is not None:
+        """This sampler with the width rule applied for ``robot`` (a given width kept)."""
+        if self.width:
             return self
-        return CorridorSampler(self.bias, robot.footprint.reach + 0.5 * robot.turning_radius)
+        width = robot.footprint.reach + 0.5 * robot.turning_radius
+        return dataclasses.replace(self, width=width)
 
     def bind(self, problem: PlanningProblem):
         from rpnn.oracle import region_mask, shortest_path
 
+        if not self.width:
+            raise ConfigError("the corridor's width rule needs the robot: use for_robot(robot)")
         try:
             path = shortest_path(problem).path_xy
         except UnreachableGoalError:  # the reference point alone cannot: sample uniformly
             return UniformSampler().bind(problem)
         mask = region_mask(problem.map.occupancy, path, max(float(self.width), 0.75))
-        guide = RegionSampler(mask, 1.0)
-        return GuidedSampler(guide, InformedSampler(), AdaptiveShare(high=self.bias)).bind(problem)
+        prob = self.repair.apply(mask, problem).prob
+        directions = path_directions(prob > 0, path) if self.heading.name == "region" else None
+        return car_region_sampler(prob, self.bias, self.heading, directions).bind(problem)
 
 
 def _inflated_components(occ: np.ndarray, radius: float) -> np.ndarray:
@@ -180,8 +183,15 @@ def check_car_problem(problem: CarProblem) -> None:
         )
 
 
-def _projection(problem: CarProblem) -> PlanningProblem:
-    """The reference point's problem (what position samplers bind to)."""
+def projection(problem: CarProblem) -> PlanningProblem:
+    """The reference point's problem (what position samplers bind to, and a region is
+    repaired on).
+
+    Raises
+    ------
+    InvalidProblemError
+        If the reference point is not free or start and goal positions coincide.
+    """
     try:
         return PlanningProblem(problem.map, problem.start_xy, problem.goal_xy)
     except InvalidProblemError as err:
@@ -204,6 +214,9 @@ class CarRRTStar:
         longest free curve to the goal pose that reaches it; ``rewire_factor``: the near
         set holds the ``ceil(f e (1 + 1/3) log n)`` nearest under the steering metric.
     heading : HeadingRule
+        Draws the headings of samples whose sampler gives positions alone (``(n, 2)``):
+        uniform, whatever its name. A sampler drawing poses ``(n, 3)`` (a region guide,
+        :class:`~rpnn.planning.car_region.AlongRegion`) gives its own.
     name : str
     bins : int
         Heading bins of the C-space lookup.
@@ -280,7 +293,7 @@ class CarRRTStar:
         sampler = self.sampler
         if isinstance(sampler, CorridorSampler):
             sampler = sampler.for_robot(robot)
-        draw = sampler.bind(_projection(problem)).draw
+        draw = sampler.bind(projection(problem)).draw
         coeff = cfg.rewire_factor * math.e * (1.0 + 1.0 / 3.0)
         tree = new_tree(term.max_samples + 1)
         theta = np.zeros(term.max_samples + 1)
@@ -296,7 +309,9 @@ class CarRRTStar:
                                cfg.goal_radius, ds, stop_at)  # fmt: skip
 
         def extend(n: int) -> None:
-            pts = np.column_stack([draw(rng, n, tree.best_cost), self.heading.draw(rng, n)])
+            pts = draw(rng, n, tree.best_cost)
+            if pts.shape[1] == 2:  # positions: a region guide draws whole poses (car_region)
+                pts = np.column_stack([pts, self.heading.draw(rng, n)])
             kernel.extend(tree, theta, sd, hkey, hid, occ, fp, cspace.state, pts, goal, kind, r,
                           cfg.step, coeff, cfg.goal_radius, ds, stop_at)  # fmt: skip
 

@@ -13,8 +13,12 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
 
+from rpnn.errors import ConfigError
 from rpnn.planning.car import CarRRTStar, CorridorSampler
+from rpnn.planning.car_region import HEADING_RULES, HeadingRule
 from rpnn.planning.entry import BIAS, RRT_PARAMS, Param, PlannerEntry
 from rpnn.planning.hybrid_astar import HybridAStar, HybridAStarConfig
 from rpnn.planning.ompl import OMPL_CAR_PLANNERS, OMPL_PLANNERS, OmplCarPlanner, OmplPlanner
@@ -28,7 +32,60 @@ from rpnn.planning.samplers import (
 )
 from rpnn.planning.spec import PlannerSpec
 
-__all__ = ["BASE_PLANNERS"]
+__all__ = ["BASE_PLANNERS", "CORRIDOR_WIDTH", "HEADING", "ChoiceParam", "heading_rule"]
+
+
+@dataclass(frozen=True)
+class ChoiceParam(Param):
+    """A setting that takes one of a few names, held as its index (a float, as every
+    :class:`~rpnn.planning.entry.Param`, so a sweep can step through it).
+
+    ``check`` takes a name of ``choices`` or its index; :meth:`choice` turns the index
+    back into the name.
+    """
+
+    choices: tuple[str, ...] = ()
+
+    def check(self, value: Any) -> float:
+        if isinstance(value, str):
+            if value in self.choices:
+                return float(self.choices.index(value))
+            raise ConfigError(
+                f"{self.name} must be one of {', '.join(self.choices)}, got {value!r}"
+            )
+        v = super().check(value)
+        if v != int(v):
+            raise ConfigError(
+                f"{self.name} must be one of {', '.join(self.choices)} (or its index "
+                f"0..{len(self.choices) - 1}), got {value!r}"
+            )
+        return v
+
+    def choice(self, value: float) -> str:
+        """The name of index ``value``."""
+        return self.choices[int(value)]
+
+    def describe(self) -> dict:
+        return {**super().describe(), "choices": list(self.choices)}
+
+
+#: The heading rule of a guided car planner's region samples
+#: (:class:`~rpnn.planning.car_region.HeadingRule`).
+HEADING = ChoiceParam(
+    "heading", 0.0, 0.0, float(len(HEADING_RULES) - 1), low_open=False, high_open=False,
+    help="region samples' headings: uniform, or region (the region's local direction)",
+    choices=HEADING_RULES,
+)  # fmt: skip
+#: The corridor's half-width (``car-corridor-rrt-star``).
+CORRIDOR_WIDTH = Param(
+    "corridor_width", 0.0, 0.0, low_open=False,
+    help="corridor half-width in cells; 0: the footprint's reach + half the turning radius",
+)  # fmt: skip
+
+
+def heading_rule(spec: PlannerSpec) -> HeadingRule:
+    """The heading rule of ``spec.options["heading"]`` (default uniform)."""
+    return HeadingRule(HEADING.choice(spec.options.get("heading", HEADING.default)))
 
 
 def _ours(name: str, needs: str, sampler: str, make_sampler: Callable[[PlannerSpec], Sampler],
@@ -164,10 +221,12 @@ BASE_PLANNERS: dict[str, PlannerEntry] = {
         _car("car-informed-rrt-star", "uniform, then the Euclidean informed ellipse",
              lambda s: InformedSampler(), "Informed RRT* for a car (the ellipse is admissible)"),
         _car("car-corridor-rrt-star",
-             "the point robot's optimal path widened, adaptive share up to b_h, else informed",
-             lambda s: CorridorSampler(s.bias),
+             "the point robot's optimal path widened, as a region: p^2, adaptive share from "
+             "b_h, else informed; headings uniform or along the path",
+             lambda s: CorridorSampler(s.bias, s.options.get("corridor_width") or None,
+                                       heading_rule(s)),
              "car RRT* guided by the exact point-robot path (the oracle): geometric guidance",
-             (*RRT_PARAMS, BIAS)),
+             (*RRT_PARAMS, BIAS, CORRIDOR_WIDTH, HEADING)),
         PlannerEntry(
             "hybrid-a-star", "nothing", "none: a deterministic search over (x, y, heading "
             "bin) with arc primitives and analytic Dubins / Reeds-Shepp expansions", _hybrid,
