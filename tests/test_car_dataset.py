@@ -227,9 +227,26 @@ def test_a_family_without_car_problems_is_one_error(tmp_path, monkeypatch, capsy
     monkeypatch.setattr(car_mod, "MAP_ATTEMPTS", 2)  # each map fails at once: no pose pair
     argv = [
         "generate", "--out", str(tmp_path / "far"), "--count", "1", "--size", "64",
-        "--robot", "car", "--families", "city", "--min-distance", "1.5", "--no-progress",
+        "--robot", "car", "--families", "city", "--min-distance", "0.999", "--no-progress",
     ]  # fmt: skip
     assert main(argv) == 2
     err = capsys.readouterr().err
     assert "family 'city' gave no car problem with a label path in 2 maps" in err
     assert "lower min_distance_fraction" in err and err.count("\n") == 1
+    argv[argv.index("0.999")] = "1.5"  # not a share of the side: refused before any map
+    assert main(argv) == 2
+    assert "min_distance_fraction is a share of the map side" in capsys.readouterr().err
+
+
+def test_dataset_export_keeps_a_car_samples_poses_and_robot(tmp_path):
+    d = tmp_path / "d"
+    argv = ["generate", "--out", str(d), "--count", "1", "--size", "64", "--robot", "car",
+            "--families", "city", "--no-progress"]  # fmt: skip
+    assert main(argv) == 0
+    assert main(["dataset", "export", str(d), "--index", "0", "--out", str(tmp_path / "e")]) == 0
+    problem = json.loads((tmp_path / "e" / "problem.json").read_text())
+    s = CempDataset(d)[0]
+    assert problem["start"] == s.start_pose.tolist() and problem["goal"] == s.goal_pose.tolist()
+    assert np.array(problem["path"]).shape == s.path_poses.shape
+    assert problem["robot"] == {"turning_radius": s.turning_radius, "reverse": s.reverse,
+                                "footprint": s.footprint}  # fmt: skip

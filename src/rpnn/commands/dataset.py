@@ -118,9 +118,9 @@ def run_show(args: argparse.Namespace) -> int:
     save_problem_figure(
         args.out,
         s.problem(),
-        path_xy=s.path_xy,
+        path_xy=s.route_xy(),
         region=s.region,
-        title=f"#{s.index} {s.family} ({s.split})  c* = {s.cost:.2f}",
+        title=f"#{s.index} {s.family} ({s.split})  {'label' if s.is_car else 'c*'} = {s.cost:.2f}",
     )
     print(f"wrote {args.out}")
     return 0
@@ -148,6 +148,13 @@ def run_export(args: argparse.Namespace) -> int:
         "path": s.path_xy.tolist(),
         "units": "cells; (x, y) with x = column, y = row, origin top-left",
     }
+    if s.is_car:  # poses (x, y, theta), the label path's waypoints and the robot
+        problem.update(
+            start=s.start_pose.tolist(), goal=s.goal_pose.tolist(), path=s.path_poses.tolist(),
+            robot={"turning_radius": s.turning_radius, "reverse": s.reverse,
+                   "footprint": s.footprint},
+            units="cells; poses (x, y, theta), theta in radians counter-clockwise in (x, y)",
+        )  # fmt: skip
     (out / "problem.json").write_text(json.dumps(problem, indent=1) + "\n")
     print(f"wrote {out}/map.png, region.png, problem.json")
     return 0

@@ -72,10 +72,13 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     from rpnn.data.generate import generate_dataset
     from rpnn.data.layout import CarSpec, GenerationConfig
+    from rpnn.errors import ConfigError
     from rpnn.executors import open_executor
     from rpnn.maps.families import resolve_families
 
     car = None
+    if args.robot != "car" and args.steering != "both":
+        raise ConfigError("--steering is for car datasets: add --robot car")
     if args.robot == "car":
         steerings = ("dubins", "reeds-shepp") if args.steering == "both" else (args.steering,)
         car = CarSpec.scaled(max(args.size), steerings=steerings)

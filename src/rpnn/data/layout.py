@@ -131,7 +131,8 @@ class CarSpec:
         from rpnn.maps.poses import STEERINGS, Footprint
 
         object.__setattr__(self, "radius_range", tuple(float(r) for r in self.radius_range))
-        object.__setattr__(self, "steerings", tuple(self.steerings))
+        steerings = (self.steerings,) if isinstance(self.steerings, str) else self.steerings
+        object.__setattr__(self, "steerings", tuple(steerings))
         lo, hi = self.radius_range if len(self.radius_range) == 2 else (0.0, -1.0)
         if not 0 < lo <= hi:
             raise ConfigError(
@@ -220,6 +221,11 @@ class GenerationConfig:
             raise ConfigError(f"families listed twice: {list(self.families)}")
         if self.shard_size < 1:
             raise ConfigError(f"shard_size must be at least 1, got {self.shard_size}")
+        if not 0 <= self.min_distance_fraction < 1:
+            raise ConfigError(
+                "min_distance_fraction is a share of the map side in [0, 1), got "
+                f"{self.min_distance_fraction}"
+            )
         if not (len(self.split) == 3 and min(self.split) >= 0 and abs(sum(self.split) - 1) < 1e-9):
             raise ConfigError(f"split must be three non-negative shares summing to 1: {self.split}")
         if self.region_radius is None and self.car is not None:
