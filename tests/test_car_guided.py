@@ -128,6 +128,17 @@ def test_region_headings_take_both_senses_noise_and_a_uniform_share():
                - 0.8 / math.pi) < 0.02  # fmt: skip
 
 
+def test_forward_keeps_a_sensed_direction_and_takes_either_of_an_unsensed_one():
+    rule = HeadingRule("forward", uniform_share=0.0, noise=0.0)
+    directions = np.full(2000, 0.7)
+    sensed = rule.draw_along(np.random.default_rng(3), directions, sensed=True)
+    np.testing.assert_allclose(sensed, 0.7)
+    either = rule.draw_along(np.random.default_rng(3), directions, sensed=False)
+    both = HeadingRule("region", uniform_share=0.0, noise=0.0)
+    np.testing.assert_array_equal(either, both.draw_along(np.random.default_rng(3), directions))
+    assert abs(np.isclose(either, 0.7 - math.pi).mean() - 0.5) < 0.05
+
+
 @pytest.mark.parametrize("bad", [{"name": "sideways"}, {"uniform_share": 1.5},
                                  {"noise": -0.1}, {"scale": 0.0}])  # fmt: skip
 def test_heading_rule_refuses_bad_settings(bad):
@@ -135,11 +146,12 @@ def test_heading_rule_refuses_bad_settings(bad):
         HeadingRule(**bad)
 
 
-def test_corridor_samples_with_region_headings_are_poses_along_the_path():
+@pytest.mark.parametrize("name", ["region", "forward"])
+def test_corridor_samples_with_region_headings_are_poses_along_the_path(name):
     problem = _problem(False)
     ref = projection(problem)
     path = shortest_path(ref).path_xy
-    rule = HeadingRule("region", uniform_share=0.0, noise=0.0)
+    rule = HeadingRule(name, uniform_share=0.0, noise=0.0)
     bound = CorridorSampler(0.5, 3.0, rule).bind(ref)
     rng = np.random.default_rng(2)
     guided = [p for p in (bound.draw(rng, 16, np.inf) for _ in range(40)) if p.shape[1] == 3]
@@ -149,12 +161,14 @@ def test_corridor_samples_with_region_headings_are_poses_along_the_path():
     expect = field[pts[:, 1].astype(int), pts[:, 0].astype(int)]
     dev = np.mod(pts[:, 2] - expect + math.pi / 2, math.pi) - math.pi / 2
     np.testing.assert_allclose(dev, 0.0, atol=1e-9)
+    reversed_ = np.abs(np.mod(pts[:, 2] - expect + math.pi, 2 * math.pi) - math.pi) > 1
+    assert reversed_.any() == (name == "region")
 
 
 # ========================================================= the car neural planners
 
 
-@pytest.mark.parametrize("heading", ["uniform", "region"])
+@pytest.mark.parametrize("heading", ["uniform", "region", "forward"])
 @pytest.mark.parametrize("name", CAR_NEURAL)
 def test_given_region_solves_and_reports_the_neural_fields(name, heading):
     problem = _problem(True)
@@ -167,6 +181,14 @@ def test_given_region_solves_and_reports_the_neural_fields(name, heading):
     assert res.region.shape == problem.map.shape and res.guidance == "sync"
     assert (res.inference_time_s, res.load_time_s, res.region_arrival_samples) == (0.0, 0.0, 0)
     assert res.total_time_s == res.time_s
+
+
+@pytest.mark.parametrize("heading", ["region", "forward"])
+def test_the_corridor_planner_with_region_headings_keeps_the_contract(heading):
+    for problem in (_problem(False), _problem(True, "block")):
+        res = _solve("car-corridor-rrt-star", problem, heading=heading, corridor_width=3.0)
+        assert res.solved
+        check_car_contract(res, problem)
 
 
 def _adversarial(problem) -> np.ndarray:
@@ -293,16 +315,17 @@ def test_car_rows_are_se2_with_their_settings():
     assert not planner_entry("rpnn-rrt-star").takes("heading")
     assert planner_entry("rpnn-rrt-star").space == "r2"
     described = planner_entry("car-rpnn-rrt-star").describe()["params"]
-    assert [p for p in described if p["name"] == "heading"][0]["choices"] == ["uniform", "region"]
+    choices = [p for p in described if p["name"] == "heading"][0]["choices"]
+    assert choices == ["uniform", "region", "forward"]
     assert [n for n, e in PLANNERS.items() if e.needs_model and e.space == "se2"] == CAR_NEURAL
 
 
 @pytest.mark.parametrize(
     ("settings", "message"),
     [
-        ({"heading": "sideways"}, "heading must be one of uniform, region"),
+        ({"heading": "sideways"}, "heading must be one of uniform, region, forward"),
         ({"heading": 0.5}, "heading must be one of"),
-        ({"heading": 2}, "heading"),
+        ({"heading": 3}, "heading"),
         ({"corridor_width": -1.0}, "corridor_width"),
     ],
 )

@@ -96,7 +96,7 @@ class CorridorSampler:
         radius (filled in by :meth:`for_robot`).
     heading : HeadingRule
         The corridor samples' headings: uniform, or along the path's nearest segment
-        (``"region"``).
+        (``"region"``: either sense; ``"forward"``: the path's, from start to goal).
     repair : RegionRepair
     """
 
@@ -128,7 +128,7 @@ class CorridorSampler:
             return UniformSampler().bind(problem)
         mask = region_mask(problem.map.occupancy, path, max(float(self.width), 0.75))
         prob = self.repair.apply(mask, problem).prob
-        directions = path_directions(prob > 0, path) if self.heading.name == "region" else None
+        directions = path_directions(prob > 0, path) if self.heading.name != "uniform" else None
         return car_region_sampler(prob, self.bias, self.heading, directions).bind(problem)
 
 

@@ -14,8 +14,9 @@ optimal path widened). The one code path:
    sampler, the floor that keeps RRT*'s guarantees whatever the region (docs/theory.md);
 3. give the region's samples their **headings** by a :class:`HeadingRule`: uniform, or
    the region's local direction (:func:`structure_directions` of the probabilities, or
-   :func:`path_directions` of the corridor's path), both senses equally likely, with
-   Gaussian noise and a share of uniform headings. The floor's samples keep uniform
+   :func:`path_directions` of the corridor's path), both senses equally likely
+   (``"region"``) or the path's own sense where the source knows one (``"forward"``),
+   with Gaussian noise and a share of uniform headings. The floor's samples keep uniform
    headings.
 
 A position sampler here may return poses: a guide wrapped by :class:`AlongRegion` draws
@@ -50,7 +51,7 @@ __all__ = [
 #: Sharpening exponent of the robust planners' probability map (density ``p^gamma``).
 ROBUST_GAMMA = 2.0
 #: The heading rules by name (the ``heading`` setting of the guided car planners).
-HEADING_RULES: tuple[str, ...] = ("uniform", "region")
+HEADING_RULES: tuple[str, ...] = ("uniform", "region", "forward")
 #: Below this coherence of the structure tensor a cell has no direction (uniform headings).
 MIN_COHERENCE = 0.2
 #: Gaussian smoothing (cells) before the structure tensor's differences.
@@ -66,11 +67,14 @@ class HeadingRule:
     ``"uniform"``: uniform in ``[-pi, pi)``. ``"region"`` (for samples drawn from a region,
     :class:`AlongRegion`): the region's local direction at the sample, either sense with
     probability 1/2, plus Gaussian noise; with probability ``uniform_share``, and where
-    the region has no direction, uniform.
+    the region has no direction, uniform. ``"forward"``: as ``"region"``, but where the
+    direction has a sense (a corridor's path runs from start to goal,
+    :func:`path_directions`) that sense alone; a direction without one (the structure
+    tensor's) still takes either.
 
     Parameters
     ----------
-    name : {"uniform", "region"}
+    name : {"uniform", "region", "forward"}
     uniform_share : float
         Share of a region's samples with uniform headings, in ``[0, 1]``.
     noise : float
@@ -101,9 +105,11 @@ class HeadingRule:
         """``n`` uniform headings, ndarray of shape (n,), float64."""
         return rng.uniform(-math.pi, math.pi, n)
 
-    def draw_along(self, rng: np.random.Generator, directions: np.ndarray) -> np.ndarray:
+    def draw_along(self, rng: np.random.Generator, directions: np.ndarray,
+                   sensed: bool = False) -> np.ndarray:  # fmt: skip
         """Headings about ``directions`` (ndarray (n,), radians; NaN: none there); the
-        uniform rule's ignore them.
+        uniform rule's ignore them. ``sensed``: the directions have a sense (the
+        ``"forward"`` rule keeps it).
 
         Returns
         -------
@@ -114,6 +120,8 @@ class HeadingRule:
         if self.name == "uniform":
             return self.draw(rng, n)
         flip = rng.random(n) < 0.5
+        if sensed and self.name == "forward":
+            flip[:] = False
         noise = rng.normal(0.0, self.noise, n) if self.noise > 0 else np.zeros(n)
         uniform = rng.random(n) < self.uniform_share
         out = self.draw(rng, n)
@@ -209,9 +217,12 @@ class _BoundAlong:
     rule: HeadingRule
     directions: np.ndarray
 
+    sensed: bool
+
     def draw(self, rng, n, c_best):
         pts = self.inner.draw(rng, n, c_best)
-        return np.column_stack([pts, self.rule.draw_along(rng, _lookup(self.directions, pts))])
+        th = self.rule.draw_along(rng, _lookup(self.directions, pts), self.sensed)
+        return np.column_stack([pts, th])
 
 
 @dataclass(frozen=True, eq=False)
@@ -226,11 +237,14 @@ class AlongRegion:
         Its ``draw_along`` gives the headings.
     directions : ndarray of shape (H, W), float64
         The direction field (:func:`structure_directions`, :func:`path_directions`).
+    sensed : bool
+        Whether its directions have a sense (:func:`path_directions`'s do).
     """
 
     inner: Sampler
     rule: HeadingRule
     directions: np.ndarray
+    sensed: bool = False
     name: str = field(default="along-region", init=False)
 
     def bind(self, problem: PlanningProblem) -> _BoundAlong:
@@ -239,7 +253,7 @@ class AlongRegion:
                 f"direction field has shape {self.directions.shape} but the map is "
                 f"{problem.map.shape}; compute it from the region at map resolution"
             )
-        return _BoundAlong(self.inner.bind(problem), self.rule, self.directions)
+        return _BoundAlong(self.inner.bind(problem), self.rule, self.directions, self.sensed)
 
 
 @dataclass(frozen=True, eq=False)
@@ -282,8 +296,8 @@ def car_region_sampler(
     heading : HeadingRule, optional
         The region samples' heading rule (default uniform).
     directions : ndarray of shape (H, W), optional
-        The direction field for ``heading.name == "region"`` (default: the structure
-        tensor's of ``prob``).
+        The direction field of a rule other than uniform, with a sense (a path's,
+        :func:`path_directions`); default: the structure tensor's of ``prob``, without.
     informed : bool
         The informed variant: the region until the first solution, then the informed
         ellipse alone (Informed RRT*'s refinement).
@@ -295,9 +309,10 @@ def car_region_sampler(
     """
     heading = heading or HeadingRule()
     guide: Sampler = ProbabilitySampler(prob, ROBUST_GAMMA)
-    if heading.name == "region":
+    if heading.name != "uniform":
+        sensed = directions is not None
         if directions is None:
             directions = structure_directions(prob, heading.scale)
-        guide = AlongRegion(guide, heading, directions)
+        guide = AlongRegion(guide, heading, directions, sensed)
     sampler: Sampler = GuidedSampler(guide, InformedSampler(), AdaptiveShare(high=bias))
     return UntilSolved(sampler, InformedSampler()) if informed else sampler

@@ -73,7 +73,8 @@ class ChoiceParam(Param):
 #: (:class:`~rpnn.planning.car_region.HeadingRule`).
 HEADING = ChoiceParam(
     "heading", 0.0, 0.0, float(len(HEADING_RULES) - 1), low_open=False, high_open=False,
-    help="region samples' headings: uniform, or region (the region's local direction)",
+    help="region samples' headings: uniform; region (the region's local direction, either "
+    "sense); forward (a corridor path's own sense)",
     choices=HEADING_RULES,
 )  # fmt: skip
 #: The corridor's half-width (``car-corridor-rrt-star``).
