@@ -345,3 +345,56 @@ def test_the_corridor_settings_reach_the_sampler():
     assert rule.width == pytest.approx(robot.footprint.reach + 0.5 * robot.turning_radius)
     with pytest.raises(ConfigError, match="corridor_width"):
         make_planner("car-rpnn-rrt-star", corridor_width=3.0)
+
+
+# ============================================================ the worker process, end to end
+
+
+@pytest.fixture(scope="module")
+def car_predictor(tmp_path_factory):
+    """A car model with random weights (the ``"car"`` encoding), loaded on torch."""
+    import torch
+
+    from rpnn.inference import RegionPredictor
+    from rpnn.maps.encoding import CAR_CHANNELS
+    from rpnn.models import ModelConfig, build_model
+    from rpnn.models.checkpoint import save_weights
+
+    torch.manual_seed(0)
+    cfg = ModelConfig("rpnn", width=4, in_channels=CAR_CHANNELS)
+    path = tmp_path_factory.mktemp("car-model") / "car.safetensors"
+    save_weights(path, build_model(cfg), {"model": cfg.to_dict(), "resolution": 32,
+                                          "encoding": "car", "epoch": 1})  # fmt: skip
+    return RegionPredictor.load(path, backend="torch", threads=1)
+
+
+def test_the_worker_process_predicts_a_car_problem_as_this_process_does(car_predictor):
+    from rpnn.guided.worker import worker_for
+
+    worker = worker_for(car_predictor, 1)
+    problem = _problem(True, "block")
+    want = car_predictor.probabilities([problem])[0]
+    prob, figures = worker.probabilities(problem)
+    np.testing.assert_array_equal(prob, want)
+    repair = RegionRepair()
+    fixed, figures = worker.probabilities(problem, repair)
+    ref = repair.apply(want, projection(problem))
+    np.testing.assert_array_equal(fixed, ref.prob)
+    assert figures["repair_cells"] == ref.added_cells
+
+
+def test_an_async_car_run_through_the_worker_replays_and_matches_sync(car_predictor):
+    problem = _problem(True, "block")
+
+    def run(mode, **kw):
+        guidance = Guidance(predictor=car_predictor, mode=mode, **kw)
+        return _solve("car-rpnn-rrt-star", problem, 7, guidance)
+
+    sync, at0 = run("sync"), run("async", arrival_samples=0)
+    _same_run(sync, at0)
+    assert at0.load_time_s > 0.1  # the worker's start and load
+    free = run("async")
+    k = free.region_arrival_samples  # 0 when the region is there before the first sample
+    replay = run("async", arrival_samples=LONG.max_samples if k is None else k)
+    _same_run(free, replay)
+    check_car_contract(free, problem)
