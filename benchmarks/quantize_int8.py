@@ -46,7 +46,7 @@ from rpnn.inference.quantize import (
     quantize_openvino,
     save_ir,
 )
-from rpnn.maps.encoding import encode_input, net_input_shape
+from rpnn.maps.encoding import encode_problem, net_input_shape
 from rpnn.models.checkpoint import load_model
 from rpnn.weights import bundled_checkpoint, provenance
 
@@ -61,8 +61,7 @@ def _encoder(name: str):
     shape = net_input_shape(tuple(record["map_shape"]), pred.resolution)
 
     def encode(s) -> np.ndarray:
-        x = encode_input(s.occupancy, s.start_xy, s.goal_xy, shape, pred.encoding,
-                         pred.mark_radius)  # fmt: skip
+        x = encode_problem(s.problem(), shape, pred.encoding, pred.mark_radius)  # cars too
         return x.astype(np.float32)
 
     return encode
