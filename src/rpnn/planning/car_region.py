@@ -235,25 +235,33 @@ class AlongRegion:
         Where the positions come from (e.g. :class:`ProbabilitySampler` of the region).
     rule : HeadingRule
         Its ``draw_along`` gives the headings.
-    directions : ndarray of shape (H, W), float64
-        The direction field (:func:`structure_directions`, :func:`path_directions`).
-    sensed : bool
-        Whether its directions have a sense (:func:`path_directions`'s do).
+    directions : ndarray of shape (H, W), float64, or None
+        The direction field, with a sense (:func:`path_directions`); ``None``: the
+        structure tensor's of ``prob`` (:func:`structure_directions`, without one),
+        computed when bound (in the planner's clock, or in the guidance thread).
+    prob : ndarray of shape (H, W), optional
+        The region, for ``directions=None``.
     """
 
     inner: Sampler
     rule: HeadingRule
-    directions: np.ndarray
-    sensed: bool = False
+    directions: np.ndarray | None = None
+    prob: np.ndarray | None = None
     name: str = field(default="along-region", init=False)
 
+    def __post_init__(self) -> None:
+        if (self.directions is None) == (self.prob is None):
+            raise ConfigError("give AlongRegion either a direction field or the region's prob")
+
     def bind(self, problem: PlanningProblem) -> _BoundAlong:
-        if self.directions.shape != problem.map.shape:
+        sensed = self.directions is not None
+        directions = self.directions if sensed else structure_directions(self.prob, self.rule.scale)
+        if directions.shape != problem.map.shape:
             raise ConfigError(
-                f"direction field has shape {self.directions.shape} but the map is "
+                f"direction field has shape {directions.shape} but the map is "
                 f"{problem.map.shape}; compute it from the region at map resolution"
             )
-        return _BoundAlong(self.inner.bind(problem), self.rule, self.directions, self.sensed)
+        return _BoundAlong(self.inner.bind(problem), self.rule, directions, sensed)
 
 
 @dataclass(frozen=True, eq=False)
@@ -310,9 +318,6 @@ def car_region_sampler(
     heading = heading or HeadingRule()
     guide: Sampler = ProbabilitySampler(prob, ROBUST_GAMMA)
     if heading.name != "uniform":
-        sensed = directions is not None
-        if directions is None:
-            directions = structure_directions(prob, heading.scale)
-        guide = AlongRegion(guide, heading, directions, sensed)
+        guide = AlongRegion(guide, heading, directions, None if directions is not None else prob)
     sampler: Sampler = GuidedSampler(guide, InformedSampler(), AdaptiveShare(high=bias))
     return UntilSolved(sampler, InformedSampler()) if informed else sampler
