@@ -26,7 +26,7 @@ from rpnn.errors import ConfigError, UnreachableGoalError
 from rpnn.geometry import steering as st
 from rpnn.maps import GridMap, PlanningProblem
 from rpnn.maps.poses import CarProblem, CarRobot, Footprint
-from rpnn.oracle import shortest_path
+from rpnn.oracle import region_mask, shortest_path
 from rpnn.planners import PLANNERS, make_planner
 from rpnn.planning import Termination
 from rpnn.planning import _car_kernel as kernel
@@ -139,11 +139,24 @@ def test_kernel_builds_the_reference_tree(reverse):
 # ----------------------------------------------------------------------- contract
 
 
+def _given_region(name: str, problem: CarProblem) -> dict:
+    """A planner that samples a region gets the reference point's exact corridor (a neural
+    one then predicts nothing, as in the point contract), the others nothing."""
+    if not PLANNERS[name].samples_region:
+        return {}
+    point = PlanningProblem(problem.map, problem.start_xy, problem.goal_xy)
+    return {"region": region_mask(point.map.occupancy, shortest_path(point).path_xy, 4.0)}
+
+
+def _built(name: str, problem: CarProblem):
+    return make_planner(name, **_given_region(name, problem))
+
+
 def _solve(name, problem, seed=0, term=None, record_tree=False):
     _skip_unavailable(name)
     term = term or Termination(epsilon=None, max_samples=1500)
-    return make_planner(name).solve(problem, np.random.default_rng(seed), termination=term,
-                                    record_tree=record_tree, seed=seed)  # fmt: skip
+    return _built(name, problem).solve(problem, np.random.default_rng(seed), termination=term,
+                                       record_tree=record_tree, seed=seed)  # fmt: skip
 
 
 def check_car_contract(res, problem: CarProblem) -> None:
@@ -211,8 +224,8 @@ def test_target_cost_stops_early(name):
     first = _solve(name, problem, 1)
     term = Termination(epsilon=0.5, max_samples=5000)
     _skip_unavailable(name)
-    res = make_planner(name).solve(problem, np.random.default_rng(1), c_star=first.cost,
-                                   termination=term)  # fmt: skip
+    res = _built(name, problem).solve(problem, np.random.default_rng(1), c_star=first.cost,
+                                      termination=term)  # fmt: skip
     assert res.success and res.cost <= 1.5 * first.cost and res.samples < term.max_samples
     check_car_contract(res, problem)
 
