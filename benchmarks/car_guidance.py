@@ -9,6 +9,12 @@
     records are :mod:`car_planners`'s (each path re-validated by the plain footprint
     checker, an invalid one counted) with ``wait_s`` and the neural fields added. The C-space
     lookup is built per map before the clock, as for every car planner there.
+``regions``
+    Region quality on the same sets, against each problem's ``c_ref`` path (the poses
+    ``c-ref.jsonl`` stores) under the dataset's label rule (:func:`rpnn.data.car.car_region`,
+    widened by 2 cells): the learned region (the model's ``p >= 0.5``) and the corridor
+    (the oracle's point path widened as ``car-corridor-rrt-star`` does) side by side: Dice,
+    IoU, recall, the share of the ``c_ref`` route covered and connectivity, per family group.
 ``table``
     From the records alone: per set and family group (the dataset's families: parking,
     city, floorplan, rooms; the held-out families: cave, forest), success within each
@@ -254,12 +260,57 @@ def _figure(recs, planners, path: Path) -> None:
     plt.close(fig)
 
 
+def regions(args) -> None:
+    import car_label_reference as clr
+    from rpnn.data.car import car_region
+    from rpnn.inference import load_predictor
+    from rpnn.maps.grid import PlanningProblem
+    from rpnn.metrics import evaluate_sample, summarise
+    from rpnn.oracle import region_mask, shortest_path
+
+    predictor = load_predictor(args.checkpoint, "rpnn", backend="torch", precision="f32")
+    per = {}
+    for set_dir in map(Path, args.sets):
+        refs = clr._c_ref_paths(set_dir)
+        for row in tqdm(read_car_set(set_dir), desc=f"regions {set_dir.name}", unit="map"):
+            problem = row.problem(load_map(set_dir / row.map))
+            occ, robot = problem.map.occupancy, problem.robot
+            poses = np.asarray(refs[row.map]["poses"], dtype=np.float64)
+            label = car_region(robot, poses, occ, 2.0 * max(occ.shape) / 128)
+            route = robot.curve_poses(poses, 0.25)[:, :2]
+            learned = predictor.probabilities([problem])[0] >= 0.5
+            point = PlanningProblem(problem.map, problem.start_xy, problem.goal_xy)
+            width = robot.footprint.reach + 0.5 * robot.turning_radius
+            corridor = region_mask(occ, shortest_path(point).path_xy, width)
+            group = "dataset families" if row.family in TRAINED else "held-out families"
+            for name, mask in (("learned", learned), ("corridor", corridor)):
+                m = evaluate_sample(mask, label, occ, route, problem.start_xy, problem.goal_xy)
+                per.setdefault((set_dir.name, group, name), []).append(m)
+    lines = ["| set | families | region | maps | Dice | IoU | recall | c_ref route covered | "
+             "connected |", "|---|---|---|---:|---:|---:|---:|---:|---:|"]  # fmt: skip
+    for (set_name, group, name), ms in sorted(per.items()):
+        sm = summarise(ms)
+        lines.append(
+            f"| {set_name} | {group} | {name} | {sm['count']} | {sm['dice_mean']:.3f} | "
+            f"{sm['iou']:.3f} | {sm['recall']:.3f} | {sm['path_coverage']:.3f} | "
+            f"{sm['connectivity']:.2f} |"
+        )
+    text = "\n".join(lines) + "\n"
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    atomic_write_text(out / "regions.md", text)
+    print(text)
+
+
 def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     sub = ap.add_subparsers(dest="cmd", required=True)
-    for name in ("run", "table"):
+    for name in ("run", "regions", "table"):
         p = sub.add_parser(name)
         p.add_argument("--out", default="reports/bench/car-guidance")
+        if name == "regions":
+            p.add_argument("--sets", nargs="+", default=list(SETS))
+            p.add_argument("--checkpoint", required=True, help="car model")
         if name == "run":
             p.add_argument("--sets", nargs="+", default=list(SETS))
             p.add_argument("--planners", type=lambda s: s.split(","), default=list(PLANNERS))
@@ -270,7 +321,7 @@ def main(argv=None) -> None:
             p.add_argument("--seed", type=int, default=0)
             p.add_argument("--max-problems", type=int)
     args = ap.parse_args(argv)
-    {"run": run, "table": table}[args.cmd](args)
+    {"run": run, "regions": regions, "table": table}[args.cmd](args)
 
 
 if __name__ == "__main__":

@@ -371,7 +371,16 @@ def predict(body: PredictIn, config: ServeConfig) -> dict:
     if not planner_entry(body.planner).needs_model:
         neural = [n for n, e in PLANNERS.items() if e.needs_model]
         raise ConfigError(f"{body.planner!r} predicts no region; use one of: {', '.join(neural)}")
-    problem = _point_problem(body.problem, config, "a region prediction")
+    entry = planner_entry(body.planner)
+    problem = problem_of(body.problem, config)
+    car = isinstance(problem, CarProblem)
+    if car != (entry.space == "se2"):
+        kind = {True: "a car", False: "a point robot"}
+        raise ConfigError(
+            f"{body.planner!r} predicts regions for {kind[entry.space == 'se2']}; this problem "
+            f"is for {kind[car]}: pick a planner of space {'se2' if car else 'r2'} "
+            "(GET /api/planners)"
+        )
     planner = make_planner(body.planner)
     with _MODEL_LOCK:
         prob, seconds = planner.predict_probabilities(problem)
