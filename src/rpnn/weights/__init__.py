@@ -4,7 +4,9 @@
 checkpoint in this directory. The four named after their model (``rpnn``, ``unet``,
 ``mpt``, ``need``, as in :data:`rpnn.models.MODELS`) are trained on CEMP at ``cpu`` scale
 and serve the paper's experiments; ``rpnn-general`` is RPNN trained on every map family,
-the library's default (:data:`DEFAULT_BUNDLE`). ``provenance.json`` says how each one was
+the library's default (:data:`DEFAULT_BUNDLE`); ``rpnn-car`` is RPNN for car-like robots (the
+``"car"`` encoding: poses, turning radius, reverse; trained on the SE(2) dataset of issue
+#28), the model of the car neural planners (``car-rpnn-rrt-star``). ``provenance.json`` says how each one was
 made (commands, commit, dataset hash, training time, test metrics) and holds its SHA-256.
 Adding a bundle is one line here, its file, and its provenance entry.
 
@@ -25,7 +27,7 @@ checkpoint's SHA-256, so a retrained checkpoint never runs another one's int8 mo
 Examples
 --------
 >>> sorted(BUNDLED)
-['mpt', 'need', 'rpnn', 'rpnn-general', 'unet']
+['mpt', 'need', 'rpnn', 'rpnn-car', 'rpnn-general', 'unet']
 >>> bundled_checkpoint("rpnn").name
 'rpnn-cpu.safetensors'
 >>> default_checkpoint("rpnn").name
@@ -67,6 +69,7 @@ BUNDLED: dict[str, str] = {
     "unet": "unet-cpu.safetensors",
     "mpt": "mpt-cpu.safetensors",
     "need": "need-cpu.safetensors",
+    "rpnn-car": "rpnn-car-cpu.safetensors",
 }
 
 
