@@ -34,7 +34,7 @@ from rpnn.maps.poses import CarProblem
 from rpnn.oracle import region_mask, shortest_path
 from rpnn.planners import PLANNERS, make_planner, planner_entry
 from rpnn.planning import Termination
-from rpnn.planning.car import CorridorSampler, projection
+from rpnn.planning.car import WIDTH_FACTOR, CorridorSampler, projection
 from rpnn.planning.car_region import (
     DERIVATIVE_SCALE,
     MIN_COHERENCE,
@@ -335,14 +335,17 @@ def test_the_new_settings_are_checked(settings, message):
 
 
 def test_the_corridor_settings_reach_the_sampler():
-    assert make_planner("car-corridor-rrt-star").sampler.heading.name == "uniform"
+    assert make_planner("car-corridor-rrt-star").sampler.heading.name == "forward"  # swept
+    assert make_planner("car-rpnn-rrt-star").spec.options.get("heading") is None
+    assert planner_entry("car-rpnn-rrt-star").param("heading").default == 1.0  # region
     built = make_planner("car-corridor-rrt-star", heading="region", corridor_width=2.5, bias=0.7)
     assert (built.sampler.heading.name, built.sampler.width, built.sampler.bias) == (
         "region", 2.5, 0.7)  # fmt: skip
     assert make_planner("car-corridor-rrt-star", heading=1).sampler.heading.name == "region"
     robot = _problem(False).robot
     rule = make_planner("car-corridor-rrt-star", corridor_width=0).sampler.for_robot(robot)
-    assert rule.width == pytest.approx(robot.footprint.reach + 0.5 * robot.turning_radius)
+    want = WIDTH_FACTOR * (robot.footprint.reach + 0.5 * robot.turning_radius)
+    assert rule.width == pytest.approx(want)
     with pytest.raises(ConfigError, match="corridor_width"):
         make_planner("car-rpnn-rrt-star", corridor_width=3.0)
 

@@ -5,6 +5,7 @@ page's car example, and the 400 answers (with the library's words) to bad car in
 
 from __future__ import annotations
 
+import base64
 import math
 import re
 
@@ -276,3 +277,32 @@ def test_the_api_page_and_schema_document_the_car(client):
     page = client.get("/api").text
     for word in ('"kind": "car"', "car_path", "tree_chords", "space", "theta"):
         assert word in page, word
+
+
+def test_a_learned_car_planner_shows_its_region(client):
+    """``car-rpnn-rrt-star`` on the page: /api/predict gives the car model's heat map (the
+    same as the library's), /api/plan the region it sampled from with the car's path."""
+    from rpnn.guided import NeuralPlanner
+
+    body = car_body(robot={**CAR, "reverse": True})
+    got = client.post("/api/predict", json={"problem": body, "planner": "car-rpnn-rrt-star"})
+    assert got.status_code == 200, got.text
+    heat = got.json()
+    assert heat["model"] == "rpnn-car" and heat["inference_time_s"] > 0
+    problem = CarProblem(wall_map(), body["start"], body["goal"],
+                         CarRobot(3.0, ROBOT.footprint, reverse=True))  # fmt: skip
+    prob, _ = NeuralPlanner("car-rpnn-rrt-star").predict_probabilities(problem)
+    sent = np.frombuffer(base64.b64decode(heat["probabilities"]["bytes"]), np.uint8)
+    np.testing.assert_allclose(sent.reshape(prob.shape) / 255, prob, atol=1 / 255 + 1e-6)
+    request = {"problem": body, "planner": "car-rpnn-rrt-star", "seed": 1, "max_samples": 3000,
+               "guidance": "sync"}  # fmt: skip
+    res = client.post("/api/plan", json=request).json()
+    assert res["cost"] is not None and res["car_path"]["poses"] and res["guidance"] == "sync"
+    r = res["region"]
+    bits = np.unpackbits(np.frombuffer(base64.b64decode(r["bits"]), np.uint8))
+    assert (r["height"], r["width"]) == (48, 48) and bits[: 48 * 48].any()
+    assert "predicts regions for a car" in error_of(
+        client.post("/api/predict", json={"problem": {**body, "start": [8.5, 5.5],
+                    "goal": [40.5, 5.5], "robot": None}, "planner": "car-rpnn-rrt-star"}),
+        400, "ConfigError",
+    )  # fmt: skip

@@ -27,7 +27,7 @@ from rpnn.errors import ConfigError
 from rpnn.guided import NEURAL_PLANNERS, Guidance, NeuralKind, NeuralPlanner
 from rpnn.planning import Planner, PlannerSpec
 from rpnn.planning.entry import BIAS, RRT_PARAMS, PlannerEntry
-from rpnn.planning.registry import BASE_PLANNERS, HEADING
+from rpnn.planning.registry import BASE_PLANNERS, LEARNED_HEADING
 
 __all__ = [
     "GUIDANCE_SETTINGS",
@@ -48,7 +48,7 @@ def _neural_entry(name: str, kind: NeuralKind) -> PlannerEntry:
         return NeuralPlanner(name, spec, guidance or Guidance())
 
     # a car row's region samples take a heading rule
-    params = (*RRT_PARAMS, BIAS, *((HEADING,) if kind.space == "se2" else ()))
+    params = (*RRT_PARAMS, BIAS, *((LEARNED_HEADING,) if kind.space == "se2" else ()))
     return PlannerEntry(
         name, "model", kind.samples, build, params, model=kind.model, summary=kind.summary,
         space=kind.space,

@@ -102,7 +102,7 @@ from rpnn.planning.car import CarRRTStar, projection, require_car_problem
 from rpnn.planning.car_region import ROBUST_GAMMA, HeadingRule, car_region_sampler
 from rpnn.planning.entry import SPACES
 from rpnn.planning.guided_sampling import AdaptiveShare, GuidedSampler, ProbabilitySampler
-from rpnn.planning.registry import heading_rule
+from rpnn.planning.registry import LEARNED_HEADING, heading_rule
 from rpnn.planning.repair import RegionRepair
 from rpnn.planning.samplers import Sampler, as_mask
 
@@ -575,7 +575,7 @@ class NeuralPlanner:
 
     def _sampler(self, problem: PlanningProblem, prob: np.ndarray) -> tuple[Sampler, int]:
         """The row's sampler and the region's free-cell count (fallback when 0)."""
-        heading = (heading_rule(self.spec),) if self.car else ()
+        heading = (heading_rule(self.spec, LEARNED_HEADING),) if self.car else ()
         sampler = self.kind.sampler(prob, self.spec.bias, *heading)  # checks b_h
         if prob.shape != problem.map.shape:
             return sampler, 0  # its bind raises, saying how to fix the mask

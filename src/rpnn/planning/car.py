@@ -68,6 +68,10 @@ __all__ = [
 DEFAULT_BINS = 64
 #: Spacing of the densely sampled curve in ``PlanResult.path_xy`` (cells).
 PATH_SPACING = 0.25
+#: The corridor's default half-width over the footprint's reach plus half the turning
+#: radius: 1.6, i.e. 6 cells for the car sets' car, the best of 2.5 / 3.8 / 6 cells in the
+#: sweep on training problems (BENCHMARKS.md, "Car guidance: the sweep on training problems").
+WIDTH_FACTOR = 1.6
 #: Chords per tree edge in ``PlanResult.tree`` (curves drawn as polylines).
 TREE_CHORDS = 6
 
@@ -92,7 +96,8 @@ class CorridorSampler:
     bias : float
         The corridor's largest share ``b_h`` of the batches, in ``[0, 1)``.
     width : float or None
-        Half-width in cells; ``None`` (or 0): the footprint's reach plus half the turning
+        Half-width in cells; ``None`` (or 0): :data:`WIDTH_FACTOR` times the footprint's
+        reach plus half the turning
         radius (filled in by :meth:`for_robot`).
     heading : HeadingRule
         The corridor samples' headings: uniform, or along the path's nearest segment
@@ -114,7 +119,7 @@ class CorridorSampler:
         """This sampler with the width rule applied for ``robot`` (a given width kept)."""
         if self.width:
             return self
-        width = robot.footprint.reach + 0.5 * robot.turning_radius
+        width = WIDTH_FACTOR * (robot.footprint.reach + 0.5 * robot.turning_radius)
         return dataclasses.replace(self, width=width)
 
     def bind(self, problem: PlanningProblem):

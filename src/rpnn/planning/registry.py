@@ -32,7 +32,15 @@ from rpnn.planning.samplers import (
 )
 from rpnn.planning.spec import PlannerSpec
 
-__all__ = ["BASE_PLANNERS", "CORRIDOR_WIDTH", "HEADING", "ChoiceParam", "heading_rule"]
+__all__ = [
+    "BASE_PLANNERS",
+    "CORRIDOR_WIDTH",
+    "HEADING",
+    "LEARNED_HEADING",
+    "ChoiceParam",
+    "heading_param",
+    "heading_rule",
+]
 
 
 @dataclass(frozen=True)
@@ -69,24 +77,34 @@ class ChoiceParam(Param):
         return {**super().describe(), "choices": list(self.choices)}
 
 
-#: The heading rule of a guided car planner's region samples
-#: (:class:`~rpnn.planning.car_region.HeadingRule`).
-HEADING = ChoiceParam(
-    "heading", 0.0, 0.0, float(len(HEADING_RULES) - 1), low_open=False, high_open=False,
-    help="region samples' headings: uniform; region (the region's local direction, either "
-    "sense); forward (a corridor path's own sense)",
-    choices=HEADING_RULES,
-)  # fmt: skip
+def heading_param(default: str) -> ChoiceParam:
+    """The ``heading`` setting of a guided car planner (its region samples' headings,
+    :class:`~rpnn.planning.car_region.HeadingRule`) with the row's own default."""
+    return ChoiceParam(
+        "heading", float(HEADING_RULES.index(default)), 0.0, float(len(HEADING_RULES) - 1),
+        low_open=False, high_open=False,
+        help="region samples' headings: uniform; region (the region's local direction, either "
+        "sense); forward (a corridor path's own sense)",
+        choices=HEADING_RULES,
+    )  # fmt: skip
+
+
+#: ``heading`` of ``car-corridor-rrt-star``: default ``forward`` and of the learned car rows:
+#: default ``region``, chosen by the sweep on the car sets' training problems
+#: (BENCHMARKS.md, "Car guidance: the sweep on training problems").
+HEADING = heading_param("forward")
+LEARNED_HEADING = heading_param("region")
 #: The corridor's half-width (``car-corridor-rrt-star``).
 CORRIDOR_WIDTH = Param(
     "corridor_width", 0.0, 0.0, low_open=False,
-    help="corridor half-width in cells; 0: the footprint's reach + half the turning radius",
+    help="corridor half-width in cells; 0: 1.6 x (the footprint's reach + half the turning "
+    "radius)",
 )  # fmt: skip
 
 
-def heading_rule(spec: PlannerSpec) -> HeadingRule:
-    """The heading rule of ``spec.options["heading"]`` (default uniform)."""
-    return HeadingRule(HEADING.choice(spec.options.get("heading", HEADING.default)))
+def heading_rule(spec: PlannerSpec, param: ChoiceParam = HEADING) -> HeadingRule:
+    """The heading rule of ``spec.options["heading"]`` (``param``'s default when unset)."""
+    return HeadingRule(param.choice(spec.options.get("heading", param.default)))
 
 
 def _ours(name: str, needs: str, sampler: str, make_sampler: Callable[[PlannerSpec], Sampler],
