@@ -57,9 +57,8 @@ from rpnn.weights import resolve_checkpoint  # noqa: E402
 
 SETS = ("benchmarks/problems/car-dubins-128", "benchmarks/problems/car-rs-128")
 PLANNERS = ("car-rrt-star", "car-informed-rrt-star", "car-corridor-rrt-star",
-            "car-rpnn-rrt-star", "car-rpnn-rrt-star:heading=uniform", "car-rpnn-informed-rrt-star",
-    "hybrid-a-star",
-            "ompl-car-bit-star")  # fmt: skip
+            "car-rpnn-rrt-star", "car-rpnn-rrt-star:heading=uniform",
+            "car-rpnn-informed-rrt-star", "hybrid-a-star", "ompl-car-bit-star")  # fmt: skip
 UNIFORM = ("car-rrt-star", "car-informed-rrt-star")
 #: Budgets of the table, seconds.
 BUDGETS = (0.02, 0.05, 0.1, 0.2, 0.5, 1.0)

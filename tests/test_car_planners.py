@@ -275,7 +275,7 @@ def test_a_gap_narrower_than_the_car_is_unreachable():
 def test_plan_takes_a_car_problem_and_refuses_the_wrong_space():
     problem = _problem(True)
     res = plan(problem, max_samples=1500, epsilon=None)
-    assert res.planner == "car-rrt-star" and res.solved
+    assert res.planner == "car-corridor-rrt-star" and res.solved  # the default car planner
     point = PlanningProblem(problem.map, problem.start_xy, problem.goal_xy)
     with pytest.raises(ConfigError, match="plans for a point robot; for a car use car-rrt-star"):
         plan(problem, "rrt-star")
@@ -295,7 +295,8 @@ def test_cli_plans_a_car(tmp_path, capsys):
             "--max-samples", "1500", "--seed", "1", "--json", "--plot", str(out)]  # fmt: skip
     assert main(args) == 0
     d = json.loads(capsys.readouterr().out)
-    assert d["planner"] == "car-rrt-star" and d["steering"] == "reeds-shepp" and d["cost"] > 40
+    assert d["planner"] == "car-corridor-rrt-star" and d["steering"] == "reeds-shepp"
+    assert d["cost"] > 40
     assert out.stat().st_size > 1000
 
 

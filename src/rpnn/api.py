@@ -28,7 +28,13 @@ from rpnn.guided import Guidance
 from rpnn.maps.grid import PlanningProblem
 from rpnn.maps.poses import CarProblem
 from rpnn.oracle import resolve_c_star
-from rpnn.planners import PLANNERS, make_planner, planner_entry
+from rpnn.planners import (
+    DEFAULT_CAR_PLANNER,
+    DEFAULT_PLANNER,
+    PLANNERS,
+    make_planner,
+    planner_entry,
+)
 from rpnn.planning import PlanResult, Termination
 from rpnn.planning.car import check_car_problem
 
@@ -106,8 +112,10 @@ def plan(
         ``"informed-rrt-star"``, ``"rpnn-rrt-star"`` (region predicted by the bundled
         general RPNN, robust guidance), ``"rpnn-rrt-star-paper"`` (the paper's hard mask
         and fixed ``b_h``), ``"region-rrt-star"`` (needs a region in ``settings``),
-        ``"ompl-rrt-star"``, ...; for a car ``"car-rrt-star"`` (its default),
-        ``"car-informed-rrt-star"``, ``"car-corridor-rrt-star"``, ``"ompl-car-rrt-star"``, ...
+        ``"ompl-rrt-star"``, ...; for a car ``"car-corridor-rrt-star"`` (its default:
+        :data:`rpnn.planners.DEFAULT_CAR_PLANNER`), ``"car-rrt-star"``,
+        ``"car-informed-rrt-star"``, ``"car-rpnn-rrt-star"`` (the learned region of the
+        bundled ``rpnn-car``), ``"hybrid-a-star"``, ``"ompl-car-rrt-star"``, ...
         (the entries whose ``space`` is ``"se2"``).
     seed : int
         Seed of the run's ``numpy.random.Generator``; same seed, same result.
@@ -177,7 +185,7 @@ def plan(
     termination = _termination(settings.termination, max_samples, epsilon, time_limit)
     guidance = _guidance(settings.guidance, checkpoint)
     car = isinstance(problem, CarProblem)
-    planner = planner or ("car-rrt-star" if car else "rrt-star")
+    planner = planner or (DEFAULT_CAR_PLANNER if car else DEFAULT_PLANNER)
     _check_space(planner, car)
     c_star = settings.c_star if termination.epsilon is not None else None
     if car:

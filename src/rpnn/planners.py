@@ -30,6 +30,8 @@ from rpnn.planning.entry import BIAS, RRT_PARAMS, PlannerEntry
 from rpnn.planning.registry import BASE_PLANNERS, LEARNED_HEADING
 
 __all__ = [
+    "DEFAULT_CAR_PLANNER",
+    "DEFAULT_PLANNER",
     "GUIDANCE_SETTINGS",
     "PLANNERS",
     "PlannerEntry",
@@ -38,6 +40,15 @@ __all__ = [
     "planner_entry",
     "register",
 ]
+
+#: The planner ``rpnn.plan`` and ``rpnn plan`` use for a point robot when given none.
+DEFAULT_PLANNER = "rrt-star"
+#: ... and for a car: the corridor-guided RRT*, which solves at least as many problems as
+#: the uniform car samplers at every budget from 20 ms to 1 s on both test sets and their
+#: held-out families, and reaches 1.05 c_ref in 0.12-0.27x the best one's median time
+#: (BENCHMARKS.md, "Learned region guidance for cars"; the learned car-rpnn-rrt-star solves
+#: more within 50-200 ms on three of the four groups, but not at 1 s on unseen families).
+DEFAULT_CAR_PLANNER = "car-corridor-rrt-star"
 
 #: The settings of :func:`make_planner` that say where a neural planner's model comes from.
 GUIDANCE_SETTINGS = tuple(f.name for f in dataclasses.fields(Guidance))

@@ -72,7 +72,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "--planner",
         choices=list(PLANNERS),
         metavar="NAME",
-        help=f"one of: {', '.join(PLANNERS)} (rrt-star; car-rrt-star for --robot car)",
+        help=f"one of: {', '.join(PLANNERS)} (rrt-star; car-corridor-rrt-star for --robot car)",
     )
     car = p.add_argument_group("car-like robot (--robot car)")
     car.add_argument(
@@ -154,14 +154,14 @@ def run(args: argparse.Namespace) -> int:
     from rpnn.maps.examples import resolve_map
     from rpnn.maps.io import load_mask_png, load_problem
     from rpnn.oracle import resolve_c_star
-    from rpnn.planners import planner_entry
+    from rpnn.planners import DEFAULT_CAR_PLANNER, DEFAULT_PLANNER, planner_entry
     from rpnn.planning import Termination
 
     car = args.robot == "car"
     if args.out and not car:
         raise ConfigError("--out writes a car's path (--robot car); for a point robot use --json")
     args.map = resolve_map(args.map)
-    args.planner = args.planner or ("car-rrt-star" if car else "rrt-star")
+    args.planner = args.planner or (DEFAULT_CAR_PLANNER if car else DEFAULT_PLANNER)
     entry = planner_entry(args.planner)
     problem = _car_problem(args) if car else load_problem(
         args.map, start_xy=_point(args.start, "--start"), goal_xy=_point(args.goal, "--goal"),

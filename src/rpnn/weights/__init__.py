@@ -6,8 +6,9 @@ checkpoint in this directory. The four named after their model (``rpnn``, ``unet
 and serve the paper's experiments; ``rpnn-general`` is RPNN trained on every map family,
 the library's default (:data:`DEFAULT_BUNDLE`); ``rpnn-car`` is RPNN for car-like robots (the
 ``"car"`` encoding: poses, turning radius, reverse; trained on the SE(2) dataset of issue
-#28), the model of the car neural planners (``car-rpnn-rrt-star``). ``provenance.json`` says how each one was
-made (commands, commit, dataset hash, training time, test metrics) and holds its SHA-256.
+#28), the model of the car neural planners (``car-rpnn-rrt-star``). ``provenance.json``
+says how each one was made (commands, commit, dataset hash, training time, test metrics)
+and holds its SHA-256.
 Adding a bundle is one line here, its file, and its provenance entry.
 
 Beside the checkpoints ships the ONNX *graph* of each architecture (``<name>-cpu.onnx``,

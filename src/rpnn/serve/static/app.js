@@ -16,14 +16,15 @@ const DISPLAY_PX = 448;  // canvas side on the page (CSS pixels)
 // fraction of the samples; tests/test_serve_browser.py checks it against the library.
 const EXAMPLE = { family: "city", width: 128, height: 128, seed: 5,
                   planners: ["rrt-star", "rpnn-rrt-star"] };
-// The "Car example" button: a parking lot, a forward-only car of the library's default
-// footprint (rpnn plan --footprint), start and goal poses from the generate endpoint (the
-// goal a free bay), and the car RRT* beside Hybrid A*, run with run seed 0 and this
-// budget; tests/test_serve_car.py checks that both solve it.
+// The "Car example" button: a parking lot, a forward-only car of the footprint and radius
+// the car model (rpnn-car) was trained for, start and goal poses from the generate endpoint
+// (the goal a free bay), and the learned region's car RRT* beside the corridor's (the
+// default car planner), run with run seed 0 and this budget: the predicted region, both
+// trees and both paths; tests/test_serve_car.py checks that both solve it.
 const CAR_EXAMPLE = { family: "parking", width: 128, height: 128, seed: 0, budget: 5000,
-                      robot: { kind: "car", turning_radius: 4, reverse: false,
-                               footprint: { kind: "rectangle", length: 3, width: 1.5, offset: 0.75 } },
-                      planners: ["car-rrt-star", "hybrid-a-star"] };
+                      robot: { kind: "car", turning_radius: 3.5, reverse: false,
+                               footprint: { kind: "rectangle", length: 2.5, width: 1.25, offset: 0.75 } },
+                      planners: ["car-rpnn-rrt-star", "car-corridor-rrt-star"] };
 const DRAG_CELLS = 0.75;  // a press that moves less than this is a click (keeps the heading)
 
 const state = {
@@ -622,7 +623,8 @@ async function showCarExample() {
     `${ex.robot.footprint.length} × ${ex.robot.footprint.width} car turning on a radius of ` +
     `${ex.robot.turning_radius} cells, ${ex.robot.reverse ? "forward and reverse (Reeds–Shepp; reverse dashed)" : "forward only (Dubins)"}, parking in a free bay, ` +
     `with ${a} and ${b} run on it. Each path is drawn with the car's footprint along it ` +
-    "(orange), over its tree. Press on the map and drag to place a pose (the drag gives the " +
+    `(orange), over its tree; ${a} samples the region its network predicts, ${b} a corridor ` +
+    "around the point robot's optimal path. Press on the map and drag to place a pose (the drag gives the " +
     "heading; a plain click keeps it), change the car, and Run.";
   $("intro").hidden = false;
 }
