@@ -86,6 +86,36 @@ def car_data(tmp_path_factory) -> Path:
     return out
 
 
+def is_car_bundle(model: str) -> bool:
+    """Whether bundle ``model`` takes car problems (the ``"car"`` encoding)."""
+    from rpnn.maps.encoding import CAR_CHANNELS
+    from rpnn.weights import provenance
+
+    return provenance(model)["model"].get("in_channels", 3) == CAR_CHANNELS
+
+
+@pytest.fixture(scope="session")
+def car_problems() -> list:
+    """A car problem on each of three 128 x 128 car maps (parking, city, rooms), Dubins
+    and Reeds-Shepp in turn, for the car the bundled ``rpnn-car`` was trained for: what
+    the tests over every bundle give a car model instead of point problems."""
+    import numpy as np
+
+    from rpnn.maps.families import generate_map
+    from rpnn.maps.poses import CarRobot, Footprint
+    from rpnn.planning.car_poses import draw_car_poses
+
+    out = []
+    for k, family in enumerate(("parking", "city", "rooms")):
+        rng = np.random.default_rng([8, k])
+        robot = CarRobot(3.5, Footprint.parse("2.5,1.25,0.75"), reverse=k % 2 == 1)
+        grid = generate_map(family, (128, 128), rng)
+        problem, _ = draw_car_poses(grid, family, robot, rng, clearance=0.5, straight=3.5,
+                                    min_distance=38.0)  # fmt: skip
+        out.append(problem)
+    return out
+
+
 @pytest.fixture(scope="session")
 def scenario_data(tmp_path_factory) -> Path:
     """The :data:`SCENARIO_DATA` dataset directory."""

@@ -14,6 +14,7 @@ import sys
 import numpy as np
 import pytest
 
+from conftest import is_car_bundle
 from rpnn.cli import main
 from rpnn.errors import BackendError, CheckpointError, ConfigError
 from rpnn.inference import BACKENDS, RegionPredictor, predict_region
@@ -23,6 +24,7 @@ from rpnn.inference.export import INPUT, bind_weights, graph_for, graph_key
 from rpnn.inference.precision import MIN_MASK_AGREEMENT, verified_record
 from rpnn.maps import GridMap, PlanningProblem
 from rpnn.maps.families import CEMP_FAMILIES, generate_map, sample_problem
+from rpnn.maps.poses import CarProblem, CarRobot, Footprint
 from rpnn.models import ModelConfig, build_model
 from rpnn.models.checkpoint import load_model, save_weights
 from rpnn.weights import BUNDLED, bundled_checkpoint, provenance, shipped_graph
@@ -37,31 +39,33 @@ def _load(model: str, backend: str, precision: str = "f32") -> RegionPredictor:
 
 
 @pytest.fixture(scope="module")
-def problems() -> list[PlanningProblem]:
-    """One 256 x 256 problem per CEMP family (fixed seed): real inputs, not noise."""
-    out = []
+def all_problems(car_problems) -> dict[bool, list]:
+    """Real inputs, not noise: one 256 x 256 problem per CEMP family (fixed seed) for the
+    point models (``False``), conftest's car problems for the car models (``True``)."""
+    point = []
     for k, family in enumerate(CEMP_FAMILIES):
         rng = np.random.default_rng([7, k])
-        out.append(sample_problem(generate_map(family, (256, 256), rng), rng))
-    return out
+        point.append(sample_problem(generate_map(family, (256, 256), rng), rng))
+    return {False: point, True: car_problems}
 
 
 @pytest.fixture(scope="module")
-def reference(problems) -> dict:
-    """Torch float32 logits and masks of every bundled model on :func:`problems`."""
+def reference(all_problems) -> dict:
+    """Torch float32 logits and masks of every bundled model on its problems."""
     out = {}
     for model in BUNDLED:
         pred = _load(model, "torch")
+        problems = all_problems[is_car_bundle(model)]
         x = _inputs(pred, problems)
         out[model] = (pred.runner.run(x), pred.probabilities(problems) >= 0.5)
     return out
 
 
 def _inputs(pred: RegionPredictor, problems) -> np.ndarray:
-    from rpnn.maps.encoding import encode_input, net_input_shape
+    from rpnn.maps.encoding import encode_problem, net_input_shape
 
-    shape = net_input_shape((256, 256), pred.resolution)
-    return np.stack([encode_input(p.map.occupancy, p.start, p.goal, shape) for p in problems])
+    shape = net_input_shape(problems[0].map.shape, pred.resolution)
+    return np.stack([encode_problem(p, shape, pred.encoding, pred.mark_radius) for p in problems])
 
 
 # ======================================================================= vs torch f32
@@ -69,8 +73,9 @@ def _inputs(pred: RegionPredictor, problems) -> np.ndarray:
 
 @pytest.mark.parametrize("run", RUNS, ids=lambda r: "-".join(r))
 @pytest.mark.parametrize("model", list(BUNDLED))
-def test_backend_matches_torch_f32(model, run, problems, reference):
+def test_backend_matches_torch_f32(model, run, all_problems, reference):
     """float32: the same logits to 1e-4 and the same masks; bf16: >= 99.5 % of pixels."""
+    problems = all_problems[is_car_bundle(model)]
     backend, precision = run
     pred = _load(model, backend, precision)
     assert (pred.backend, pred.precision) == run
@@ -91,6 +96,10 @@ def test_every_backend_predicts_any_map_shape(model):
         occ = np.zeros(shape, dtype=bool)
         occ[shape[0] // 2, 1:-1] = True
         problem = PlanningProblem(GridMap(occ), (1.5, 1.5), (shape[1] - 1.5, shape[0] - 1.5))
+        if is_car_bundle(model):  # the same map, poses for the car the model was trained for
+            car = CarRobot(3.5, Footprint.parse("2.5,1.25,0.75"))
+            goal = (shape[1] - 4.5, shape[0] - 2.5, 0.0)
+            problem = CarProblem(GridMap(occ), (2.5, 2.5, 0.0), goal, car)
         masks = {backend: pred.predict(problem) for backend, pred in preds.items()}
         for backend, mask in masks.items():
             assert mask.shape == shape and mask.dtype == bool
@@ -280,9 +289,10 @@ def test_a_graph_serves_any_weights_of_its_architecture(tiny_run):
 
 @pytest.mark.parametrize("model", list(BUNDLED))
 def test_rpnn_export_writes_a_self_contained_onnx_model(model, tmp_path, capsys, reference,
-                                                        problems):  # fmt: skip
+                                                        all_problems):  # fmt: skip
     import onnxruntime as ort
 
+    problems = all_problems[is_car_bundle(model)]
     out = tmp_path / f"{model}.onnx"
     assert main(["export", "--checkpoint", model, "--format", "onnx", "--out", str(out)]) == 0
     assert str(out) in capsys.readouterr().out

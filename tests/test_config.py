@@ -54,7 +54,7 @@ def test_nested_errors_name_the_nested_mapping():
 
 
 def test_shipped_configs_are_package_data():
-    assert shipped_names("train") == ["cpu", "cpu-long", "general", "paper"]
+    assert shipped_names("train") == ["car-cpu", "cpu", "cpu-long", "general", "paper"]
     for scale in SCALES:
         assert shipped_names("reproduce", scale) == sorted(EXPERIMENTS)
     assert shipped_config("train", "cpu.yaml").read_text().strip()

@@ -17,6 +17,7 @@ import textwrap
 import numpy as np
 import pytest
 
+from conftest import is_car_bundle
 from rpnn.errors import BackendError, ConfigError
 from rpnn.inference import BACKENDS, RegionPredictor
 from rpnn.inference import cpu as cpu_module
@@ -94,7 +95,8 @@ def test_shipped_int8_model_is_tied_to_its_checkpoint(model):
 
 @needs_int8
 @pytest.mark.parametrize("model", INT8_BUNDLES)
-def test_int8_masks_agree_with_torch_f32(model, problems):
+def test_int8_masks_agree_with_torch_f32(model, problems, car_problems):
+    problems = car_problems if is_car_bundle(model) else problems
     reference = _load(model, "torch", "f32").probabilities(problems) >= 0.5
     pred = _load(model)
     assert (pred.backend, pred.precision) == ("openvino", "int8")

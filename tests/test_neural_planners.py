@@ -15,6 +15,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from conftest import is_car_bundle
+
 try:  # pytest puts tests/ on sys.path (no tests/__init__.py)
     from test_planners import DEFAULT_TERM, PROBLEMS, case, check_contract
 except ImportError:  # pragma: no cover - run from the repository root as a package
@@ -24,6 +26,7 @@ from rpnn.errors import CheckpointError, InvalidProblemError
 from rpnn.guided import NEURAL_PLANNERS, Guidance, NeuralPlanner
 from rpnn.inference import RegionPredictor, load_predictor, predict_region, resolve_checkpoint
 from rpnn.maps import GridMap, PlanningProblem
+from rpnn.maps.poses import CarProblem, CarRobot, Footprint
 from rpnn.metrics import connectivity
 from rpnn.planners import PLANNERS, make_planner
 from rpnn.planning import PlannerSpec
@@ -59,7 +62,7 @@ def _solve(planner, name="wall-gap", seed=0, term=DEFAULT_TERM):
 
 def test_bundled_rpnn_ships():
     assert {"rpnn", "rpnn-general"} <= set(BUNDLED)
-    assert set(BUNDLED) <= {"rpnn", "rpnn-general", "unet", "need", "mpt"}
+    assert set(BUNDLED) <= {"rpnn", "rpnn-general", "unet", "need", "mpt", "rpnn-car"}
 
 
 def test_library_default_is_the_general_rpnn_and_the_paper_keeps_cemp():
@@ -94,6 +97,9 @@ def test_bundled_checkpoint_loads_and_predicts_map_shape(model):
     assert pred.info["dataset_sha256"] == provenance(model)["dataset_sha256"]
     for shape in ((256, 256), (64, 64), (40, 72)):
         problem = PlanningProblem(GridMap(np.zeros(shape, dtype=bool)), (2.5, 2.5), (30.5, 30.5))
+        if is_car_bundle(model):  # poses and the car it was trained for
+            car = CarRobot(3.5, Footprint.parse("2.5,1.25,0.75"), reverse=True)
+            problem = CarProblem(problem.map, (2.5, 2.5, 0.0), (30.5, 30.5, 1.0), car)
         mask = pred.predict(problem)
         assert mask.shape == shape and mask.dtype == bool
 
@@ -122,7 +128,8 @@ def test_resolve_checkpoint_and_predict_region_default_to_the_general_bundle(pre
 
 
 def test_registry_has_the_neural_planners():
-    assert set(NAMES) == set(NEURAL_PLANNERS) and set(NAMES) <= set(PLANNERS)
+    point = {n for n, kind in NEURAL_PLANNERS.items() if kind.space == "r2"}
+    assert set(NAMES) == point and set(NEURAL_PLANNERS) <= set(PLANNERS)  # cars: test_car_guided
     for name in NAMES:
         planner = make_planner(name)
         assert isinstance(planner, NeuralPlanner) and planner.name == name
