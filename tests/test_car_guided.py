@@ -43,7 +43,6 @@ from rpnn.planning.car_region import (
     structure_directions,
 )
 from rpnn.planning.repair import RegionRepair
-from rpnn.weights import BUNDLED
 
 CAR_NEURAL = ["car-rpnn-rrt-star", "car-rpnn-informed-rrt-star"]
 LONG = Termination(epsilon=None, max_samples=1500)
@@ -231,9 +230,11 @@ def test_car_rows_refuse_point_problems_and_point_rows_car_problems():
         _solve("rpnn-rrt-star", problem, region=region)
 
 
-@pytest.mark.skipif("rpnn-car" in BUNDLED, reason="the car bundle ships")
 @pytest.mark.parametrize("mode", ["sync", "async"])
-def test_a_missing_car_bundle_says_how_to_pass_a_checkpoint(mode):
+def test_a_missing_car_bundle_says_how_to_pass_a_checkpoint(mode, monkeypatch):
+    import rpnn.weights
+
+    monkeypatch.delitem(rpnn.weights.BUNDLED, "rpnn-car")  # an install without the bundle
     planner = make_planner("car-rpnn-rrt-star", guidance=Guidance(mode=mode))
     with pytest.raises(CheckpointError, match=r"not bundled.*--checkpoint rpnn-car=PATH"):
         planner.solve(_problem(False), np.random.default_rng(0), termination=LONG)
