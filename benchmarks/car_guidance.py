@@ -69,14 +69,7 @@ MAX_SAMPLES = 1_000_000
 
 def _make(label: str, args):
     """A registry planner from ``NAME[:key=value,...]`` (e.g. ``...:heading=region``)."""
-    name, _, opts = label.partition(":")
-    settings = {}
-    for kv in filter(None, opts.split(",")):
-        key, _, value = kv.partition("=")
-        try:
-            settings[key] = float(value)
-        except ValueError:
-            settings[key] = value
+    name, settings = cp.parse_label(label)
     if planner_entry(name).model is not None and args.checkpoint:
         settings["checkpoint"] = args.checkpoint
     return make_planner(name, **settings)

@@ -39,6 +39,8 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import car_planners as cp  # noqa: E402  (records, labels)
 from reference.footprint_slow import path_is_free_slow  # noqa: E402
 from rpnn.evaluation.car_sets import check_path, read_car_set  # noqa: E402
 from rpnn.maps.io import load_map  # noqa: E402
@@ -80,27 +82,12 @@ def _planner(label: str, problem):
         robot = problem.robot
         width = robot.footprint.reach + 0.5 * robot.turning_radius
         return CarRRTStar(PreviousCorridor(width), name=label)
-    name, _, opts = label.partition(":")
-    settings = {}
-    for kv in filter(None, opts.split(",")):
-        key, _, value = kv.partition("=")
-        try:
-            settings[key] = float(value)
-        except ValueError:
-            settings[key] = value
+    name, settings = cp.parse_label(label)
     return make_planner(name, **settings)
 
 
 def _done(path: Path) -> tuple[list[dict], set]:
-    if not path.exists():
-        return [], set()
-    recs = []
-    for line in path.read_text().splitlines():
-        try:
-            recs.append(json.loads(line))
-        except json.JSONDecodeError:  # a torn last line
-            break
-    return recs, {(r["problem"], r["planner"]) for r in recs}
+    return cp._done(path, key=lambda r: (r["problem"], r["planner"]))
 
 
 def compare(args) -> None:

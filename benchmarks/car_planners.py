@@ -63,7 +63,10 @@ ANCHOR = "ompl-car-rrt-star"
 MAX_SAMPLES = 1_000_000  # the time limit ends the runs
 
 
-def _done(path: Path) -> tuple[list[dict], set]:
+def _done(
+    path: Path, key=lambda r: (r["problem"], r["planner"], r["seed"])
+) -> tuple[list[dict], set]:
+    """The records of ``path`` (a torn last line dropped) and the ``key`` of each."""
     if not path.exists():
         return [], set()
     recs = []
@@ -72,7 +75,20 @@ def _done(path: Path) -> tuple[list[dict], set]:
             recs.append(json.loads(line))
         except json.JSONDecodeError:  # a torn last line
             break
-    return recs, {(r["problem"], r["planner"], r["seed"]) for r in recs}
+    return recs, {key(r) for r in recs}
+
+
+def parse_label(label: str) -> tuple[str, dict]:
+    """``NAME[:key=value,...]`` -> ``(NAME, settings)``; numbers become floats."""
+    name, _, opts = label.partition(":")
+    settings = {}
+    for kv in filter(None, opts.split(",")):
+        key, _, value = kv.partition("=")
+        try:
+            settings[key] = float(value)
+        except ValueError:
+            settings[key] = value
+    return name, settings
 
 
 def _append(path: Path, rec: dict) -> None:
