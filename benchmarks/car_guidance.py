@@ -259,7 +259,7 @@ def regions(args) -> None:
     from rpnn.maps.grid import PlanningProblem
     from rpnn.metrics import evaluate_sample, summarise
     from rpnn.oracle import region_mask, shortest_path
-    from rpnn.planning.car import WIDTH_FACTOR
+    from rpnn.planning.car import CorridorSampler
 
     predictor = load_predictor(args.checkpoint, "rpnn", backend="torch", precision="f32")
     per = {}
@@ -273,8 +273,8 @@ def regions(args) -> None:
             route = robot.curve_poses(poses, 0.25)[:, :2]
             learned = predictor.probabilities([problem])[0] >= 0.5
             point = PlanningProblem(problem.map, problem.start_xy, problem.goal_xy)
-            width = WIDTH_FACTOR * (robot.footprint.reach + 0.5 * robot.turning_radius)
-            corridor = region_mask(occ, shortest_path(point).path_xy, width)  # the default
+            width = CorridorSampler().for_robot(robot).width  # the planner's own rule
+            corridor = region_mask(occ, shortest_path(point).path_xy, width)
             group = "dataset families" if row.family in TRAINED else "held-out families"
             for name, mask in (("learned", learned), ("corridor", corridor)):
                 m = evaluate_sample(mask, label, occ, route, problem.start_xy, problem.goal_xy)
